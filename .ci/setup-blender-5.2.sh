@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Idempotent: a Debian sid chroot at $SID_ROOT with Debian's Blender 5.2.x (LTS) and what the
+# tests need inside it. See shared notes "real-blender.md" for why each package is here.
+set -euo pipefail
+SID_ROOT=${SID_ROOT:-/opt/sid}
+STAMP="$SID_ROOT/.shading-lab-ready"
+[ -f "$STAMP" ] && exit 0
+if [ "$(id -u)" != 0 ]; then echo "setup-blender-5.2: must run as root (debootstrap, chroot)" >&2; exit 1; fi
+export DEBIAN_FRONTEND=noninteractive
+if ! command -v debootstrap >/dev/null; then
+  apt-get update -qq && apt-get install -y -qq debootstrap >/dev/null
+fi
+if [ ! -x "$SID_ROOT/usr/bin/apt-get" ]; then
+  rm -rf "$SID_ROOT"
+  debootstrap --variant=minbase sid "$SID_ROOT" http://deb.debian.org/debian
+fi
+mountpoint -q "$SID_ROOT/proc" || mount -t proc proc "$SID_ROOT/proc"
+chroot "$SID_ROOT" apt-get -qq -o Acquire::Check-Valid-Until=false update
+chroot "$SID_ROOT" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+  blender xvfb xauth imagemagick python3-numpy python3-scipy python3-pytest \
+  python3-cattr python3-requests python3-zstandard >/dev/null
+touch "$STAMP"

@@ -1,0 +1,69 @@
+# Shading Lab's two commands (see README):
+#   make figures   renders the example figures into out/
+#   make test      runs the whole suite on Blender 4.5.17, 5.0.1 and 5.2.x
+# Both set up whatever is missing first, and are safe to re-run. While developing:
+#   make test-5.0 TESTS="tests/test_blinn_phong.py -k sun"     (also test-4.5, test-5.2)
+
+SHELL := /bin/bash
+PYTHON ?= python3
+TESTS ?= tests
+PYTEST_ARGS ?= -q -ra
+COLOUR_WHEEL := wheels/colour_science-0.4.7-py3-none-any.whl
+SID_ROOT ?= /opt/sid
+SID_SITE := $(SID_ROOT)/opt/site
+SID_MOUNT := /mnt/shading_lab
+
+.PHONY: figures test test-4.5 test-5.0 test-5.2 setup build clean-out
+
+figures: .venv/.ready
+	.venv/bin/python examples/lecture_figures.py --out out
+
+test: .venv/.ready .venv-4.5/.ready $(SID_ROOT)/.shading-lab-ready $(SID_SITE)/.ready
+	@status=0; \
+	for version in 4.5 5.0 5.2; do \
+	  echo "=== Blender $$version ==="; \
+	  $(MAKE) --no-print-directory test-$$version || status=1; \
+	done; \
+	exit $$status
+
+setup: .venv/.ready .venv-4.5/.ready $(SID_ROOT)/.shading-lab-ready $(SID_SITE)/.ready
+
+$(COLOUR_WHEEL):
+	mkdir -p wheels
+	$(PYTHON) -m pip download --quiet --no-deps --only-binary=:all: -d wheels colour-science==0.4.7
+
+.venv/.ready: requirements-dev.txt $(COLOUR_WHEEL)
+	$(PYTHON) -m venv .venv
+	.venv/bin/pip install --quiet bpy==5.0.1 -r requirements-dev.txt
+	.venv/bin/pip install --quiet --no-deps $(COLOUR_WHEEL)
+	touch $@
+
+.venv-4.5/.ready: requirements-dev.txt $(COLOUR_WHEEL)
+	$(PYTHON) -m venv .venv-4.5
+	.venv-4.5/bin/pip install --quiet bpy==4.5.17 -r requirements-dev.txt
+	.venv-4.5/bin/pip install --quiet --no-deps $(COLOUR_WHEEL)
+	touch $@
+
+$(SID_ROOT)/.shading-lab-ready:
+	SID_ROOT=$(SID_ROOT) bash .ci/setup-blender-5.2.sh
+
+# Pure-Python test packages for the chroot's Blender (its pip cannot reach the index).
+$(SID_SITE)/.ready: $(COLOUR_WHEEL) .venv/.ready
+	mkdir -p $(SID_SITE)
+	.venv/bin/pip install --quiet --no-deps --target $(SID_SITE) $(COLOUR_WHEEL) daltonlens==0.1.5
+	touch $@
+
+test-4.5: .venv-4.5/.ready
+	.venv-4.5/bin/python -m pytest $(PYTEST_ARGS) $(TESTS)
+
+test-5.0: .venv/.ready
+	.venv/bin/python -m pytest $(PYTEST_ARGS) $(TESTS)
+
+test-5.2: $(SID_ROOT)/.shading-lab-ready $(SID_SITE)/.ready
+	SID_ROOT=$(SID_ROOT) bash .ci/blender-5.2.sh tests/run_in_blender.py $(PYTEST_ARGS) $(TESTS)
+
+build: .venv/.ready
+	.venv/bin/python tests/tools/build_extension.py --out dist
+
+clean-out:
+	rm -rf out

@@ -1,0 +1,1 @@
+"""The Blender side of Shading Lab: API, operators, panels, properties and handlers."""

@@ -1,0 +1,63 @@
+"""Shading Lab's scripting API. Colours are scene-linear RGB triples; bad input raises
+ValueError naming the parameter, its value and what is allowed, and changes nothing."""
+
+import bpy
+
+from . import errors, materials
+from ..node_groups import blinn_phong as bp_spec
+
+__all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light"]
+
+
+def blinn_phong_material(name="Blinn-Phong", *, scene=None, ambient=(0.1, 0.1, 0.1),
+                         ambient_light=(1, 1, 1), diffuse=(0.8, 0.8, 0.8), specular=(0.5, 0.5, 0.5),
+                         shininess=32.0, emission=(0, 0, 0), units="CLASSIC",
+                         specular_model="BLINN_PHONG", gate_specular=False, normalize=False,
+                         shading_space="LINEAR", viewer="LOCAL", two_sided=True,
+                         terms=("AMBIENT", "DIFFUSE", "SPECULAR")) -> bpy.types.Material:
+    """A new material shaded by ambient + Lambert + Blinn-Phong, lit by the lights of scene.
+
+    L = ka Ia + sum_i [kd I_i max(0, n.l_i) + ks I_i max(0, n.h_i)^p], with ka = ambient,
+    Ia = ambient_light, kd = diffuse, ks = specular, p = shininess; see the README for the
+    switches. The material follows the scene's lights live (default scene: the context's).
+    """
+    if not isinstance(name, str) or not name:
+        raise ValueError(f"name={name!r}: expected a non-empty string")
+    scene = errors.editable("scene", scene or bpy.context.scene)
+    values = materials.socket_values(
+        ambient=ambient, ambient_light=ambient_light, diffuse=diffuse, specular=specular,
+        shininess=shininess, emission=emission, units=units, specular_model=specular_model,
+        gate_specular=gate_specular, normalize=normalize, shading_space=shading_space,
+        viewer=viewer, two_sided=two_sided, terms=terms,
+    )
+    return materials.new_material(name, scene, values)
+
+
+def update_blinn_phong_material(material, **keywords) -> None:
+    """Change any of blinn_phong_material's keywords (except name and scene) on material."""
+    errors.editable("material", material)
+    node = materials.group_node(material)
+    if node is None:
+        raise ValueError(f"material={material.name!r} has no Shading Lab Blinn-Phong node: "
+                         "make it with blinn_phong_material or convert_material")
+    materials.apply(node, materials.socket_values(**keywords))
+
+
+def set_classic_light(light_object, *, intensity=1.0, constant=1.0, linear=0.0, quadratic=0.0) -> None:
+    """Store the classic intensity I and attenuation 1 / (constant + linear d + quadratic d^2)
+    on the light's datablock (shared by every object that uses that datablock)."""
+    if not isinstance(light_object, bpy.types.Object) or light_object.type != "LIGHT":
+        kind = getattr(light_object, "type", type(light_object).__name__)
+        raise ValueError(f"light_object={getattr(light_object, 'name', light_object)!r} is a {kind}, "
+                         "expected a light object")
+    values = {
+        "intensity": errors.real("intensity", intensity, minimum=0.0),
+        "constant": errors.real("constant", constant, minimum=0.0),
+        "linear": errors.real("linear", linear, minimum=0.0),
+        "quadratic": errors.real("quadratic", quadratic, minimum=0.0),
+    }
+    if values["constant"] == values["linear"] == values["quadratic"] == 0.0:
+        raise ValueError("constant=linear=quadratic=0: at least one attenuation constant must be positive")
+    data = errors.editable("light_object.data", light_object.data)
+    for key, value in values.items():
+        data[bp_spec.CLASSIC_KEYS[key]] = value

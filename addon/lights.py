@@ -1,0 +1,136 @@
+"""Each scene's Blinn-Phong groups, and keeping its lights group in step with its lights.
+
+Moving, recolouring or animating a light needs nothing from here: drivers follow it. What
+drivers cannot follow (a light added, deleted, moved to an excluded collection, or given
+another type or datablock) is handled by :func:`sync_scene`, which the add-on calls at edit
+time and before each render.
+"""
+
+import bpy
+
+from ..node_groups import builder
+from ..node_groups import blinn_phong as bp_spec
+from ..node_groups import srgb as srgb_spec
+
+SCENE_KEY = "shading_lab_scene"
+"""On a scene's lights and Blinn-Phong groups: the scene they belong to."""
+
+STATIC_SPECS = (srgb_spec.ENCODE, srgb_spec.DECODE, bp_spec.LIGHT)
+
+
+def rendered_lights(scene) -> list:
+    """Light objects in the collections that render in any of the scene's view layers, by name.
+
+    Lights hidden with their own render toggle are included: a driver zeroes them, so
+    animating the toggle works without the add-on.
+    """
+    found = {}
+    for view_layer in scene.view_layers:
+        if view_layer.use:
+            _collect_lights(view_layer.layer_collection, found)
+    return sorted(found.values(), key=lambda obj: obj.name)
+
+
+def _collect_lights(layer_collection, found):
+    if layer_collection.exclude or layer_collection.collection.hide_render:
+        return
+    for obj in layer_collection.collection.objects:
+        if obj.type == "LIGHT":
+            found[obj.as_pointer()] = obj
+    for child in layer_collection.children:
+        _collect_lights(child, found)
+
+
+def _is_current(tree, spec) -> bool:
+    return tree is not None and tree.get(builder.VERSION_KEY) == spec.version
+
+
+def ensure_static_groups():
+    """Build the groups every scene shares, or upgrade them from an older release."""
+    for spec in STATIC_SPECS:
+        tree = builder.find(spec.id, spec.tree_type)
+        if not _is_current(tree, spec):
+            builder.build(spec, tree)
+
+
+def scene_tree(spec, scene):
+    """The scene's group built from spec (lights or Blinn-Phong), or None."""
+    return builder.find(spec.id, spec.tree_type, lambda tree: tree.get(SCENE_KEY) == scene)
+
+
+def _scene_group_name(spec, scene) -> str:
+    taken = bpy.data.node_groups.get(spec.name)
+    return spec.name if taken is None or taken.get(SCENE_KEY) == scene else f"{spec.name} ({scene.name})"
+
+
+def ensure_scene_groups(scene):
+    """The scene's Blinn-Phong group (built, upgraded and its lights in sync)."""
+    ensure_static_groups()
+    lights_tree = sync_scene(scene, create=True)
+    tree = scene_tree(bp_spec.BLINN_PHONG, scene)
+    if not _is_current(tree, bp_spec.BLINN_PHONG):
+        name = tree.name if tree else _scene_group_name(bp_spec.BLINN_PHONG, scene)
+        tree = builder.build(bp_spec.BLINN_PHONG, tree, name=name, lights_tree_name=lights_tree.name)
+        tree[SCENE_KEY] = scene
+    return tree
+
+
+def sync_scene(scene, *, create: bool = False):
+    """Rebuild the scene's lights group if its set of lights changed; return the group.
+
+    Without create, a scene that has no Blinn-Phong materials is left alone (returns None).
+    """
+    tree = scene_tree(bp_spec.LIGHTS, scene)
+    if tree is None and not create:
+        return None
+    found = rendered_lights(scene)
+    for obj in found:
+        ensure_classic_properties(obj.data)
+    wanted = [bp_spec.light_signature(obj) for obj in found]
+    if tree is None or not _is_current(tree, bp_spec.LIGHTS) or _signature(tree) != _ordered(wanted):
+        ensure_static_groups()
+        name = tree.name if tree else _scene_group_name(bp_spec.LIGHTS, scene)
+        tree = builder.build(bp_spec.LIGHTS, tree, name=name, light_objects=[s[0] for s in wanted])
+        tree[SCENE_KEY] = scene
+    return tree
+
+
+def _signature(tree) -> list:
+    """The (object, datablock, type) each light node of tree was made for."""
+    found = [tuple(node.get(key) for key in bp_spec.LIGHT_NODE_KEYS)
+             for node in tree.nodes if bp_spec.LIGHT_NODE_KEYS[0] in node]
+    if any(obj is None for obj, _data, _type in found):
+        return None  # a light was deleted from the file
+    return _ordered(found)
+
+
+def _ordered(signature: list) -> list:
+    return sorted(signature, key=lambda entry: entry[0].as_pointer())
+
+
+def ensure_classic_properties(light_data):
+    """Give a light datablock the classic intensity and attenuation properties it lacks."""
+    if light_data.library is not None:
+        return  # linked lights cannot be changed; their drivers fall back to the socket defaults
+    for key, prop in bp_spec.CLASSIC_KEYS.items():
+        if prop not in light_data:
+            light_data[prop] = bp_spec.CLASSIC_DEFAULTS[key]
+            light_data.id_properties_ui(prop).update(min=0.0, soft_max=10.0 if key == "intensity" else 1.0,
+                                                     description=CLASSIC_DESCRIPTIONS[key])
+
+
+CLASSIC_DESCRIPTIONS = {
+    "intensity": "Shading Lab: classic light intensity I (unitless)",
+    "constant": "Shading Lab: constant attenuation k0 in 1 / (k0 + k1 d + k2 d^2)",
+    "linear": "Shading Lab: linear attenuation k1 in 1 / (k0 + k1 d + k2 d^2)",
+    "quadratic": "Shading Lab: quadratic attenuation k2 in 1 / (k0 + k1 d + k2 d^2)",
+}
+
+
+def upgrade_all():
+    """After a file loads: upgrade groups made by older releases, then sync every scene."""
+    if not any(tree.get(builder.TAG) for tree in bpy.data.node_groups):
+        return
+    for scene in bpy.data.scenes:
+        if scene.library is None and scene_tree(bp_spec.BLINN_PHONG, scene) is not None:
+            ensure_scene_groups(scene)

@@ -1,0 +1,1 @@
+"""Bpy-free colour maths for Shading Lab: sRGB/gamma encodings and colour-vision-deficiency simulation."""

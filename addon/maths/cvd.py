@@ -1,0 +1,555 @@
+"""
+Colour-Vision-Deficiency Simulation
+===================================
+
+Simulates colour-vision deficiencies on *linear* sRGB / Rec.709 values
+(decode sRGB first, encode after, clip only at the end):
+
+-   :func:`vienot1999_matrix`: protanopia and deuteranopia, one 3x3 matrix.
+-   :func:`brettel1997_parameters`: dichromacies including tritanopia, two
+    3x3 matrices chosen by the side of a separation plane.
+-   :func:`machado2009_matrix`: anomalous trichromacy at any severity.
+-   :func:`achromat_matrix`: achromatopsia as Rec.709 luminance.
+-   :func:`resolve_method`, :func:`simulate_linear`, :func:`simulate_srgb8`.
+
+The LMS model is the one *DaltonLens* recommends (``LMSModel_sRGB_SmithPokorny75``
+in its releases after 0.1.5): the *Smith & Pokorny (1975)* cone fundamentals,
+a matrix on *Judd-Vos* corrected XYZ, applied to the sRGB primaries and D65
+white moved to *Judd-Vos* chromaticities with *Vos (1978)*, as
+*Viénot et al. (1999)* do. Only numpy is imported at module import time;
+colour-science is imported lazily by the *Brettel* and *Machado* functions.
+
+References
+----------
+-   :cite:`Brettel1997` : Brettel, H., Viénot, F., & Mollon, J. D. (1997).
+    Computerized simulation of color appearance for dichromats. Journal of
+    the Optical Society of America A, 14(10), 2647-2655.
+-   :cite:`Vienot1999` : Viénot, F., Brettel, H., & Mollon, J. D. (1999).
+    Digital video colourmaps for checking the legibility of displays by
+    dichromats. Color Research & Application, 24(4), 243-252.
+-   :cite:`Machado2009` : Machado, G. M., Oliveira, M. M., & Fernandes, L.
+    A. F. (2009). A Physiologically-based Model for Simulation of Color Vision
+    Deficiency. IEEE Transactions on Visualization and Computer Graphics,
+    15(6), 1291-1298.
+-   :cite:`Smith1975` : Smith, V. C., & Pokorny, J. (1975). Spectral
+    sensitivity of the foveal cone photopigments between 400 and 500 nm.
+    Vision Research, 15(2), 161-171.
+-   :cite:`Vos1978` : Vos, J. J. (1978). Colorimetric and photometric
+    properties of a 2° fundamental observer. Color Research & Application,
+    3(3), 125-128.
+-   :cite:`IEC1999` : IEC 61966-2-1:1999, sRGB (primaries and D65 white).
+-   :cite:`Burrus2021` : Burrus, N. DaltonLens-Python,
+    https://github.com/DaltonLens/DaltonLens-Python (the reference
+    implementation these functions are checked against).
+"""
+
+from __future__ import annotations
+
+import sys
+import warnings
+
+import numpy as np
+
+from .srgb import (
+    _as_float_array,
+    _check_choice,
+    _check_real,
+    _describe,
+    code8,
+    srgb_decode,
+    srgb_encode,
+)
+
+__all__ = [
+    "DEFICIENCIES",
+    "METHODS",
+    "LUMINANCE_METHOD",
+    "REC709_LUMINANCE_WEIGHTS",
+    "SRGB_PRIMARIES_XY",
+    "D65_WHITE_XY",
+    "LMS_FROM_XYZ_JUDD_VOS_SMITH_POKORNY_1975",
+    "XYZ_JUDD_VOS_FROM_LINEAR_RGB",
+    "LMS_FROM_LINEAR_RGB",
+    "LINEAR_RGB_FROM_LMS",
+    "BRETTEL1997_ANCHOR_WAVELENGTHS",
+    "judd_vos_xy",
+    "rgb_to_xyz_matrix",
+    "vienot1999_matrix",
+    "brettel1997_parameters",
+    "machado2009_matrix",
+    "achromat_matrix",
+    "resolve_method",
+    "simulate_linear",
+    "simulate_srgb8",
+]
+
+DEFICIENCIES = ("PROTAN", "DEUTAN", "TRITAN", "ACHROMAT")
+METHODS = ("AUTO", "VIENOT1999", "BRETTEL1997", "MACHADO2009")
+# What "AUTO" resolves to for ACHROMAT (no explicit method models it).
+LUMINANCE_METHOD = "LUMINANCE"
+
+REC709_LUMINANCE_WEIGHTS = np.array([0.2126, 0.7152, 0.0722])
+
+SRGB_PRIMARIES_XY = np.array([[0.64, 0.33], [0.30, 0.60], [0.15, 0.06]])
+D65_WHITE_XY = np.array([0.3127, 0.3290])
+
+# Cone fundamentals as linear combinations of Judd-Vos XYZ; the S row's scale
+# (0.01608, as Viénot et al. and DaltonLens) does not change any simulation.
+LMS_FROM_XYZ_JUDD_VOS_SMITH_POKORNY_1975 = np.array([
+    [0.15514, 0.54312, -0.03286],
+    [-0.15514, 0.45684, 0.03286],
+    [0.0, 0.0, 0.01608],
+])
+
+# Wavelengths (nm) whose colours a dichromat sees unchanged, short one first.
+BRETTEL1997_ANCHOR_WAVELENGTHS = {
+    "PROTAN": (475, 575),
+    "DEUTAN": (475, 575),
+    "TRITAN": (485, 660),
+}
+
+_CONE_INDEX = {"PROTAN": 0, "DEUTAN": 1, "TRITAN": 2}
+_MACHADO2009_NAMES = {
+    "PROTAN": "Protanomaly",
+    "DEUTAN": "Deuteranomaly",
+    "TRITAN": "Tritanomaly",
+}
+
+
+def judd_vos_xy(xy):
+    """
+    Convert CIE 1931 chromaticities to *Judd-Vos* corrected ones.
+
+    Parameters
+    ----------
+    xy
+        CIE 1931 chromaticity coordinates, shape (..., 2).
+
+    Returns
+    -------
+    :class:`numpy.ndarray`
+        *Judd-Vos* chromaticity coordinates, shape (..., 2).
+
+    References
+    ----------
+    :cite:`Vos1978`
+
+    Examples
+    --------
+    >>> judd_vos_xy([0.64, 0.33]).round(4).tolist()
+    [0.6384, 0.3326]
+    """
+
+    xy = _as_float_array(xy, "xy")
+    if xy.ndim == 0 or xy.shape[-1] != 2:
+        raise ValueError(f"xy must have shape (..., 2); got shape {xy.shape}")
+    x, y = xy[..., 0], xy[..., 1]
+    denominator = 0.03845 * x + 0.01496 * y + 1
+    return np.stack([
+        (1.0271 * x - 0.00008 * y - 0.00009) / denominator,
+        (0.00376 * x + 1.0072 * y + 0.00764) / denominator,
+    ], axis=-1)
+
+
+def _xyz_from_xy(xy: np.ndarray) -> np.ndarray:
+    """XYZ with Y = 1 for chromaticities, shape (..., 2) -> (..., 3)."""
+    x, y = xy[..., 0], xy[..., 1]
+    return np.stack([x / y, np.ones_like(x), (1 - x - y) / y], axis=-1)
+
+
+def rgb_to_xyz_matrix(primaries_xy, white_xy):
+    """
+    Compute the normalised primary matrix of an RGB space: the 3x3 matrix
+    taking linear RGB to XYZ such that RGB white (1, 1, 1) has the white
+    point's chromaticity and Y = 1.
+
+    Parameters
+    ----------
+    primaries_xy
+        Chromaticities of the red, green and blue primaries, shape (3, 2).
+    white_xy
+        Chromaticity of the white point, shape (2,).
+
+    Returns
+    -------
+    :class:`numpy.ndarray`
+        Matrix of shape (3, 3).
+
+    References
+    ----------
+    SMPTE RP 177:1993, Derivation of Basic Television Color Equations.
+    """
+
+    primaries_xy = _as_float_array(primaries_xy, "primaries_xy")
+    white_xy = _as_float_array(white_xy, "white_xy")
+    if primaries_xy.shape != (3, 2):
+        raise ValueError(
+            f"primaries_xy must have shape (3, 2); got shape {primaries_xy.shape}"
+        )
+    if white_xy.shape != (2,):
+        raise ValueError(f"white_xy must have shape (2,); got shape {white_xy.shape}")
+    primaries_xyz = _xyz_from_xy(primaries_xy).T
+    return primaries_xyz * np.linalg.solve(primaries_xyz, _xyz_from_xy(white_xy))
+
+
+XYZ_JUDD_VOS_FROM_LINEAR_RGB = rgb_to_xyz_matrix(
+    judd_vos_xy(SRGB_PRIMARIES_XY), judd_vos_xy(D65_WHITE_XY)
+)
+LMS_FROM_LINEAR_RGB = (
+    LMS_FROM_XYZ_JUDD_VOS_SMITH_POKORNY_1975 @ XYZ_JUDD_VOS_FROM_LINEAR_RGB
+)
+LINEAR_RGB_FROM_LMS = np.linalg.inv(LMS_FROM_LINEAR_RGB)
+
+
+def _import_colour():
+    """
+    Import colour-science lazily, undoing what its import does to the host
+    process (Blender): warnings about missing optional packages, legacy
+    numpy print options and MagicMock stand-ins registered for missing SciPy.
+    """
+
+    if "colour" in sys.modules:
+        return sys.modules["colour"]
+    print_options = np.get_printoptions()
+    modules_before = set(sys.modules)
+    try:
+        with warnings.catch_warnings():
+            warnings.filterwarnings("ignore", module=r"colour\.")
+            import colour
+    except ImportError as error:
+        raise ImportError(
+            "BRETTEL1997 and MACHADO2009 need colour-science (pip install "
+            "colour-science)"
+        ) from error
+    finally:
+        np.set_printoptions(**print_options)
+    for name in ("scipy", "scipy.interpolate"):
+        stand_in = name not in modules_before and name in sys.modules
+        if stand_in and type(sys.modules[name]).__name__ == "MagicMock":
+            del sys.modules[name]
+    return colour
+
+
+def _check_severity(severity) -> float:
+    return _check_real(severity, "severity", 0.0, 1.0)
+
+
+def _check_deficiency(deficiency, modelled_by: str, modelled: tuple) -> str:
+    deficiency = _check_choice(deficiency, "deficiency", DEFICIENCIES)
+    if deficiency not in modelled:
+        raise ValueError(
+            f"deficiency {deficiency!r} is not modelled by {modelled_by}, which "
+            f"models {', '.join(modelled)}; use BRETTEL1997 or MACHADO2009 for "
+            "TRITAN and AUTO (luminance) for ACHROMAT"
+        )
+    return deficiency
+
+
+def _rgb_projection_matrix(plane_normal_lms: np.ndarray, cone: int) -> np.ndarray:
+    """Linear-RGB matrix projecting LMS along ``cone`` onto a plane through 0."""
+    projection = np.eye(3)
+    projection[cone] = -plane_normal_lms / plane_normal_lms[cone]
+    projection[cone, cone] = 0.0
+    return LINEAR_RGB_FROM_LMS @ projection @ LMS_FROM_LINEAR_RGB
+
+
+def vienot1999_matrix(deficiency):
+    """
+    Return the *Viénot et al. (1999)* dichromacy matrix in linear RGB.
+
+    The LMS colour is projected along the missing cone's axis onto the plane
+    through black, blue (0, 0, 1) and yellow (1, 1, 0), which a protanope or
+    deuteranope sees unchanged. The matrix has rank 2 and is idempotent.
+
+    Parameters
+    ----------
+    deficiency
+        *PROTAN* or *DEUTAN*; Viénot's plane does not model *TRITAN*.
+
+    Returns
+    -------
+    :class:`numpy.ndarray`
+        Matrix M of shape (3, 3), simulated = M @ rgb.
+
+    References
+    ----------
+    :cite:`Vienot1999`, :cite:`Burrus2021`
+
+    Examples
+    --------
+    >>> vienot1999_matrix("PROTAN")[0, :2].round(5).tolist()
+    [0.11238, 0.88762]
+    """
+
+    deficiency = _check_deficiency(deficiency, "VIENOT1999", ("PROTAN", "DEUTAN"))
+    blue = LMS_FROM_LINEAR_RGB @ [0.0, 0.0, 1.0]
+    yellow = LMS_FROM_LINEAR_RGB @ [1.0, 1.0, 0.0]
+    return _rgb_projection_matrix(np.cross(yellow, blue), _CONE_INDEX[deficiency])
+
+
+def _spectral_lms(wavelength: float) -> np.ndarray:
+    """LMS direction of a monochromatic light, from the CIE 1931 2° CMFs."""
+    cmfs = _import_colour().MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
+    xyz = cmfs[wavelength]
+    xy_judd_vos = judd_vos_xy(xyz[:2] / np.sum(xyz))
+    return LMS_FROM_XYZ_JUDD_VOS_SMITH_POKORNY_1975 @ _xyz_from_xy(xy_judd_vos)
+
+
+def brettel1997_parameters(deficiency):
+    """
+    Return the *Brettel et al. (1997)* dichromacy simulation as two linear-RGB
+    matrices and the normal of the plane that chooses between them.
+
+    In LMS, colours are projected along the missing cone's axis onto one of
+    two half-planes through the neutral axis (RGB white, as *DaltonLens*
+    does by default, so that white stays white) and a monochromatic anchor:
+    475 and 575 nm for *PROTAN* and *DEUTAN*, 485 and 660 nm for *TRITAN*
+    (CIE 1931 2° CMFs, moved to *Judd-Vos* chromaticities like the primaries).
+    The separation plane contains the neutral and the missing cone's axis.
+
+    Sign convention: ``separation_normal`` n is a unit vector in *linear RGB*
+    oriented so that the short-wavelength anchor (475 or 485 nm) lies on its
+    positive side. A colour c uses ``matrix_1`` (the short-wavelength
+    half-plane) where dot(n, c) >= 0 and ``matrix_2`` otherwise. Both
+    matrices agree on the separation plane, so the choice there is immaterial.
+
+    Parameters
+    ----------
+    deficiency
+        *PROTAN*, *DEUTAN* or *TRITAN*.
+
+    Returns
+    -------
+    tuple
+        (matrix_1, matrix_2, separation_normal): two (3, 3) matrices M with
+        simulated = M @ rgb and a (3,) vector.
+
+    References
+    ----------
+    :cite:`Brettel1997`, :cite:`Smith1975`, :cite:`Vos1978`,
+    :cite:`Burrus2021`
+    """
+
+    deficiency = _check_deficiency(
+        deficiency, "BRETTEL1997", ("PROTAN", "DEUTAN", "TRITAN")
+    )
+    cone = _CONE_INDEX[deficiency]
+    neutral = LMS_FROM_LINEAR_RGB @ np.ones(3)
+    anchor_1, anchor_2 = (
+        _spectral_lms(wavelength)
+        for wavelength in BRETTEL1997_ANCHOR_WAVELENGTHS[deficiency]
+    )
+    separation_lms = np.cross(neutral, np.eye(3)[cone])
+    if np.dot(separation_lms, anchor_1) < 0:
+        separation_lms = -separation_lms
+    # dot(n_lms, LMS c) == dot(LMS^T n_lms, c): the same test in RGB.
+    separation_normal = LMS_FROM_LINEAR_RGB.T @ separation_lms
+    return (
+        _rgb_projection_matrix(np.cross(neutral, anchor_1), cone),
+        _rgb_projection_matrix(np.cross(neutral, anchor_2), cone),
+        separation_normal / np.linalg.norm(separation_normal),
+    )
+
+
+def machado2009_matrix(deficiency, severity):
+    """
+    Return the *Machado et al. (2009)* anomalous-trichromacy matrix in linear
+    RGB, interpolated linearly between the two neighbouring steps of the
+    published table (severities 0.0, 0.1, ..., 1.0).
+
+    colour-science 0.4.x's ``matrix_cvd_Machado2009`` extrapolates from the
+    step above instead of interpolating between steps; only its table is used.
+
+    Parameters
+    ----------
+    deficiency
+        *PROTAN* (protanomaly), *DEUTAN* (deuteranomaly) or *TRITAN*
+        (tritanomaly, which the authors model less well).
+    severity
+        Finite real in [0, 1]; 0 is the identity.
+
+    Returns
+    -------
+    :class:`numpy.ndarray`
+        Matrix M of shape (3, 3), simulated = M @ rgb.
+
+    References
+    ----------
+    :cite:`Machado2009`
+    """
+
+    deficiency = _check_deficiency(
+        deficiency, "MACHADO2009", ("PROTAN", "DEUTAN", "TRITAN")
+    )
+    severity = _check_severity(severity)
+    machado_tables = _import_colour().blindness.CVD_MATRICES_MACHADO2010
+    table = machado_tables[_MACHADO2009_NAMES[deficiency]]
+    steps = [table[key] for key in sorted(table)]
+    position = severity * (len(steps) - 1)
+    lower = min(int(np.floor(position)), len(steps) - 2)
+    weight = position - lower
+    return (1 - weight) * steps[lower] + weight * steps[lower + 1]
+
+
+def achromat_matrix():
+    """
+    Return the achromatopsia matrix: every row holds the Rec.709 luminance
+    weights, so each channel becomes Y = 0.2126 R + 0.7152 G + 0.0722 B.
+
+    Returns
+    -------
+    :class:`numpy.ndarray`
+        Matrix of shape (3, 3).
+
+    References
+    ----------
+    ITU-R BT.709-6, item 3.2; :cite:`IEC1999`
+    """
+
+    return np.tile(REC709_LUMINANCE_WEIGHTS, (3, 1))
+
+
+def resolve_method(deficiency, severity, method):
+    """
+    Resolve the simulation method, as *DaltonLens*'s ``Simulator_AutoSelect``.
+
+    *AUTO* gives *BRETTEL1997* for *TRITAN*, *MACHADO2009* for severity < 1,
+    *VIENOT1999* otherwise, and :data:`LUMINANCE_METHOD` (*LUMINANCE*) for
+    *ACHROMAT*, which accepts only *AUTO*. Explicit methods are returned as
+    given, except *VIENOT1999* with *TRITAN*, which is refused.
+
+    Parameters
+    ----------
+    deficiency
+        One of :data:`DEFICIENCIES`.
+    severity
+        Finite real in [0, 1].
+    method
+        One of :data:`METHODS`.
+
+    Returns
+    -------
+    str
+        *VIENOT1999*, *BRETTEL1997*, *MACHADO2009* or *LUMINANCE*.
+
+    References
+    ----------
+    :cite:`Burrus2021`
+    """
+
+    deficiency = _check_choice(deficiency, "deficiency", DEFICIENCIES)
+    severity = _check_severity(severity)
+    method = _check_choice(method, "method", METHODS)
+    if deficiency == "ACHROMAT":
+        if method != "AUTO":
+            raise ValueError(
+                f"method must be AUTO for deficiency 'ACHROMAT' (simulated by "
+                f"Rec.709 luminance); got {method!r}"
+            )
+        return LUMINANCE_METHOD
+    if method == "VIENOT1999":
+        _check_deficiency(deficiency, "VIENOT1999", ("PROTAN", "DEUTAN"))
+    if method != "AUTO":
+        return method
+    if deficiency == "TRITAN":
+        return "BRETTEL1997"
+    return "MACHADO2009" if severity < 1 else "VIENOT1999"
+
+
+def _check_rgb_shape(array: np.ndarray, name: str) -> None:
+    if array.ndim == 0 or array.shape[-1] != 3:
+        raise ValueError(f"{name} must have shape (..., 3); got shape {array.shape}")
+
+
+def _apply_matrix(matrix: np.ndarray, rgb: np.ndarray) -> np.ndarray:
+    return rgb @ matrix.T
+
+
+def _apply_brettel1997(rgb, matrix_1, matrix_2, separation_normal) -> np.ndarray:
+    on_side_1 = (rgb @ separation_normal >= 0)[..., np.newaxis]
+    return np.where(
+        on_side_1, _apply_matrix(matrix_1, rgb), _apply_matrix(matrix_2, rgb)
+    )
+
+
+def simulate_linear(rgb, deficiency, severity=1.0, method="AUTO"):
+    """
+    Simulate a colour-vision deficiency on linear sRGB / Rec.709 values.
+
+    *Viénot*, *Brettel* and the luminance simulation are dichromat models;
+    severity s blends them linearly with the input, (1 - s) rgb + s sim, as
+    *DaltonLens* does. *Machado* uses its own matrix at that severity.
+
+    Parameters
+    ----------
+    rgb
+        Linear RGB values, shape (..., 3).
+    deficiency
+        One of :data:`DEFICIENCIES`, or None for normal vision (a copy of
+        ``rgb`` is returned; ``severity`` and ``method`` are still checked).
+    severity
+        Finite real in [0, 1].
+    method
+        One of :data:`METHODS`, see :func:`resolve_method`.
+
+    Returns
+    -------
+    :class:`numpy.ndarray`
+        Simulated linear RGB, float64, shape (..., 3), not clipped.
+
+    References
+    ----------
+    :cite:`Vienot1999`, :cite:`Brettel1997`, :cite:`Machado2009`,
+    :cite:`Burrus2021`
+    """
+
+    rgb = _as_float_array(rgb, "rgb")
+    _check_rgb_shape(rgb, "rgb")
+    if deficiency is None:
+        _check_severity(severity)
+        _check_choice(method, "method", METHODS)
+        return rgb
+    resolved = resolve_method(deficiency, severity, method)
+    severity = float(severity)
+    if resolved == "MACHADO2009":
+        return _apply_matrix(machado2009_matrix(deficiency, severity), rgb)
+    if resolved == "BRETTEL1997":
+        simulated = _apply_brettel1997(rgb, *brettel1997_parameters(deficiency))
+    elif resolved == "VIENOT1999":
+        simulated = _apply_matrix(vienot1999_matrix(deficiency), rgb)
+    else:
+        simulated = _apply_matrix(achromat_matrix(), rgb)
+    return (1 - severity) * rgb + severity * simulated
+
+
+def simulate_srgb8(codes, deficiency, severity=1.0, method="AUTO"):
+    """
+    Simulate a colour-vision deficiency on 8-bit sRGB codes: decode, simulate
+    in linear RGB, clip to [0, 1], encode and round half up.
+
+    Parameters
+    ----------
+    codes
+        Integer sRGB codes in [0, 255] (e.g. uint8), shape (..., 3).
+    deficiency, severity, method
+        As :func:`simulate_linear`.
+
+    Returns
+    -------
+    :class:`numpy.ndarray`
+        Simulated sRGB codes, uint8, shape (..., 3).
+
+    References
+    ----------
+    :cite:`IEC1999`, :cite:`Burrus2021`
+    """
+
+    array = np.asarray(codes)
+    is_integer = array.dtype.kind in "iu"
+    if not is_integer or (array.size and (array.min() < 0 or array.max() > 255)):
+        raise ValueError(
+            f"codes must be integers in [0, 255]; got {_describe(codes)}"
+        )
+    _check_rgb_shape(array, "codes")
+    linear = simulate_linear(srgb_decode(array / 255), deficiency, severity, method)
+    return code8(srgb_encode(np.clip(linear, 0.0, 1.0))).astype(np.uint8)

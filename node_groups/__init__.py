@@ -1,0 +1,1 @@
+"""Node groups of Shading Lab, each defined once as a declarative spec (see builder.py)."""

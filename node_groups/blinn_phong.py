@@ -1,0 +1,331 @@
+"""The Blinn-Phong shader node groups: one light's contribution, and the material.
+
+    L = ka Ia + sum_i [ kd I_i max(0, n.l_i) + ks I_i max(0, n.h_i)^p ],  h_i = normalize(v + l_i)
+
+The material group ("Shading Lab Blinn-Phong") holds the surface maths; it contains a group
+node of its scene's lights group (built by addon/lights.py from :data:`LIGHT`, one node per
+light, driven by the light datablocks). Switches are inputs with constant values, so Cycles
+folds the branches that are not taken away at compile time.
+"""
+
+import math
+
+from .builder import Driver, GroupSpec, Socket, Var
+from .srgb import DECODE_NAME, ENCODE_NAME
+
+LIGHT_NAME = "Shading Lab Light"
+BLINN_PHONG_NAME = "Shading Lab Blinn-Phong"
+
+LIGHT_TYPE_CODES = {"POINT": 0.0, "SUN": 1.0, "SPOT": 2.0, "AREA": 3.0}
+"""Blender's own enum order of Light.type, so a driver reading ``type`` gives these values."""
+
+# Physical units: radiance the classic formula needs so that kd I n.l equals Cycles' Diffuse
+# BSDF (colour kd) under the same light: sun c S cos / pi; point and spot c P cos / (4 pi^2 d^2).
+PHYSICAL_SCALE_SUN = 1.0 / math.pi
+PHYSICAL_SCALE_LOCAL = 1.0 / (4.0 * math.pi**2)
+# An area light of power P as a point source with a Lambertian (cosine) emission lobe.
+PHYSICAL_SCALE_AREA = 1.0 / math.pi**2
+
+# The shared surface inputs every light needs, passed down from the material group.
+SURFACE_INPUTS = (
+    Socket("Position", "VECTOR", hide_value=True, description="Shaded point, world space", panel="Surface"),
+    Socket("Normal", "VECTOR", hide_value=True, description="Unit normal n, world space", panel="Surface"),
+    Socket("Specular Axis", "VECTOR", hide_value=True, panel="Surface",
+           description="n for Blinn-Phong; the view vector mirrored about n for Phong"),
+    Socket("Specular Offset", "VECTOR", hide_value=True, panel="Surface",
+           description="v for Blinn-Phong (h = normalize(l + v)); zero for Phong"),
+    Socket("Shininess", "FLOAT", 32.0, 0.0, 100000.0, "Specular exponent p", panel="Surface"),
+    Socket("Physical Units", "BOOL", False, description="Use Blender's Watts instead of the classic intensity",
+           panel="Surface"),
+    Socket("Gamma Space", "BOOL", False, description="Replace light colours c by srgb(c)", panel="Surface"),
+    Socket("Gate Specular", "BOOL", False, description="No highlight where n.l <= 0", panel="Surface"),
+)
+
+LIGHT_INPUTS = (
+    Socket("Type", "FLOAT", 0.0, 0.0, 3.0, "0 point, 1 sun, 2 spot, 3 area (Blender's Light.type order)",
+           panel="Light"),
+    Socket("Location", "VECTOR", hide_value=False, description="Light position, world space", panel="Light"),
+    Socket("Axis", "VECTOR", (0.0, 0.0, 1.0), description="The light's local +Z axis in world space "
+           "(a sun shines from it, a spot along its opposite)", panel="Light"),
+    Socket("Color", "COLOR", (1.0, 1.0, 1.0, 1.0), description="Light colour (with its temperature tint)",
+           panel="Light"),
+    Socket("Intensity", "FLOAT", 1.0, 0.0, 1e9, "Classic intensity I (unitless)", panel="Light"),
+    Socket("Attenuation", "VECTOR", (1.0, 0.0, 0.0), description="k0, k1, k2 of 1 / (k0 + k1 d + k2 d^2)",
+           panel="Light"),
+    Socket("Power", "FLOAT", 1000.0, 0.0, 1e12, "Blender's power (W) or sun strength (W/m^2)", panel="Light"),
+    Socket("Exposure", "FLOAT", 0.0, -32.0, 32.0, "Blender's light exposure (power times 2^exposure)",
+           panel="Light"),
+    Socket("Spot Size", "FLOAT", math.radians(45.0), 0.0, math.pi, "Spot cone angle", subtype="ANGLE",
+           panel="Light"),
+    Socket("Spot Blend", "FLOAT", 0.15, 0.0, 1.0, "Spot edge softness", subtype="FACTOR", panel="Light"),
+    Socket("Diffuse Factor", "FLOAT", 1.0, 0.0, 1e6, "Blender's per-light diffuse factor", panel="Light"),
+    Socket("Specular Factor", "FLOAT", 1.0, 0.0, 1e6, "Blender's per-light specular factor", panel="Light"),
+    Socket("Visible", "FLOAT", 1.0, 0.0, 1.0, "0 when the light is disabled in renders", panel="Light"),
+)
+
+
+def _light_graph(g):
+    i = g.input
+    g.frame("Light type")
+    is_sun = g.math("COMPARE", i("Type"), LIGHT_TYPE_CODES["SUN"], 0.5)
+    is_spot = g.math("COMPARE", i("Type"), LIGHT_TYPE_CODES["SPOT"], 0.5)
+    is_area = g.math("COMPARE", i("Type"), LIGHT_TYPE_CODES["AREA"], 0.5)
+
+    g.frame("Direction l and distance d")
+    axis = g.vmath("NORMALIZE", i("Axis"))
+    anchor = g.mix("VECTOR", is_sun, i("Location"), axis)
+    position_weight = g.math("SUBTRACT", is_sun, 1.0)  # -1 for local lights, 0 for a sun
+    to_light = g.vmath("MULTIPLY_ADD", i("Position"), position_weight, anchor)
+    l = g.vmath("NORMALIZE", to_light)
+    d_squared = g.vmath("DOT_PRODUCT", to_light, to_light)
+    d = g.math("SQRT", d_squared)
+
+    g.frame("Attenuation 1 / (k0 + k1 d + k2 d^2)")
+    k = g.mix("VECTOR", i("Physical Units"), i("Attenuation"), (0.0, 0.0, 1.0))
+    k = g.mix("VECTOR", is_sun, k, (1.0, 0.0, 0.0))
+    denominator = g.vmath("DOT_PRODUCT", k, g.combine_xyz(1.0, d, d_squared).out)
+
+    g.frame("Spot cone and area lobe")
+    cos_to_axis = g.vmath("DOT_PRODUCT", l, axis)
+    cos_half = g.math("COSINE", g.math("MULTIPLY", i("Spot Size"), 0.5))
+    spread = g.math("MULTIPLY", g.math("SUBTRACT", 1.0, cos_half), i("Spot Blend"))
+    spot = g.add("ShaderNodeMapRange", {
+        "Value": cos_to_axis, "From Min": cos_half,
+        "From Max": g.math("ADD", cos_half, g.math("MAXIMUM", spread, 1e-7)),
+    }, interpolation_type="SMOOTHSTEP", clamp=True)["Result"]
+    cone = g.mix("FLOAT", is_spot, 1.0, spot)
+    cone = g.mix("FLOAT", is_area, cone, g.math("MAXIMUM", cos_to_axis, 0.0))
+
+    g.frame("Intensity I")
+    scale = g.mix("FLOAT", is_sun, PHYSICAL_SCALE_LOCAL, PHYSICAL_SCALE_SUN)
+    scale = g.mix("FLOAT", is_area, scale, PHYSICAL_SCALE_AREA)
+    watts = g.math("MULTIPLY", i("Power"), g.math("POWER", 2.0, i("Exposure")))
+    intensity = g.mix("FLOAT", i("Physical Units"), i("Intensity"), g.math("MULTIPLY", watts, scale))
+    falloff = g.math("DIVIDE", g.math("MULTIPLY", g.math("MULTIPLY", intensity, i("Visible")), cone), denominator)
+    encoded = g.group(ENCODE_NAME, {"Color": i("Color")}).out
+    color = g.mix("RGBA", i("Gamma Space"), i("Color"), encoded)
+
+    g.frame("Diffuse kd I max(0, n.l)")
+    n_dot_l = g.vmath("DOT_PRODUCT", i("Normal"), l)
+    lit = g.math("MAXIMUM", n_dot_l, 0.0)
+    diffuse = g.vmath("SCALE", color, scale=g.math("MULTIPLY", g.math("MULTIPLY", lit, falloff),
+                                                      i("Diffuse Factor")))
+
+    g.frame("Specular ks I max(0, n.h)^p")
+    h = g.vmath("NORMALIZE", g.vmath("ADD", l, i("Specular Offset")))
+    cosine = g.math("MAXIMUM", g.vmath("DOT_PRODUCT", i("Specular Axis"), h), 0.0)
+    lobe = g.math("POWER", cosine, i("Shininess"))
+    gate = g.math("GREATER_THAN", n_dot_l, g.mix("FLOAT", i("Gate Specular"), -2.0, 0.0))
+    weight = g.math("MULTIPLY", g.math("MULTIPLY", lobe, gate), g.math("MULTIPLY", falloff, i("Specular Factor")))
+    specular = g.vmath("SCALE", color, scale=weight)
+    g.frame(None)
+    g.output(Diffuse=diffuse, Specular=specular)
+
+
+LIGHT = GroupSpec(
+    id="light",
+    name=LIGHT_NAME,
+    version=1,
+    tree_type="ShaderNodeTree",
+    inputs=SURFACE_INPUTS + LIGHT_INPUTS,
+    outputs=(
+        Socket("Diffuse", "COLOR", description="I max(0, n.l) times the light's diffuse factor"),
+        Socket("Specular", "COLOR", description="I max(0, n.h)^p times the light's specular factor"),
+    ),
+    graph=_light_graph,
+    description="One light's diffuse and specular contribution (used inside a Shading Lab Lights group)",
+)
+
+# Material inputs: API keyword -> socket. Defaults are the API's documented defaults.
+MATERIAL_INPUTS = (
+    Socket("Ambient", "COLOR", (0.1, 0.1, 0.1, 1.0), description="ka: ambient reflection coefficient",
+           panel="Material"),
+    Socket("Ambient Light", "COLOR", (1.0, 1.0, 1.0, 1.0), description="Ia: ambient light intensity",
+           panel="Material"),
+    Socket("Diffuse", "COLOR", (0.8, 0.8, 0.8, 1.0), description="kd: diffuse (Lambert) coefficient",
+           panel="Material"),
+    Socket("Specular", "COLOR", (0.5, 0.5, 0.5, 1.0), description="ks: specular coefficient",
+           panel="Material"),
+    Socket("Shininess", "FLOAT", 32.0, 0.0, 100000.0, "p: Phong exponent (0 gives a constant highlight)",
+           panel="Material"),
+    Socket("Emission", "COLOR", (0.0, 0.0, 0.0, 1.0), description="Emitted colour added to L",
+           panel="Material"),
+    Socket("Normal", "VECTOR", hide_value=True, description="Shading normal (unlinked: the geometry normal)",
+           panel="Material"),
+    Socket("Use Ambient", "BOOL", True, description="Show the ambient term ka Ia", panel="Terms"),
+    Socket("Use Diffuse", "BOOL", True, description="Show the diffuse term", panel="Terms"),
+    Socket("Use Specular", "BOOL", True, description="Show the specular term", panel="Terms"),
+    Socket("Phong", "BOOL", False, description="Phong (r.v)^p instead of Blinn-Phong (n.h)^p", panel="Options"),
+    Socket("Gate Specular", "BOOL", False, description="No highlight where n.l <= 0 (OpenGL)", panel="Options"),
+    Socket("Normalize", "BOOL", False, panel="Options",
+           description="Energy-normalised lobe: (p + 8) / (8 pi) Blinn-Phong, (p + 2) / (2 pi) Phong"),
+    Socket("Physical Units", "BOOL", False, panel="Options",
+           description="Light intensity from Blender's Watts, exposure and inverse-square falloff"),
+    Socket("Gamma Space", "BOOL", False, panel="Options",
+           description="The classic mistake: shade sRGB-encoded colours and show the result as if encoded"),
+    Socket("Infinite Viewer", "BOOL", False, panel="Options",
+           description="v is the camera's view axis instead of the direction to the camera"),
+    Socket("Two-Sided", "BOOL", True, panel="Options",
+           description="Shade back faces with the normal that faces the viewer"),
+)
+
+
+def _blinn_phong_graph(g, lights_tree_name: str):
+    """The material group's graph, with the given scene lights group inside it."""
+    i = g.input
+    geometry = g.add("ShaderNodeNewGeometry")
+    g.frame("Normal n and view v")
+    linked_normal = g.vmath("NORMALIZE", i("Normal"))
+    has_normal = g.math("GREATER_THAN", g.vmath("LENGTH", linked_normal), 0.5)
+    normal = g.mix("VECTOR", has_normal, geometry["Normal"], linked_normal)
+    one_sided_back = g.math("MULTIPLY", geometry["Backfacing"], g.math("SUBTRACT", 1.0, i("Two-Sided")))
+    n = g.vmath("SCALE", normal, scale=g.math("MULTIPLY_ADD", one_sided_back, -2.0, 1.0))
+    camera_axis = g.combine_xyz(label="Camera view axis (driven)")
+    for index, component in enumerate("XYZ"):
+        path = f"camera.matrix_world[2][{index}]"
+        camera_axis.drive(component, Driver("axis", (Var("axis", "SCENE_CONTEXT", None, path),)))
+    v = g.mix("VECTOR", i("Infinite Viewer"), geometry["Incoming"], g.vmath("NORMALIZE", camera_axis.out))
+    mirrored_view = g.vmath("REFLECT", g.vmath("SCALE", v, scale=-1.0), n)
+    specular_axis = g.mix("VECTOR", i("Phong"), n, mirrored_view)
+    specular_offset = g.vmath("SCALE", v, scale=g.math("SUBTRACT", 1.0, i("Phong")))
+
+    g.frame("Lights")
+    lights = g.group(lights_tree_name, {
+        "Position": geometry["Position"], "Normal": n, "Specular Axis": specular_axis,
+        "Specular Offset": specular_offset, "Shininess": i("Shininess"),
+        "Physical Units": i("Physical Units"), "Gamma Space": i("Gamma Space"),
+        "Gate Specular": i("Gate Specular"),
+    }, label="Scene lights")
+
+    g.frame("Material colours (encoded in Gamma Space)")
+
+    def colour(name):
+        encoded = g.group(ENCODE_NAME, {"Color": i(name)}).out
+        return g.mix("RGBA", i("Gamma Space"), i(name), encoded)
+
+    g.frame("Ambient ka Ia")
+    ambient = g.vmath("SCALE", g.vmath("MULTIPLY", colour("Ambient"), colour("Ambient Light")),
+                      scale=i("Use Ambient"))
+    g.frame("Diffuse kd sum I max(0, n.l)")
+    diffuse = g.vmath("SCALE", g.vmath("MULTIPLY", colour("Diffuse"), lights["Diffuse"]),
+                      scale=i("Use Diffuse"))
+    g.frame("Specular ks sum I max(0, n.h)^p")
+    p = i("Shininess")
+    blinn_norm = g.math("MULTIPLY_ADD", p, 1.0 / (8.0 * math.pi), 1.0 / math.pi)
+    phong_norm = g.math("MULTIPLY_ADD", p, 1.0 / (2.0 * math.pi), 1.0 / math.pi)
+    norm = g.mix("FLOAT", i("Normalize"), 1.0, g.mix("FLOAT", i("Phong"), blinn_norm, phong_norm))
+    specular = g.vmath("SCALE", g.vmath("MULTIPLY", colour("Specular"), lights["Specular"]),
+                       scale=g.math("MULTIPLY", norm, i("Use Specular")))
+
+    g.frame("L = ambient + diffuse + specular + emission")
+    total = g.vmath("ADD", g.vmath("ADD", ambient, diffuse), g.vmath("ADD", specular, colour("Emission")))
+    clipped = g.vmath("MINIMUM", g.vmath("MAXIMUM", total, (0.0, 0.0, 0.0)), (1.0, 1.0, 1.0))
+    shown_as_encoded = g.group(DECODE_NAME, {"Color": clipped}).out
+    shown = g.mix("RGBA", i("Gamma Space"), total, shown_as_encoded)
+    not_diffuse_ray = g.math("SUBTRACT", 1.0, g.add("ShaderNodeLightPath")["Is Diffuse Ray"])
+    emission = g.add("ShaderNodeEmission", {"Color": shown, "Strength": not_diffuse_ray})
+    g.frame(None)
+    g.output(Shader=emission.out, Color=shown, Ambient=ambient, Diffuse=diffuse, Specular=specular)
+
+
+BLINN_PHONG = GroupSpec(
+    id="blinn_phong",
+    name=BLINN_PHONG_NAME,
+    version=1,
+    tree_type="ShaderNodeTree",
+    inputs=MATERIAL_INPUTS,
+    outputs=(
+        Socket("Shader", "SHADER", description="Emission of L, seen by camera and glossy rays only"),
+        Socket("Color", "COLOR", description="L as the material emits it"),
+        Socket("Ambient", "COLOR", description="ka Ia"),
+        Socket("Diffuse", "COLOR", description="kd sum_i I_i max(0, n.l_i)"),
+        Socket("Specular", "COLOR", description="ks sum_i I_i max(0, n.h_i)^p"),
+    ),
+    graph=_blinn_phong_graph,
+    description="Ambient + Lambert + Blinn-Phong (a local model: no shadows, no interreflection)",
+)
+
+LIGHTS_NAME = "Shading Lab Lights"
+
+# Custom properties on a Light datablock: the classic intensity and attenuation constants.
+# Plain ID properties, so files keep them without the add-on.
+CLASSIC_KEYS = {
+    "intensity": "shading_lab_intensity",
+    "constant": "shading_lab_constant",
+    "linear": "shading_lab_linear",
+    "quadratic": "shading_lab_quadratic",
+}
+CLASSIC_DEFAULTS = {"intensity": 1.0, "constant": 1.0, "linear": 0.0, "quadratic": 0.0}
+
+LIGHT_NODE_KEYS = ("shading_lab_light", "shading_lab_light_data", "shading_lab_light_type")
+"""On each light node of a lights group: the light object it follows, its datablock and type
+(what the drivers were made for; a change to any of them means the group must be rebuilt)."""
+
+
+def light_signature(light_object):
+    return (light_object, light_object.data, light_object.data.type)
+
+
+def _single(name, id_type, target, path, expression=None):
+    return Driver(expression or name, (Var(name, id_type, target, path),))
+
+
+def _light_drivers(light_object):
+    """(socket, component index, driver) for every input of a LIGHT node that follows the light."""
+    data = light_object.data
+    drivers = [("Type", -1, _single("t", "LIGHT", data, "type"))]
+    for index in range(3):
+        drivers += [
+            ("Location", index, _single("m", "OBJECT", light_object, f"matrix_world[3][{index}]")),
+            ("Axis", index, _single("m", "OBJECT", light_object, f"matrix_world[2][{index}]")),
+            ("Color", index, Driver("c * (1 + u * (t - 1))", (
+                Var("c", "LIGHT", data, f"color[{index}]"),
+                Var("u", "LIGHT", data, "use_temperature"),
+                Var("t", "LIGHT", data, f"temperature_color[{index}]"),
+            ))),
+        ]
+    for index, key in enumerate(("constant", "linear", "quadratic")):
+        drivers.append(("Attenuation", index, _single("k", "LIGHT", data, f'["{CLASSIC_KEYS[key]}"]')))
+    drivers += [
+        ("Intensity", -1, _single("i", "LIGHT", data, f'["{CLASSIC_KEYS["intensity"]}"]')),
+        ("Power", -1, _single("e", "LIGHT", data, "energy")),
+        ("Exposure", -1, _single("x", "LIGHT", data, "exposure")),
+        ("Diffuse Factor", -1, _single("f", "LIGHT", data, "diffuse_factor")),
+        ("Specular Factor", -1, _single("f", "LIGHT", data, "specular_factor")),
+        ("Visible", -1, _single("h", "OBJECT", light_object, "hide_render", "1 - h")),
+    ]
+    if data.type == "SPOT":
+        drivers += [
+            ("Spot Size", -1, _single("s", "LIGHT", data, "spot_size")),
+            ("Spot Blend", -1, _single("b", "LIGHT", data, "spot_blend")),
+        ]
+    return drivers
+
+
+def _lights_graph(g, light_objects):
+    """One LIGHT node per light object, every input driven by it, and the sums of their outputs."""
+    shared = {socket.name: g.input(socket.name) for socket in SURFACE_INPUTS}
+    sums = {}
+    for light_object in light_objects:
+        node = g.group(LIGHT_NAME, shared, label=light_object.name)
+        node.custom.update(zip(LIGHT_NODE_KEYS, light_signature(light_object)))
+        for socket, index, driver in _light_drivers(light_object):
+            node.drive(socket, driver, index)
+        for term in ("Diffuse", "Specular"):
+            sums[term] = node[term] if term not in sums else g.vmath("ADD", sums[term], node[term])
+    g.output(**sums)
+
+
+LIGHTS = GroupSpec(
+    id="scene_lights",
+    name=LIGHTS_NAME,
+    version=1,
+    tree_type="ShaderNodeTree",
+    inputs=SURFACE_INPUTS,
+    outputs=(
+        Socket("Diffuse", "COLOR", description="sum_i I_i max(0, n.l_i)"),
+        Socket("Specular", "COLOR", description="sum_i I_i max(0, n.h_i)^p"),
+    ),
+    graph=_lights_graph,
+    description="The lights of one scene, each driven by its light datablock (kept in sync by Shading Lab)",
+)

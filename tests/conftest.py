@@ -1,0 +1,59 @@
+"""Test set-up shared by the whole suite.
+
+Blender is either the bpy module (the venvs: 4.5.17, 5.0.1) or a Blender binary running
+tests/run_in_blender.py (5.2). The extension is loaded from this checkout the way Blender
+loads extensions: a temporary local extension repository holds a link to the checkout, and
+the add-on is enabled as ``bl_ext.shading_lab_dev.shading_lab``.
+"""
+
+import importlib
+import os
+import pathlib
+import sys
+import tempfile
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+# Isolate the Blender user profile before bpy starts (the binary gets it from the runner).
+os.environ.setdefault("BLENDER_USER_RESOURCES", tempfile.mkdtemp(prefix="shading-lab-user-"))
+
+import bpy  # noqa: E402
+import pytest  # noqa: E402
+
+REPO_MODULE = "shading_lab_dev"
+PACKAGE = f"bl_ext.{REPO_MODULE}.shading_lab"
+
+
+def _load_extension_from_checkout():
+    repo_dir = pathlib.Path(tempfile.mkdtemp(prefix="shading-lab-repo-"))
+    (repo_dir / "shading_lab").symlink_to(ROOT, target_is_directory=True)
+    repos = bpy.context.preferences.extensions.repos
+    repos.new(name="Shading Lab (checkout)", module=REPO_MODULE, custom_directory=str(repo_dir), source="USER")
+    result = bpy.ops.preferences.addon_enable(module=PACKAGE)
+    if result != {"FINISHED"} or PACKAGE not in sys.modules:
+        raise RuntimeError(f"could not enable {PACKAGE} from {ROOT}")
+
+
+_load_extension_from_checkout()
+
+
+def pytest_report_header(config):
+    return [f"Blender {bpy.app.version_string} ({'bpy module' if bpy.app.binary_path == '' else bpy.app.binary_path}), "
+            f"Python {sys.version.split()[0]}, extension {PACKAGE} from {ROOT}"]
+
+
+@pytest.fixture(scope="session")
+def sl():
+    """The extension package as Blender imported it."""
+    return sys.modules[PACKAGE]
+
+
+@pytest.fixture(scope="session")
+def api():
+    return importlib.import_module(f"{PACKAGE}.api")
+
+
+@pytest.fixture
+def scene():
+    """A clean, empty factory scene (add-ons stay enabled)."""
+    bpy.ops.wm.read_homefile(use_factory_startup=True, use_empty=True)
+    return bpy.context.scene
