@@ -13,12 +13,12 @@ SID_ROOT ?= /opt/sid
 SID_SITE := $(SID_ROOT)/opt/site
 SID_MOUNT := /mnt/shading_lab
 
-.PHONY: figures test test-4.5 test-5.0 test-5.2 setup build clean-out
+.PHONY: figures test test-4.5 test-5.0 test-5.2 setup build clean-out sid
 
 figures: .venv/.ready
 	.venv/bin/python examples/lecture_figures.py --out out
 
-test: .venv/.ready .venv-4.5/.ready $(SID_ROOT)/.shading-lab-ready $(SID_SITE)/.ready
+test: .venv/.ready .venv-4.5/.ready sid $(SID_SITE)/.ready
 	@status=0; \
 	for version in 4.5 5.0 5.2; do \
 	  echo "=== Blender $$version ==="; \
@@ -26,31 +26,32 @@ test: .venv/.ready .venv-4.5/.ready $(SID_ROOT)/.shading-lab-ready $(SID_SITE)/.
 	done; \
 	exit $$status
 
-setup: .venv/.ready .venv-4.5/.ready $(SID_ROOT)/.shading-lab-ready $(SID_SITE)/.ready
+setup: .venv/.ready .venv-4.5/.ready sid $(SID_SITE)/.ready
 
 $(COLOUR_WHEEL):
 	mkdir -p wheels
 	$(PYTHON) -m pip download --quiet --no-deps --only-binary=:all: -d wheels colour-science==0.4.7
 
 .venv/.ready: requirements-dev.txt $(COLOUR_WHEEL)
+	@# the wheel is a prerequisite: the extension loaded from the checkout bundles it
 	$(PYTHON) -m venv .venv
 	.venv/bin/pip install --quiet bpy==5.0.1 -r requirements-dev.txt
-	.venv/bin/pip install --quiet --no-deps $(COLOUR_WHEEL)
 	touch $@
 
 .venv-4.5/.ready: requirements-dev.txt $(COLOUR_WHEEL)
 	$(PYTHON) -m venv .venv-4.5
 	.venv-4.5/bin/pip install --quiet bpy==4.5.17 -r requirements-dev.txt
-	.venv-4.5/bin/pip install --quiet --no-deps $(COLOUR_WHEEL)
 	touch $@
 
-$(SID_ROOT)/.shading-lab-ready:
-	SID_ROOT=$(SID_ROOT) bash .ci/setup-blender-5.2.sh
+# Debian sid chroot with Blender 5.2 (the script returns at once when it is ready).
+sid:
+	@SID_ROOT=$(SID_ROOT) bash .ci/setup-blender-5.2.sh
 
 # Pure-Python test packages for the chroot's Blender (its pip cannot reach the index).
-$(SID_SITE)/.ready: $(COLOUR_WHEEL) .venv/.ready
+# colour-science is not among them: tests use the copy the extension bundles.
+$(SID_SITE)/.ready: .venv/.ready | sid
 	mkdir -p $(SID_SITE)
-	.venv/bin/pip install --quiet --no-deps --target $(SID_SITE) $(COLOUR_WHEEL) daltonlens==0.1.5
+	.venv/bin/pip install --quiet --no-deps --target $(SID_SITE) daltonlens==0.1.5
 	touch $@
 
 test-4.5: .venv-4.5/.ready
@@ -59,7 +60,7 @@ test-4.5: .venv-4.5/.ready
 test-5.0: .venv/.ready
 	.venv/bin/python -m pytest $(PYTEST_ARGS) $(TESTS)
 
-test-5.2: $(SID_ROOT)/.shading-lab-ready $(SID_SITE)/.ready
+test-5.2: sid $(SID_SITE)/.ready
 	SID_ROOT=$(SID_ROOT) bash .ci/blender-5.2.sh tests/run_in_blender.py $(PYTEST_ARGS) $(TESTS)
 
 build: .venv/.ready

@@ -8,37 +8,29 @@ the add-on is enabled as ``bl_ext.shading_lab_dev.shading_lab``.
 
 import importlib
 import os
-import pathlib
 import sys
 import tempfile
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
 # Isolate the Blender user profile before bpy starts (the binary gets it from the runner).
 os.environ.setdefault("BLENDER_USER_RESOURCES", tempfile.mkdtemp(prefix="shading-lab-user-"))
 
 import bpy  # noqa: E402
 import pytest  # noqa: E402
 
-REPO_MODULE = "shading_lab_dev"
-PACKAGE = f"bl_ext.{REPO_MODULE}.shading_lab"
+import extension_loader  # noqa: E402
+from extension_loader import PACKAGE  # noqa: E402,F401  (tests import it from here)
 
-
-def _load_extension_from_checkout():
-    repo_dir = pathlib.Path(tempfile.mkdtemp(prefix="shading-lab-repo-"))
-    (repo_dir / "shading_lab").symlink_to(ROOT, target_is_directory=True)
-    repos = bpy.context.preferences.extensions.repos
-    repos.new(name="Shading Lab (checkout)", module=REPO_MODULE, custom_directory=str(repo_dir), source="USER")
-    result = bpy.ops.preferences.addon_enable(module=PACKAGE)
-    if result != {"FINISHED"} or PACKAGE not in sys.modules:
-        raise RuntimeError(f"could not enable {PACKAGE} from {ROOT}")
-
-
-_load_extension_from_checkout()
+extension_loader.add_checkout_repository()
+extension_loader.enable()
 
 
 def pytest_report_header(config):
     return [f"Blender {bpy.app.version_string} ({'bpy module' if bpy.app.binary_path == '' else bpy.app.binary_path}), "
-            f"Python {sys.version.split()[0]}, extension {PACKAGE} from {ROOT}"]
+            f"Python {sys.version.split()[0]}, extension {PACKAGE} from {extension_loader.ROOT}"]
+
+
+def pytest_terminal_summary(terminalreporter):
+    terminalreporter.write_line(f"Shading Lab tests ran on Blender {bpy.app.version_string}")
 
 
 @pytest.fixture(scope="session")

@@ -1,8 +1,12 @@
 """Shared test helpers: building small scenes, exact Cycles settings, rendering to files and
 reading the pixels back into numpy (row 0 = top)."""
 
+import importlib
 import math
+import os
 import pathlib
+import subprocess
+import sys
 import tempfile
 
 import bmesh
@@ -25,9 +29,7 @@ def exact_cycles(scene, width=64, height=64):
     scene.render.dither_intensity = 0.0
     scene.render.film_transparent = False
     standard_view(scene)
-    world = bpy.data.worlds.new("Black")
-    world.color = (0.0, 0.0, 0.0)
-    scene.world = world
+    scene.world = None  # a black background that lights nothing
 
 
 def standard_view(scene):
@@ -134,7 +136,8 @@ def load_pixels(path):
 def probe_material(output):
     """An emission material showing one Geometry output (or 'Backfacing' as grey)."""
     material = bpy.data.materials.new(f"Probe {output}")
-    material.use_nodes = True
+    if material.node_tree is None:  # 4.5 makes the tree on request
+        material.use_nodes = True
     tree = material.node_tree
     tree.nodes.clear()
     geometry = tree.nodes.new("ShaderNodeNewGeometry")
@@ -174,10 +177,8 @@ def radians(degrees):
 
 def reference_light(obj):
     """The reference model's description of a Blender light object (read from bpy)."""
-    from importlib import import_module
-
-    bp = import_module("bl_ext.shading_lab_dev.shading_lab.addon.maths.blinn_phong")
     data = obj.data
+    bp = reference_model()
     color = np.array(data.color, dtype=np.float64)
     if getattr(data, "use_temperature", False):
         color = color * np.array(data.temperature_color, dtype=np.float64)
@@ -197,3 +198,88 @@ def reference_light(obj):
         specular_factor=data.specular_factor,
         visible=not obj.hide_render,
     )
+
+
+# -- Blinn-Phong scenes and their check against the reference --------------------------------
+def reference_model():
+    """addon/maths/blinn_phong.py of the extension loaded from the checkout."""
+    return importlib.import_module("bl_ext.shading_lab_dev.shading_lab.addon.maths.blinn_phong")
+
+TOLERANCE_FLOAT32 = 1e-5
+"""|error| <= TOLERANCE_FLOAT32 * max(1, |L|) for p <= 32: float32 rounding in Cycles."""
+TOLERANCE_HIGH_EXPONENT = 2e-4
+"""For p up to 1000: float32 error in n.h is multiplied by p."""
+
+SIZE = 48
+
+
+def reference_options(scene, keywords):
+    bp = reference_model()
+    material = bp.Material(**{k: keywords[k] for k in ("ambient", "ambient_light", "diffuse", "specular",
+                                                       "shininess", "emission") if k in keywords})
+    options = bp.Options(**{k: keywords[k] for k in ("units", "specular_model", "gate_specular", "normalize",
+                                                     "shading_space", "viewer", "two_sided", "terms")
+                            if k in keywords})
+    options.camera_axis = world_axis(scene.camera, 2)
+    return material, options
+
+
+def assert_matches_reference(scene, keywords, name, *, tolerance=TOLERANCE_FLOAT32, lights=None):
+    pixels, _ = render(scene, name)
+    probes = probe(scene, name)
+    light_objects = lights if lights is not None else [o for o in scene.objects if o.type == "LIGHT"]
+    material, options = reference_options(scene, keywords)
+    reference = reference_model().shade(probes["Position"], probes["Normal"], probes["Incoming"], probes["Backfacing"],
+                         [reference_light(o) for o in light_objects], material, options)["color"]
+    hit = probes["hit"]
+    assert hit.sum() > 0.3 * hit.size, "the scene should fill most of the frame"
+    error = np.abs(pixels[..., :3] - reference)[hit]
+    allowed = tolerance * np.maximum(1.0, np.abs(reference[hit]))
+    worst = np.unravel_index(np.argmax(error / allowed), error.shape)
+    assert np.all(error <= allowed), (
+        f"{name}: max |error| {error.max():.3g}, worst ratio {(error / allowed).max():.3g} "
+        f"at L = {reference[hit][worst[0]]}")
+    assert reference[hit].max() > 0.01, "the reference should not be black"
+    return pixels, reference, hit
+
+
+def stage(scene, *, ortho=False, back_plane=True):
+    """A sphere in front of a back-facing plane, seen by a perspective or orthographic camera."""
+    exact_cycles(scene, SIZE, SIZE)
+    if ortho:
+        add_camera(scene, (0.0, 0.0, 6.0), ortho_scale=4.0)
+    else:
+        add_camera(scene, (0.4, -0.3, 6.0), (math.radians(3), math.radians(4), 0.0), lens=40.0)
+
+
+def make(api, scene, *, back_plane=True, **keywords):
+    material = api.blinn_phong_material("Test", scene=scene, **keywords)
+    add_sphere(scene, material, radius=1.2)
+    if back_plane:
+        plane = add_plane(scene, material, location=(0.0, 0.0, -1.5), size=8.0)
+        plane.rotation_euler = (math.pi, 0.0, 0.0)  # the camera sees its back face
+    return material
+
+
+
+
+# -- Fresh Blender processes ---------------------------------------------------------------------
+SCRIPTS = pathlib.Path(__file__).parent / "scripts"
+
+
+def blender_command(script, *args):
+    """The command that runs a script in a fresh process of this same Blender, without the
+    add-on (the bpy module: this Python; a binary: itself, headless, factory settings)."""
+    if bpy.app.binary_path:
+        return [bpy.app.binary_path, "-b", "--factory-startup", "--disable-autoexec", "--python-exit-code", "1",
+                "--python-use-system-env", "-P", str(SCRIPTS / script), "--", *map(str, args)]
+    return [sys.executable, str(SCRIPTS / script), "--", *map(str, args)]
+
+
+def run_blender(script, *args, timeout=300):
+    """Run a script in a fresh Blender process; fail with its output if it fails."""
+    env = dict(os.environ, BLENDER_USER_RESOURCES=tempfile.mkdtemp(prefix="shading-lab-fresh-user-"))
+    result = subprocess.run(blender_command(script, *args), capture_output=True, text=True, timeout=timeout,
+                            env=env)
+    assert result.returncode == 0, f"{script} failed ({result.returncode}):\n{result.stdout[-3000:]}\n{result.stderr[-3000:]}"
+    return result

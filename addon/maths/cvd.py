@@ -12,12 +12,13 @@ Simulates colour-vision deficiencies on *linear* sRGB / Rec.709 values
 -   :func:`achromat_matrix`: achromatopsia as Rec.709 luminance.
 -   :func:`resolve_method`, :func:`simulate_linear`, :func:`simulate_srgb8`.
 
-The LMS model is the one *DaltonLens* recommends (``LMSModel_sRGB_SmithPokorny75``
-in its releases after 0.1.5): the *Smith & Pokorny (1975)* cone fundamentals,
-a matrix on *Judd-Vos* corrected XYZ, applied to the sRGB primaries and D65
-white moved to *Judd-Vos* chromaticities with *Vos (1978)*, as
-*Viénot et al. (1999)* do. Only numpy is imported at module import time;
-colour-science is imported lazily by the *Brettel* and *Machado* functions.
+The LMS model is *DaltonLens*'s default, ``LMSModel_sRGB_SmithPokorny75``, as
+fixed after its PyPI release 0.1.5 (commit 8903697): the *Smith & Pokorny
+(1975)* cone fundamentals, a matrix on *Judd-Vos* corrected XYZ, applied to the
+sRGB primaries and D65 white moved to *Judd-Vos* chromaticities with
+*Vos (1978)*, as *Viénot et al. (1999)* do. Only numpy is imported at module
+import time; colour-science is imported lazily by the *Brettel* and *Machado*
+functions.
 
 References
 ----------
@@ -116,6 +117,13 @@ _MACHADO2009_NAMES = {
 }
 
 
+def _check_last_axis(array: np.ndarray, name: str, size: int) -> None:
+    if array.ndim == 0 or array.shape[-1] != size:
+        raise ValueError(
+            f"{name} must have shape (..., {size}); got shape {array.shape}"
+        )
+
+
 def judd_vos_xy(xy):
     """
     Convert CIE 1931 chromaticities to *Judd-Vos* corrected ones.
@@ -141,8 +149,7 @@ def judd_vos_xy(xy):
     """
 
     xy = _as_float_array(xy, "xy")
-    if xy.ndim == 0 or xy.shape[-1] != 2:
-        raise ValueError(f"xy must have shape (..., 2); got shape {xy.shape}")
+    _check_last_axis(xy, "xy", 2)
     x, y = xy[..., 0], xy[..., 1]
     denominator = 0.03845 * x + 0.01496 * y + 1
     return np.stack([
@@ -237,10 +244,10 @@ def _check_severity(severity) -> float:
 def _check_deficiency(deficiency, modelled_by: str, modelled: tuple) -> str:
     deficiency = _check_choice(deficiency, "deficiency", DEFICIENCIES)
     if deficiency not in modelled:
+        use = "BRETTEL1997 or MACHADO2009" if deficiency == "TRITAN" else "AUTO"
         raise ValueError(
             f"deficiency {deficiency!r} is not modelled by {modelled_by}, which "
-            f"models {', '.join(modelled)}; use BRETTEL1997 or MACHADO2009 for "
-            "TRITAN and AUTO (luminance) for ACHROMAT"
+            f"models {', '.join(modelled)}; use {use}"
         )
     return deficiency
 
@@ -358,7 +365,8 @@ def machado2009_matrix(deficiency, severity):
     published table (severities 0.0, 0.1, ..., 1.0).
 
     colour-science 0.4.x's ``matrix_cvd_Machado2009`` extrapolates from the
-    step above instead of interpolating between steps; only its table is used.
+    two steps above the severity instead (and returns the severity-1 matrix
+    for any severity in (0.9, 1)); only its table is used here.
 
     Parameters
     ----------
@@ -456,11 +464,6 @@ def resolve_method(deficiency, severity, method):
     return "MACHADO2009" if severity < 1 else "VIENOT1999"
 
 
-def _check_rgb_shape(array: np.ndarray, name: str) -> None:
-    if array.ndim == 0 or array.shape[-1] != 3:
-        raise ValueError(f"{name} must have shape (..., 3); got shape {array.shape}")
-
-
 def _apply_matrix(matrix: np.ndarray, rgb: np.ndarray) -> np.ndarray:
     return rgb @ matrix.T
 
@@ -504,7 +507,7 @@ def simulate_linear(rgb, deficiency, severity=1.0, method="AUTO"):
     """
 
     rgb = _as_float_array(rgb, "rgb")
-    _check_rgb_shape(rgb, "rgb")
+    _check_last_axis(rgb, "rgb", 3)
     if deficiency is None:
         _check_severity(severity)
         _check_choice(method, "method", METHODS)
@@ -550,6 +553,6 @@ def simulate_srgb8(codes, deficiency, severity=1.0, method="AUTO"):
         raise ValueError(
             f"codes must be integers in [0, 255]; got {_describe(codes)}"
         )
-    _check_rgb_shape(array, "codes")
+    _check_last_axis(array, "codes", 3)
     linear = simulate_linear(srgb_decode(array / 255), deficiency, severity, method)
     return code8(srgb_encode(np.clip(linear, 0.0, 1.0))).astype(np.uint8)

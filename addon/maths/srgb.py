@@ -38,6 +38,8 @@ __all__ = [
     "SRGB_LINEAR_THRESHOLD",
     "SRGB_ENCODED_THRESHOLD",
     "MAX_STORAGE_BITS",
+    "CIE_EPSILON",
+    "CIE_KAPPA",
     "ENCODINGS",
     "STORAGE_ENCODINGS",
     "srgb_encode",
@@ -161,10 +163,11 @@ def srgb_encode(x):
 
     x = _as_float_array(x, "x")
     power = np.power(np.maximum(x, SRGB_LINEAR_THRESHOLD), 1 / SRGB_EXPONENT)
+    # 1.055 p - 0.055, written so that 1 encodes to exactly 1.
     encoded = np.where(
         x <= SRGB_LINEAR_THRESHOLD,
         x * SRGB_LINEAR_SLOPE,
-        (1 + SRGB_OFFSET) * power - SRGB_OFFSET,
+        power + SRGB_OFFSET * (power - 1),
     )
     return _unwrap(encoded)
 

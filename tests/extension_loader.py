@@ -1,0 +1,30 @@
+"""Load the extension from this checkout the way Blender loads extensions: a temporary local
+extension repository holds a link to the checkout, and the add-on is enabled from it."""
+
+import pathlib
+import sys
+import tempfile
+
+import bpy
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+REPO_MODULE = "shading_lab_dev"
+PACKAGE = f"bl_ext.{REPO_MODULE}.shading_lab"
+
+
+def add_checkout_repository():
+    repo_dir = pathlib.Path(tempfile.mkdtemp(prefix="shading-lab-repo-"))
+    (repo_dir / "shading_lab").symlink_to(ROOT, target_is_directory=True)
+    bpy.context.preferences.extensions.repos.new(
+        name="Shading Lab (checkout)", module=REPO_MODULE, custom_directory=str(repo_dir), source="USER")
+
+
+def enable():
+    result = bpy.ops.preferences.addon_enable(module=PACKAGE)
+    if result != {"FINISHED"} or PACKAGE not in sys.modules:
+        raise RuntimeError(f"could not enable {PACKAGE} from {ROOT}")
+    return sys.modules[PACKAGE]
+
+
+def disable():
+    bpy.ops.preferences.addon_disable(module=PACKAGE)

@@ -1,0 +1,125 @@
+"""The Blinn-Phong group in Cycles against the bpy-free reference, pixel by pixel.
+
+Each test renders a small scene at 1 sample per pixel (the shader evaluated at pixel centres),
+renders probes of the position, normal and incoming vectors with the same settings, evaluates
+addon/maths/blinn_phong.py on them and compares.
+"""
+
+import math
+
+import bpy
+import pytest
+
+import helpers
+from helpers import TOLERANCE_FLOAT32, TOLERANCE_HIGH_EXPONENT, assert_matches_reference, make, stage
+
+def test_one_sun(api, scene):
+    stage(scene)
+    make(api, scene)
+    helpers.add_light(scene, "SUN", rotation=(0.4, 0.7, 0.0))
+    assert_matches_reference(scene, {}, "sun")
+
+
+def test_point_light_with_attenuation(api, scene):
+    stage(scene)
+    make(api, scene)
+    light = helpers.add_light(scene, "POINT", location=(2.0, 1.0, 2.5))
+    api.set_classic_light(light, intensity=3.0, constant=0.5, linear=0.25, quadratic=0.125)
+    assert_matches_reference(scene, {}, "point")
+
+
+def test_spot_with_blend(api, scene):
+    stage(scene)
+    make(api, scene)
+    helpers.add_light(scene, "SPOT", location=(0.0, 0.0, 4.0), spot_size=math.radians(30), spot_blend=0.4)
+    _, reference, hit = assert_matches_reference(scene, {}, "spot")
+    lit = reference[hit].sum(axis=-1)
+    assert (lit > 0.5).any() and (lit < 0.35).any(), "the cone edge should cross the frame"
+
+
+THREE_LIGHTS_MATERIAL = dict(ambient=(0.05, 0.02, 0.08), ambient_light=(0.9, 1.0, 0.6),
+                             diffuse=(0.7, 0.3, 0.2), specular=(0.3, 0.6, 0.9), shininess=20.0)
+
+
+def three_lights(scene):
+    sun = helpers.add_light(scene, "SUN", rotation=(0.5, -0.6, 0.0), color=(1.0, 0.8, 0.6), diffuse_factor=0.7)
+    point = helpers.add_light(scene, "POINT", location=(-2.0, 1.5, 2.0), color=(0.3, 0.5, 1.0),
+                              specular_factor=1.8)
+    spot = helpers.add_light(scene, "SPOT", location=(1.0, -1.0, 3.0), rotation=(0.3, 0.2, 0.0),
+                             color=(0.2, 1.0, 0.4), spot_size=math.radians(50), spot_blend=0.2,
+                             diffuse_factor=1.3, specular_factor=0.4)
+    return sun, point, spot
+
+
+def test_three_coloured_lights_and_factors(api, scene):
+    stage(scene)
+    make(api, scene, **THREE_LIGHTS_MATERIAL)
+    _sun, point, spot = three_lights(scene)
+    api.set_classic_light(point, intensity=2.0, quadratic=0.1)
+    api.set_classic_light(spot, intensity=1.5, linear=0.2)
+    assert_matches_reference(scene, THREE_LIGHTS_MATERIAL, "three-lights")
+
+
+def test_parented_light(api, scene):
+    stage(scene)
+    make(api, scene)
+    parent = bpy.data.objects.new("Rig", None)
+    scene.collection.objects.link(parent)
+    parent.location = (1.0, 0.5, 0.5)
+    parent.rotation_euler = (0.3, -0.4, 0.8)
+    light = helpers.add_light(scene, "SPOT", location=(0.0, 0.0, 3.0), spot_size=math.radians(70))
+    light.parent = parent
+    bpy.context.view_layer.update()
+    assert_matches_reference(scene, {}, "parented")
+
+
+def test_orthographic_camera(api, scene):
+    stage(scene, ortho=True)
+    make(api, scene)
+    three_lights(scene)
+    assert_matches_reference(scene, {}, "ortho")
+
+
+@pytest.mark.parametrize("terms", [("AMBIENT",), ("DIFFUSE",), ("SPECULAR",), ("AMBIENT", "SPECULAR")])
+def test_each_term(api, scene, terms):
+    stage(scene)
+    keywords = dict(THREE_LIGHTS_MATERIAL, terms=terms)
+    make(api, scene, **keywords)
+    three_lights(scene)
+    assert_matches_reference(scene, keywords, "terms-" + "-".join(terms))
+
+
+SWITCHES = [
+    dict(specular_model="PHONG"),
+    dict(gate_specular=True),
+    dict(normalize=True),
+    dict(normalize=True, specular_model="PHONG"),
+    dict(units="PHYSICAL"),
+    dict(shading_space="GAMMA"),
+    dict(viewer="INFINITE"),
+    dict(two_sided=False),
+    dict(emission=(0.2, 0.1, 0.0)),
+]
+
+
+@pytest.mark.parametrize("switch", SWITCHES, ids=lambda s: "-".join(f"{k}={v}" for k, v in s.items()))
+def test_every_switch(api, scene, switch):
+    stage(scene)
+    keywords = dict(THREE_LIGHTS_MATERIAL, **switch)
+    make(api, scene, **keywords)
+    three_lights(scene)
+    if switch.get("units") == "PHYSICAL":
+        for light in scene.objects:
+            if light.type == "LIGHT":
+                light.data.energy = 5.0 if light.data.type == "SUN" else 400.0
+    assert_matches_reference(scene, keywords, "switch-" + "-".join(f"{k}" for k in switch))
+
+
+@pytest.mark.parametrize("shininess", [0.0, 1.0, 8.0, 32.0, 128.0, 1000.0])
+def test_shininess(api, scene, shininess):
+    stage(scene)
+    keywords = dict(shininess=shininess, specular=(0.9, 0.9, 0.9), diffuse=(0.2, 0.2, 0.2))
+    make(api, scene, **keywords)
+    helpers.add_light(scene, "POINT", location=(1.5, 1.0, 3.0))
+    tolerance = TOLERANCE_FLOAT32 if shininess <= 32 else TOLERANCE_HIGH_EXPONENT
+    assert_matches_reference(scene, keywords, f"shininess-{shininess:g}", tolerance=tolerance)

@@ -1,0 +1,75 @@
+"""The lights are followed live in batch renders: every render matches the reference for the
+lights present, with no call to the add-on between renders."""
+
+import math
+
+import bpy
+
+import helpers
+from helpers import assert_matches_reference, make, stage
+
+
+def lights_in(scene):
+    return [obj for obj in scene.objects if obj.type == "LIGHT"]
+
+
+def test_move_rename_recolour_add_hide_delete_exclude(api, scene):
+    stage(scene)
+    make(api, scene)
+    key = helpers.add_light(scene, "POINT", name="Key", location=(2.0, 1.0, 2.5))
+    assert_matches_reference(scene, {}, "live-first")
+
+    key.location = (-2.0, 0.5, 3.0)
+    key.data.color = (1.0, 0.4, 0.2)
+    assert_matches_reference(scene, {}, "live-moved-recoloured")
+
+    key.name = "Renamed Key"
+    key.data.name = "Renamed Key Data"
+    assert_matches_reference(scene, {}, "live-renamed")
+
+    fill = helpers.add_light(scene, "SUN", name="Fill", rotation=(0.6, -0.3, 0.0), color=(0.3, 0.4, 1.0))
+    assert_matches_reference(scene, {}, "live-added")
+
+    key.hide_render = True
+    assert_matches_reference(scene, {}, "live-hidden", lights=[fill])
+
+    bpy.data.objects.remove(key)
+    assert_matches_reference(scene, {}, "live-deleted", lights=[fill])
+
+    side = bpy.data.collections.new("Side lights")
+    scene.collection.children.link(side)
+    # A soft cone: its edge multiplies float32 error in l.axis by 1.5 / ((1 - cos(size / 2)) blend).
+    spot = helpers.add_light(scene, "SPOT", name="Spot", location=(0.0, 0.0, 4.0), spot_size=math.radians(40),
+                             spot_blend=0.6)
+    scene.collection.objects.unlink(spot)
+    side.objects.link(spot)
+    assert_matches_reference(scene, {}, "live-in-collection", lights=[fill, spot])
+    bpy.context.view_layer.layer_collection.children["Side lights"].exclude = True
+    assert_matches_reference(scene, {}, "live-excluded", lights=[fill])
+
+
+def test_type_change_and_animation(api, scene):
+    stage(scene)
+    make(api, scene)
+    light = helpers.add_light(scene, "POINT", location=(1.0, 1.0, 3.0))
+    assert_matches_reference(scene, {}, "type-point")
+    light.data.type = "SPOT"
+    light.data.spot_size = math.radians(60)
+    assert_matches_reference(scene, {}, "type-spot")
+
+    light.location = (1.0, 1.0, 3.0)
+    light.keyframe_insert("location", frame=1)
+    light.location = (-1.5, 0.0, 2.5)
+    light.keyframe_insert("location", frame=10)
+    scene.frame_set(10)
+    assert_matches_reference(scene, {}, "animated-frame-10")
+    scene.frame_set(1)
+    assert_matches_reference(scene, {}, "animated-frame-1")
+
+
+def test_scene_without_lights_renders_ambient_and_emission(api, scene):
+    stage(scene)
+    keywords = dict(ambient=(0.2, 0.1, 0.05), emission=(0.05, 0.0, 0.1))
+    make(api, scene, **keywords)
+    _, reference, hit = assert_matches_reference(scene, keywords, "no-lights", lights=[])
+    assert abs(reference[hit] - (0.25, 0.1, 0.15)).max() < 1e-12
