@@ -13,12 +13,16 @@ SID_ROOT ?= /opt/sid
 SID_SITE := $(SID_ROOT)/opt/site
 SID_MOUNT := /mnt/shading_lab
 
-.PHONY: figures test test-4.5 test-5.0 test-5.2 setup build clean-out sid
+.PHONY: figures test test-4.5 test-5.0 test-5.2 setup build clean-out sid system-packages
 
-figures: .venv/.ready
+# bpy links X11 and GL libraries; EEVEE renders headless through EGL and Mesa llvmpipe.
+SYSTEM_PACKAGES := libx11-6 libxrender1 libxfixes3 libxi6 libxext6 libxkbcommon0 libsm6 libice6 libgl1 \
+  libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1 libopengl0
+
+figures: system-packages .venv/.ready
 	.venv/bin/python examples/lecture_figures.py --out out
 
-test: .venv/.ready .venv-4.5/.ready sid $(SID_SITE)/.ready
+test: system-packages .venv/.ready .venv-4.5/.ready sid $(SID_SITE)/.ready
 	@status=0; \
 	for version in 4.5 5.0 5.2; do \
 	  echo "=== Blender $$version ==="; \
@@ -26,7 +30,14 @@ test: .venv/.ready .venv-4.5/.ready sid $(SID_SITE)/.ready
 	done; \
 	exit $$status
 
-setup: .venv/.ready .venv-4.5/.ready sid $(SID_SITE)/.ready
+setup: system-packages .venv/.ready .venv-4.5/.ready sid $(SID_SITE)/.ready
+
+system-packages:
+	@missing=$$(for p in $(SYSTEM_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing $$missing"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing >/dev/null; \
+	fi
 
 $(COLOUR_WHEEL):
 	mkdir -p wheels
@@ -54,10 +65,10 @@ $(SID_SITE)/.ready: .venv/.ready | sid
 	.venv/bin/pip install --quiet --no-deps --target $(SID_SITE) daltonlens==0.1.5
 	touch $@
 
-test-4.5: .venv-4.5/.ready
+test-4.5: system-packages .venv-4.5/.ready
 	.venv-4.5/bin/python -m pytest $(PYTEST_ARGS) $(TESTS)
 
-test-5.0: .venv/.ready
+test-5.0: system-packages .venv/.ready
 	.venv/bin/python -m pytest $(PYTEST_ARGS) $(TESTS)
 
 test-5.2: sid $(SID_SITE)/.ready

@@ -4,6 +4,7 @@
 set -euo pipefail
 SID_ROOT=${SID_ROOT:-/opt/sid}
 PACKAGES="blender xvfb xauth imagemagick python3-numpy python3-scipy python3-pytest python3-pil
+  libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1 libopengl0
   python3-cattr python3-requests python3-zstandard"
 STAMP="$SID_ROOT/.shading-lab-ready-$(echo "$PACKAGES" | md5sum | cut -c1-12)"
 if [ -f "$STAMP" ]; then

@@ -3,10 +3,12 @@ ValueError naming the parameter, its value and what is allowed, and changes noth
 
 import bpy
 
+from . import color_pass as color_pass_setup
 from . import errors, materials
 from ..node_groups import blinn_phong as bp_spec
 
-__all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light"]
+__all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light", "color_pass",
+           "remove_color_pass"]
 
 
 def blinn_phong_material(name="Blinn-Phong", *, scene=None, ambient=(0.1, 0.1, 0.1),
@@ -61,3 +63,27 @@ def set_classic_light(light_object, *, intensity=1.0, constant=1.0, linear=0.0, 
     data = errors.editable("light_object.data", light_object.data)
     for key, value in values.items():
         data[bp_spec.CLASSIC_KEYS[key]] = value
+
+
+def color_pass(scene, *, encoding="SRGB", gamma=2.2, difference_gain=10.0, storage_bits=0,
+               storage_encoding="SRGB", compare=None, deficiency=None, severity=1.0, method="AUTO") -> None:
+    """Add the colour pass to the scene's compositor, or update it in place.
+
+    For each pixel's display-linear value x (the render as the scene's view transform shows
+    it), the pass simulates a colour-vision deficiency (deficiency "PROTAN", "DEUTAN",
+    "TRITAN" or "ACHROMAT" at severity 0..1, by method "AUTO", "VIENOT1999", "BRETTEL1997" or
+    "MACHADO2009"; None: normal vision), stores the result with storage_bits bits (0: off) in
+    storage_encoding "LINEAR" or "SRGB", and shows it with encoding "SRGB" (correct),
+    "GAMMA" (x^(1/gamma)), "LINEAR" (not encoded), "DOUBLE" (encoded twice) or "DIFFERENCE"
+    (|srgb(x) - x^(1/gamma)| * difference_gain). compare: None, or a split position in (0, 1)
+    with the image as without the pass on its left.
+    """
+    color_pass_setup.apply(scene, dict(
+        encoding=encoding, gamma=gamma, difference_gain=difference_gain, storage_bits=storage_bits,
+        storage_encoding=storage_encoding, compare=compare, deficiency=deficiency, severity=severity,
+        method=method))
+
+
+def remove_color_pass(scene) -> None:
+    """Remove the colour pass and put the scene's compositor and view settings back exactly."""
+    color_pass_setup.remove(scene)

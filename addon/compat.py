@@ -1,5 +1,7 @@
 """Every difference between the supported Blender versions (4.5 LTS, 5.0, 5.2 LTS) in one place."""
 
+import math
+
 import bpy
 
 IS_5 = bpy.app.version >= (5, 0, 0)
@@ -13,3 +15,129 @@ def material_node_tree(material):
     if material.node_tree is None:
         material.use_nodes = True
     return material.node_tree
+
+
+# -- compositor -------------------------------------------------------------------------------
+def compositor_tree(scene):
+    """The scene's compositor node tree in use, or None."""
+    if IS_5:
+        return scene.compositing_node_group
+    return scene.node_tree if scene.use_nodes else None
+
+
+def output_socket(tree):
+    """The socket whose input is the composited image (Group Output in 5.x, Composite in 4.5)."""
+    kind = "NodeGroupOutput" if IS_5 else "CompositorNodeComposite"
+    outputs = [node for node in tree.nodes if node.bl_idname == kind]
+    active = [node for node in outputs if getattr(node, "is_active_output", False)] or outputs
+    return active[0].inputs[0] if active else None
+
+
+def new_compositor(scene):
+    """Give the scene an active compositor with Render Layers feeding its output.
+
+    Returns (tree, state); remove_compositor(scene, state) undoes it exactly."""
+    if IS_5:
+        tree = bpy.data.node_groups.new("Compositor", "CompositorNodeTree")
+        tree.interface.new_socket("Image", in_out="OUTPUT", socket_type="NodeSocketColor")
+        scene.compositing_node_group = tree
+        state = {"created_tree": tree.name}
+    else:
+        if scene.node_tree is not None and len(scene.node_tree.nodes):
+            raise ValueError(f"scene={scene.name!r}: its compositor is switched off but still holds nodes; "
+                             "switch it on (Use Nodes) or clear it before adding the colour pass")
+        state = {"use_nodes": scene.use_nodes}
+        scene.use_nodes = True
+        tree = scene.node_tree
+        tree.nodes.clear()
+    layers = tree.nodes.new("CompositorNodeRLayers")
+    output = tree.nodes.new("NodeGroupOutput" if IS_5 else "CompositorNodeComposite")
+    layers.location = (-600.0, 0.0)
+    output.location = (400.0, 0.0)
+    tree.links.new(layers.outputs["Image"], output.inputs[0])
+    return tree, state
+
+
+def remove_compositor(scene, state):
+    """Undo new_compositor (state as it returned)."""
+    if IS_5:
+        tree = bpy.data.node_groups.get(state["created_tree"])
+        if scene.compositing_node_group == tree:
+            scene.compositing_node_group = None
+        if tree is not None and tree.users == 0:
+            bpy.data.node_groups.remove(tree)
+    else:  # 4.5 cannot delete a scene's tree once made: leave it empty and switched off
+        scene.node_tree.nodes.clear()
+        scene.use_nodes = state["use_nodes"]
+
+
+def view_transform_nodes(tree, view_settings, display_device):
+    """Nodes applying the scene's exposure, view transform, look and gamma to scene-linear
+    input, giving display-encoded values (what the view shows), linked in a chain; returns
+    them in order. 5.x: Convert to Display does the view and look (its exposure and gamma
+    are read-only); 4.5: Convert Colorspace to the view's display colour space."""
+    nodes = []
+    if view_settings["exposure"] != 0.0:
+        nodes.append(_vector_math(tree, "SCALE", scale=2.0 ** view_settings["exposure"]))
+    if IS_5:
+        view = tree.nodes.new("CompositorNodeConvertToDisplay")
+        view.display_settings.display_device = display_device
+        view.view_settings.view_transform = view_settings["view_transform"]
+        view.view_settings.look = view_settings["look"]
+    else:
+        view = tree.nodes.new("CompositorNodeConvertColorSpace")
+        view.from_color_space = "Linear Rec.709"
+        view.to_color_space = VIEW_COLOR_SPACES_4_5[view_settings["view_transform"]]
+    nodes.append(view)
+    if view_settings["gamma"] != 1.0:
+        clipped = _vector_math(tree, "MAXIMUM", (0.0, 0.0, 0.0))
+        nodes += [clipped, _vector_math(tree, "POWER", (1.0 / view_settings["gamma"],) * 3)]
+    for before, after in zip(nodes, nodes[1:]):
+        tree.links.new(before.outputs[0], after.inputs[0])
+    return nodes
+
+
+def _vector_math(tree, operation, second=None, *, scale=None):
+    node = tree.nodes.new("ShaderNodeVectorMath")
+    node.operation = operation
+    if second is not None:
+        node.inputs[1].default_value = second
+    if scale is not None:
+        node.inputs["Scale"].default_value = scale
+    return node
+
+
+VIEW_COLOR_SPACES_4_5 = {
+    "Standard": "sRGB",
+    "AgX": "AgX Base sRGB",
+    "Filmic": "Filmic sRGB",
+    "Khronos PBR Neutral": "Khronos PBR Neutral sRGB",
+}
+"""Views of 4.5's sRGB display that exist as colour spaces (so a node can apply them)."""
+
+
+def view_unsupported_reason(view_settings, display_device):
+    """Why this Blender cannot apply the view in the compositor, or None."""
+    if display_device != "sRGB":
+        return f"display device {display_device!r}: the colour pass models an sRGB display"
+    if view_settings["use_curve_mapping"]:
+        return "view curves are on: the colour pass cannot apply them; turn them off"
+    if IS_5:
+        return None
+    if view_settings["view_transform"] not in VIEW_COLOR_SPACES_4_5:
+        return (f"view transform {view_settings['view_transform']!r}: Blender 4.5's compositor can apply only "
+                f"{', '.join(VIEW_COLOR_SPACES_4_5)}")
+    if view_settings["look"] != "None":
+        return f"look {view_settings['look']!r}: Blender 4.5's compositor cannot apply looks"
+    return None
+
+
+def record_split(g, *, left, right, position):
+    """Record a Split node showing left | right at position (0..1 of the width)."""
+    if IS_5:
+        node = g.add("CompositorNodeSplit", {"Image": left, "Image_001": right,
+                                             "Position": (position, 0.5), "Rotation": math.pi / 2})
+    else:  # 4.5: an integer percentage; its first image is on the right
+        node = g.add("CompositorNodeSplit", {"Image": right, "Image_001": left}, axis="X",
+                     factor=round(position * 100))
+    return node.out

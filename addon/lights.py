@@ -11,9 +11,7 @@ import bpy
 from ..node_groups import builder
 from ..node_groups import blinn_phong as bp_spec
 from ..node_groups import srgb as srgb_spec
-
-SCENE_KEY = "shading_lab_scene"
-"""On a scene's lights and Blinn-Phong groups: the scene they belong to."""
+from .groups import build_for_scene, is_current, scene_tree
 
 STATIC_SPECS = (srgb_spec.ENCODE, srgb_spec.DECODE, bp_spec.LIGHT)
 
@@ -41,26 +39,12 @@ def _collect_lights(layer_collection, found):
         _collect_lights(child, found)
 
 
-def _is_current(tree, spec) -> bool:
-    return tree is not None and tree.get(builder.VERSION_KEY) == spec.version
-
-
 def ensure_static_groups():
     """Build the groups every scene shares, or upgrade them from an older release."""
     for spec in STATIC_SPECS:
         tree = builder.find(spec.id, spec.tree_type)
-        if not _is_current(tree, spec):
+        if not is_current(tree, spec):
             builder.build(spec, tree)
-
-
-def scene_tree(spec, scene):
-    """The scene's group built from spec (lights or Blinn-Phong), or None."""
-    return builder.find(spec.id, spec.tree_type, lambda tree: tree.get(SCENE_KEY) == scene)
-
-
-def _scene_group_name(spec, scene) -> str:
-    taken = bpy.data.node_groups.get(spec.name)
-    return spec.name if taken is None or taken.get(SCENE_KEY) == scene else f"{spec.name} ({scene.name})"
 
 
 def ensure_scene_groups(scene):
@@ -68,10 +52,8 @@ def ensure_scene_groups(scene):
     ensure_static_groups()
     lights_tree = sync_scene(scene, create=True)
     tree = scene_tree(bp_spec.BLINN_PHONG, scene)
-    if not _is_current(tree, bp_spec.BLINN_PHONG):
-        name = tree.name if tree else _scene_group_name(bp_spec.BLINN_PHONG, scene)
-        tree = builder.build(bp_spec.BLINN_PHONG, tree, name=name, lights_tree_name=lights_tree.name)
-        tree[SCENE_KEY] = scene
+    if not is_current(tree, bp_spec.BLINN_PHONG):
+        tree = build_for_scene(bp_spec.BLINN_PHONG, scene, lights_tree_name=lights_tree.name)
     return tree
 
 
@@ -87,11 +69,9 @@ def sync_scene(scene, *, create: bool = False):
     for obj in found:
         ensure_classic_properties(obj.data)
     wanted = [bp_spec.light_signature(obj) for obj in found]
-    if tree is None or not _is_current(tree, bp_spec.LIGHTS) or _signature(tree) != _ordered(wanted):
+    if tree is None or not is_current(tree, bp_spec.LIGHTS) or _signature(tree) != _ordered(wanted):
         ensure_static_groups()
-        name = tree.name if tree else _scene_group_name(bp_spec.LIGHTS, scene)
-        tree = builder.build(bp_spec.LIGHTS, tree, name=name, light_objects=[s[0] for s in wanted])
-        tree[SCENE_KEY] = scene
+        tree = build_for_scene(bp_spec.LIGHTS, scene, light_objects=[entry[0] for entry in wanted])
     return tree
 
 

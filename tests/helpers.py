@@ -283,3 +283,15 @@ def run_blender(script, *args, timeout=300):
                             env=env)
     assert result.returncode == 0, f"{script} failed ({result.returncode}):\n{result.stdout[-3000:]}\n{result.stderr[-3000:]}"
     return result
+
+
+def add_uv_plane(scene, material, *, size=(2.0, 2.0), name="Screen"):
+    """A rectangle centred at the origin facing +Z, its UVs spanning [0, 1]."""
+    width, height = size
+    mesh = bpy.data.meshes.new(name)
+    mesh.from_pydata([(-width / 2, -height / 2, 0), (width / 2, -height / 2, 0), (width / 2, height / 2, 0),
+                      (-width / 2, height / 2, 0)], [], [(0, 1, 2, 3)])
+    uv = mesh.uv_layers.new(name="UVMap")
+    for loop, coordinate in zip(uv.data, ((0, 0), (1, 0), (1, 1), (0, 1))):
+        loop.uv = coordinate
+    return _link(scene, mesh, material, (0.0, 0.0, 0.0), name)

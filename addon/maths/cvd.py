@@ -46,11 +46,10 @@ References
 
 from __future__ import annotations
 
-import sys
-import warnings
 
 import numpy as np
 
+from .colour_science import import_colour
 from .srgb import (
     _as_float_array,
     _check_choice,
@@ -208,35 +207,6 @@ LMS_FROM_LINEAR_RGB = (
 LINEAR_RGB_FROM_LMS = np.linalg.inv(LMS_FROM_LINEAR_RGB)
 
 
-def _import_colour():
-    """
-    Import colour-science lazily, undoing what its import does to the host
-    process (Blender): warnings about missing optional packages, legacy
-    numpy print options and MagicMock stand-ins registered for missing SciPy.
-    """
-
-    if "colour" in sys.modules:
-        return sys.modules["colour"]
-    print_options = np.get_printoptions()
-    modules_before = set(sys.modules)
-    try:
-        with warnings.catch_warnings():
-            warnings.filterwarnings("ignore", module=r"colour\.")
-            import colour
-    except ImportError as error:
-        raise ImportError(
-            "BRETTEL1997 and MACHADO2009 need colour-science (pip install "
-            "colour-science)"
-        ) from error
-    finally:
-        np.set_printoptions(**print_options)
-    for name in ("scipy", "scipy.interpolate"):
-        stand_in = name not in modules_before and name in sys.modules
-        if stand_in and type(sys.modules[name]).__name__ == "MagicMock":
-            del sys.modules[name]
-    return colour
-
-
 def _check_severity(severity) -> float:
     return _check_real(severity, "severity", 0.0, 1.0)
 
@@ -296,7 +266,7 @@ def vienot1999_matrix(deficiency):
 
 def _spectral_lms(wavelength: float) -> np.ndarray:
     """LMS direction of a monochromatic light, from the CIE 1931 2° CMFs."""
-    cmfs = _import_colour().MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
+    cmfs = import_colour().MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
     xyz = cmfs[wavelength]
     xy_judd_vos = judd_vos_xy(xyz[:2] / np.sum(xyz))
     return LMS_FROM_XYZ_JUDD_VOS_SMITH_POKORNY_1975 @ _xyz_from_xy(xy_judd_vos)
@@ -390,7 +360,7 @@ def machado2009_matrix(deficiency, severity):
         deficiency, "MACHADO2009", ("PROTAN", "DEUTAN", "TRITAN")
     )
     severity = _check_severity(severity)
-    machado_tables = _import_colour().blindness.CVD_MATRICES_MACHADO2010
+    machado_tables = import_colour().blindness.CVD_MATRICES_MACHADO2010
     table = machado_tables[_MACHADO2009_NAMES[deficiency]]
     steps = [table[key] for key in sorted(table)]
     position = severity * (len(steps) - 1)
@@ -475,6 +445,43 @@ def _apply_brettel1997(rgb, matrix_1, matrix_2, separation_normal) -> np.ndarray
     )
 
 
+def simulation_parameters(deficiency, severity=1.0, method="AUTO"):
+    """
+    The linear-RGB model at this severity, as a node graph applies it:
+    ``(matrix_1, matrix_2, separation_normal)``. A colour c becomes
+    ``matrix_1 @ c`` where ``separation_normal . c >= 0`` (always, when
+    ``separation_normal`` is None) and ``matrix_2 @ c`` elsewhere.
+
+    The severity blend (1 - s) c + s M c of the dichromat models is folded into
+    the matrices; Brettel's plane test is on the unblended colour, so it holds.
+
+    Parameters
+    ----------
+    deficiency, severity, method
+        As :func:`simulate_linear` (deficiency not None).
+
+    Returns
+    -------
+    tuple
+        (3x3 array, 3x3 array or None, (3,) array or None).
+    """
+
+    resolved = resolve_method(deficiency, severity, method)
+    severity = float(severity)
+    if resolved == "MACHADO2009":
+        return machado2009_matrix(deficiency, severity), None, None
+
+    def blend(matrix):
+        return (1 - severity) * np.eye(3) + severity * matrix
+
+    if resolved == "BRETTEL1997":
+        matrix_1, matrix_2, normal = brettel1997_parameters(deficiency)
+        return blend(matrix_1), blend(matrix_2), normal
+    if resolved == "VIENOT1999":
+        return blend(vienot1999_matrix(deficiency)), None, None
+    return blend(achromat_matrix()), None, None
+
+
 def simulate_linear(rgb, deficiency, severity=1.0, method="AUTO"):
     """
     Simulate a colour-vision deficiency on linear sRGB / Rec.709 values.
@@ -512,17 +519,10 @@ def simulate_linear(rgb, deficiency, severity=1.0, method="AUTO"):
         _check_severity(severity)
         _check_choice(method, "method", METHODS)
         return rgb
-    resolved = resolve_method(deficiency, severity, method)
-    severity = float(severity)
-    if resolved == "MACHADO2009":
-        return _apply_matrix(machado2009_matrix(deficiency, severity), rgb)
-    if resolved == "BRETTEL1997":
-        simulated = _apply_brettel1997(rgb, *brettel1997_parameters(deficiency))
-    elif resolved == "VIENOT1999":
-        simulated = _apply_matrix(vienot1999_matrix(deficiency), rgb)
-    else:
-        simulated = _apply_matrix(achromat_matrix(), rgb)
-    return (1 - severity) * rgb + severity * simulated
+    matrix_1, matrix_2, normal = simulation_parameters(deficiency, severity, method)
+    if normal is None:
+        return _apply_matrix(matrix_1, rgb)
+    return _apply_brettel1997(rgb, matrix_1, matrix_2, normal)
 
 
 def simulate_srgb8(codes, deficiency, severity=1.0, method="AUTO"):

@@ -15,6 +15,7 @@ from conftest import PACKAGE
 
 cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
 srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
+colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
 
 TOLERANCE_CODES_VIENOT_VS_DALTONLENS = 2
 TOLERANCE_CODES_BRETTEL_VS_DALTONLENS = 2
@@ -52,7 +53,7 @@ LINEAR = srgb.srgb_decode(CODES / 255)
 @pytest.fixture(scope="module")
 def colour():
     """colour-science as cvd imports it (Brettel and Machado need it)."""
-    return cvd._import_colour()
+    return colour_science.import_colour()
 
 
 @pytest.fixture(scope="module")

@@ -9,6 +9,7 @@ import pytest
 from conftest import PACKAGE
 
 srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
+colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
 
 TOLERANCE_CCTF = 1e-12
 TOLERANCE_ROUND_TRIP = 1e-12
@@ -22,8 +23,7 @@ THRESHOLD_NEIGHBOURHOOD = 1e-6
 
 @pytest.fixture(scope="module")
 def colour():
-    cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
-    return cvd._import_colour()
+    return colour_science.import_colour()
 
 
 def dense_grid(threshold):

@@ -1,0 +1,188 @@
+"""The colour pass in a scene's compositor: adding, updating and removing it exactly.
+
+The pass sits between whatever fed the compositor's output and the output: a view-transform
+node (the user's view, look, exposure and gamma, so the pass sees what the user sees), then
+the scene's "Shading Lab Color Pass" group. While it is active the scene's own view is
+'Standard' (so nothing is applied twice) and a stamp note names the pass in every written
+file's metadata. What was there before is recorded on the scene (a JSON string property, so
+it survives saving) and :func:`remove` puts it back.
+"""
+
+import json
+
+import bpy
+
+from . import compat, errors
+from .groups import build_for_scene, scene_tree
+from .maths import cvd, srgb
+from ..node_groups import color_pass as pass_spec
+
+STATE_KEY = "shading_lab_color_pass"
+"""On the scene: JSON of the pass's settings and of what it changed."""
+NODE_KEY = "shading_lab_color_pass"
+"""On the nodes the pass added to the compositor: their role."""
+
+DEFAULTS = {
+    "encoding": "SRGB", "gamma": 2.2, "difference_gain": 10.0, "storage_bits": 0,
+    "storage_encoding": "SRGB", "compare": None, "deficiency": None, "severity": 1.0, "method": "AUTO",
+}
+VIEW_KEYS = ("view_transform", "look", "exposure", "gamma", "use_curve_mapping")
+STAMP_KEYS = ("use_stamp_note", "stamp_note_text")
+
+
+def check_settings(settings: dict) -> dict:
+    """Validate the pass's keywords; return them normalised (ValueError names the bad one)."""
+    checked = dict(settings)
+    checked["encoding"] = errors.choice("encoding", settings["encoding"], srgb.ENCODINGS)
+    checked["storage_encoding"] = errors.choice("storage_encoding", settings["storage_encoding"],
+                                                srgb.STORAGE_ENCODINGS)
+    checked["gamma"] = errors.real("gamma", settings["gamma"], minimum=0.0, exclusive_minimum=True)
+    checked["difference_gain"] = errors.real("difference_gain", settings["difference_gain"], minimum=0.0)
+    bits = settings["storage_bits"]
+    if isinstance(bits, bool) or not isinstance(bits, int) or not 0 <= bits <= srgb.MAX_STORAGE_BITS:
+        raise ValueError(f"storage_bits={bits!r}: expected a whole number from 0 (off) to {srgb.MAX_STORAGE_BITS}")
+    if settings["compare"] is not None:
+        checked["compare"] = errors.real("compare", settings["compare"], minimum=0.0, exclusive_minimum=True)
+        if checked["compare"] >= 1.0:
+            raise ValueError(f"compare={settings['compare']!r}: expected None or a split position in (0, 1)")
+    checked["severity"] = errors.real("severity", settings["severity"], minimum=0.0, maximum=1.0)
+    checked["method"] = errors.choice("method", settings["method"], cvd.METHODS)
+    if settings["deficiency"] is not None:
+        checked["deficiency"] = errors.choice("deficiency", settings["deficiency"], cvd.DEFICIENCIES)
+        cvd.resolve_method(checked["deficiency"], checked["severity"], checked["method"])
+    return checked
+
+
+def note(settings: dict) -> str:
+    """The stamp note: what the pass does to every file written under it."""
+    parts = [f"encoding {settings['encoding']}"]
+    if settings["encoding"] in ("GAMMA", "DIFFERENCE"):
+        parts.append(f"gamma {settings['gamma']:g}")
+    if settings["encoding"] == "DIFFERENCE":
+        parts.append(f"gain {settings['difference_gain']:g}")
+    if settings["storage_bits"]:
+        parts.append(f"storage {settings['storage_bits']}-bit {settings['storage_encoding']}")
+    if settings["deficiency"] is not None:
+        method = cvd.resolve_method(settings["deficiency"], settings["severity"], settings["method"])
+        parts.append(f"{settings['deficiency']} severity {settings['severity']:g} ({method})")
+    if settings["compare"] is not None:
+        parts.append(f"split at {settings['compare']:g}")
+    return "Shading Lab colour pass: " + ", ".join(parts)
+
+
+def _graph_parameters(settings: dict) -> dict:
+    vision = label = None
+    if settings["deficiency"] is not None:
+        matrix_1, matrix_2, normal = cvd.simulation_parameters(
+            settings["deficiency"], settings["severity"], settings["method"])
+        vision = (_rows(matrix_1), _rows(matrix_2) if matrix_2 is not None else None,
+                  tuple(map(float, normal)) if normal is not None else None)
+        method = cvd.resolve_method(settings["deficiency"], settings["severity"], settings["method"])
+        label = f"{settings['deficiency']} {settings['severity']:g} ({method})"
+    return dict(encoding=settings["encoding"], gamma=settings["gamma"],
+                difference_gain=settings["difference_gain"], storage_bits=settings["storage_bits"],
+                storage_encoding=settings["storage_encoding"], cvd=vision, cvd_label=label,
+                compare=settings["compare"])
+
+
+def _rows(matrix):
+    return tuple(tuple(float(value) for value in row) for row in matrix)
+
+
+def state(scene):
+    """The active pass's record (settings and what it changed), or None."""
+    text = scene.get(STATE_KEY)
+    return json.loads(text) if text else None
+
+
+def apply(scene, settings: dict):
+    """Add the pass with these settings, or update the active one in place."""
+    errors.editable("scene", scene)
+    settings = check_settings(settings)
+    record = state(scene)
+    if record is None:
+        _check_can_add(scene)
+    parameters = _graph_parameters(settings)  # may import colour-science: before any change
+    build_for_scene(pass_spec.COLOR_PASS, scene, **parameters)
+    if record is None:
+        record = _insert(scene)
+    record["settings"] = settings
+    scene.render.stamp_note_text = note(settings)
+    scene[STATE_KEY] = json.dumps(record)
+
+
+def _user_view(scene) -> dict:
+    view = scene.view_settings
+    return {key: getattr(view, key) for key in VIEW_KEYS}
+
+
+def _check_can_add(scene):
+    reason = compat.view_unsupported_reason(_user_view(scene), scene.display_settings.display_device)
+    if reason:
+        raise ValueError(f"scene={scene.name!r}: {reason}")
+    tree = compat.compositor_tree(scene)
+    if tree is not None:
+        socket = compat.output_socket(tree)
+        if socket is None or not socket.is_linked:
+            raise ValueError(f"scene={scene.name!r}: its compositor has no connected output to pass through")
+
+
+def _insert(scene) -> dict:
+    record = {"view": _user_view(scene), "stamp": {key: getattr(scene.render, key) for key in STAMP_KEYS},
+              "compositor": None}
+    tree = compat.compositor_tree(scene)
+    if tree is None:
+        tree, record["compositor"] = compat.new_compositor(scene)
+    output = compat.output_socket(tree)
+    source = output.links[0].from_socket
+    record["link"] = {"from_node": source.node.name, "from_socket": source.identifier,
+                      "to_node": output.node.name, "to_socket": output.identifier}
+    view_nodes = compat.view_transform_nodes(tree, record["view"], scene.display_settings.display_device)
+    group = tree.nodes.new("CompositorNodeGroup")
+    group.node_tree = scene_tree(pass_spec.COLOR_PASS, scene)
+    group.label = group.name = "Shading Lab Color Pass"
+    chain = [*view_nodes, group]
+    x, y = output.node.location
+    for offset, node in enumerate(reversed(chain), start=1):
+        node[NODE_KEY] = "pass" if node is group else "view"
+        node.location = (x - 260.0 * offset, y - 200.0)
+    tree.links.new(source, chain[0].inputs[0])
+    tree.links.new(view_nodes[-1].outputs[0], group.inputs["Display"])
+    tree.links.new(group.outputs["Image"], output)
+    view = scene.view_settings
+    view.view_transform, view.look, view.exposure, view.gamma = "Standard", "None", 0.0, 1.0
+    scene.render.use_stamp_note = True
+    return record
+
+
+def remove(scene):
+    """Take the pass out and put back exactly what was there; no pass: nothing happens."""
+    errors.editable("scene", scene)
+    record = state(scene)
+    if record is None:
+        return
+    tree = compat.compositor_tree(scene)
+    if tree is not None:
+        for node in [node for node in tree.nodes if NODE_KEY in node]:
+            tree.nodes.remove(node)
+        link = record["link"]
+        source, target = tree.nodes.get(link["from_node"]), tree.nodes.get(link["to_node"])
+        if source is not None and target is not None:
+            tree.links.new(_by_identifier(source.outputs, link["from_socket"]),
+                           _by_identifier(target.inputs, link["to_socket"]))
+    if record["compositor"] is not None:
+        compat.remove_compositor(scene, record["compositor"])
+    view = scene.view_settings
+    for key in VIEW_KEYS:
+        setattr(view, key, record["view"][key])
+    for key in STAMP_KEYS:
+        setattr(scene.render, key, record["stamp"][key])
+    group = scene_tree(pass_spec.COLOR_PASS, scene)
+    if group is not None and group.users == 0:
+        bpy.data.node_groups.remove(group)
+    del scene[STATE_KEY]
+
+
+def _by_identifier(sockets, identifier):
+    return next(socket for socket in sockets if socket.identifier == identifier)
+

@@ -1,0 +1,110 @@
+"""Benchmark 2: Blinn-Phong render time against the number of lights.
+
+The scene of benchmark 1 (three spheres on a plane, Blinn-Phong on every object) with 1, 4,
+16 and 64 lights (the first three: the sun, point and spot of benchmark 1; then points and
+spots on rings), each count in its own scene of one file, rendered in rotating order. Goal:
+near-linear growth (a linear fit of time against light count, R^2 and largest relative
+deviation reported) and every count renders: a shader Cycles cannot compile ("out of SVM
+stack space") renders black, so each count is also checked by its Cycles errors and by a
+small render's mean colour.
+"""
+
+import pathlib
+import sys
+import time
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import common  # noqa: E402
+
+NAME = "light_scaling"
+COUNTS = (1, 4, 16, 64)
+BUDGET_SECONDS = 150.0
+"""Timed repeats stop being added when they would take the run past this (warm-ups included)."""
+TAG = "shading_lab_group"
+SCENE_KEY = "shading_lab_scene"
+GOALS = {"r_squared_min": 0.98, "max_relative_deviation": 0.15}
+
+
+def build(counts):
+    """One scene per light count, each with its own Blinn-Phong material and groups.
+
+    Workaround for an add-on bug (addon/lights.py via node_groups/builder.py): making the
+    Blinn-Phong material of a second scene takes over the first scene's lights and
+    Blinn-Phong groups (builder.build(spec, None) falls back to *any* tree tagged with the
+    spec, ignoring the scene), so every scene would end up with the last scene's lights. The
+    finished scenes' groups are untagged while the next scene is built, and tagged again at
+    the end (then each scene's render-time sync finds its own, up-to-date groups).
+    """
+    api = common.load_extension()
+    base = common.empty_scene()
+    scenes = {}
+    hidden = []
+    for count in counts:
+        scene = common.bpy.data.scenes.new(f"{count} lights")
+        common.render_settings(scene)
+        objects = common.add_scene_geometry(scene)
+        common.add_many_lights(scene, count)
+        material = api.blinn_phong_material(f"Blinn-Phong {count}", scene=scene)
+        common.assign(objects, material)
+        scenes[count] = scene
+        for tree in common.bpy.data.node_groups:
+            if tree.get(SCENE_KEY) == scene and TAG in tree:
+                hidden.append((tree, tree[TAG]))
+                del tree[TAG]
+    for tree, tag in hidden:
+        tree[TAG] = tag
+    common.bpy.data.scenes.remove(base)
+    for count, scene in scenes.items():
+        lights_groups = [n.node_tree for m in common.bpy.data.materials if m.name == f"Blinn-Phong {count}"
+                         for g in m.node_tree.nodes if g.bl_idname == "ShaderNodeGroup"
+                         for n in g.node_tree.nodes if n.bl_idname == "ShaderNodeGroup"
+                         and n.node_tree.get(TAG) == "scene_lights"]
+        light_nodes = [n for n in lights_groups[0].nodes if n.bl_idname == "ShaderNodeGroup"]
+        assert len(lights_groups) == 1 and len(light_nodes) == count, (count, lights_groups, len(light_nodes))
+    return scenes
+
+
+def run(quick=False):
+    started = time.perf_counter()
+    scenes = build(COUNTS)
+    wanted = 2 if quick else 5
+
+    def repeats(warm):
+        per_repeat = sum(warm.values())
+        left = BUDGET_SECONDS * (0.6 if quick else 1.0) - (time.perf_counter() - started)
+        return max(1, min(wanted, int(left // per_repeat)))
+
+    names = {f"{count}": scenes[count] for count in COUNTS}
+    times, errors, warm = common.side_by_side(None, names, repeats, lambda scene: scene)
+    medians = [common.median(times[f"{count}"]) for count in COUNTS]
+    checks = {f"{count}": common.check_render(scenes[count], f"bench-lights-{count}") for count in COUNTS}
+    works = {key: not errors[key] and not checks[key]["errors"] and max(checks[key]["mean_rgb"]) > 0.05
+             for key in names}
+    fit = common.linear_fit(list(COUNTS), medians)
+    nodes = common.light_group_node_count()
+    return {
+        "settings": {"resolution": [common.WIDTH, common.HEIGHT], "samples": common.SAMPLES, "device": "CPU",
+                     "light_counts": list(COUNTS), "repeats": len(times["1"]),
+                     "order": "rotating over the counts after one warm-up each"},
+        "seconds": {key: common.summary(values) for key, values in times.items()},
+        "median_seconds": dict(zip(names, medians)),
+        "seconds_per_added_light": fit["slope_s_per_light"],
+        "linear_fit": fit,
+        "goals": GOALS,
+        "every_count_renders": all(works.values()),
+        "renders": works,
+        "meets_goals": {
+            "every_count_renders": all(works.values()),
+            "r_squared_min": fit["r_squared"] >= GOALS["r_squared_min"],
+            "max_relative_deviation": fit["max_relative_deviation"] <= GOALS["max_relative_deviation"],
+        },
+        "light_group_nodes": nodes,
+        "light_group_nodes_per_scene": {key: nodes["functional"] * int(key) for key in names},
+        "warmup_seconds": warm,
+        "cycles_errors": errors,
+        "check_renders": checks,
+    }
+
+
+if __name__ == "__main__":
+    common.main(NAME, run)

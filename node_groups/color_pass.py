@@ -1,0 +1,98 @@
+"""The colour pass: a compositor group that shows sRGB and gamma encoding, their classic
+mistakes, storage quantisation and colour-vision deficiencies on any render.
+
+Input ``Display`` is the image as the user's view transform shows it (display-encoded, from
+the Convert to Display / Convert Colorspace node in front of the group). Every pixel's
+display-linear value x = clip(srgb_decode(Display), 0, 1) is then
+  1. seen by the chosen colour-vision model (a 3x3 matrix, or Brettel's two half-planes),
+  2. stored with N bits in LINEAR or SRGB storage encoding (N = 0: not quantised),
+  3. shown with the chosen encoding, giving the display code c,
+and the group outputs srgb_decode(c), so that the scene's 'Standard' view writes c.
+
+The graph is generated for the pass's settings (only the steps in use), so the numbers it
+holds are the pass's own and nothing is computed that is not shown.
+"""
+
+from ..addon import compat
+from .builder import GroupSpec, Socket
+from .srgb import decode, encode
+
+COLOR_PASS_NAME = "Shading Lab Color Pass"
+
+_ZERO = (0.0, 0.0, 0.0)
+_ONE = (1.0, 1.0, 1.0)
+
+
+def clip01(g, color):
+    return g.vmath("MINIMUM", g.vmath("MAXIMUM", color, _ZERO), _ONE)
+
+
+def apply_matrix(g, matrix, color):
+    """matrix @ color, one dot product per row."""
+    rows = [g.vmath("DOT_PRODUCT", color, tuple(row)) for row in matrix]
+    return g.combine_xyz(*rows).out
+
+
+def _vision(g, x, cvd):
+    matrix_1, matrix_2, normal = cvd
+    first = apply_matrix(g, matrix_1, x)
+    if matrix_2 is None:
+        return first
+    second = apply_matrix(g, matrix_2, x)
+    behind = g.math("LESS_THAN", g.vmath("DOT_PRODUCT", x, tuple(normal)), 0.0)
+    return g.mix("VECTOR", behind, first, second)
+
+
+def _quantize(g, x, bits, storage_encoding):
+    levels = float(2**bits - 1)
+    stored = encode(g, x) if storage_encoding == "SRGB" else x
+    codes = g.vmath("FLOOR", g.vmath("MULTIPLY_ADD", stored, (levels,) * 3, (0.5,) * 3))
+    quantized = g.vmath("SCALE", codes, scale=1.0 / levels)
+    return decode(g, quantized) if storage_encoding == "SRGB" else quantized
+
+
+def _encoding(g, q, encoding, gamma, difference_gain):
+    if encoding == "SRGB":
+        return encode(g, q)
+    if encoding == "LINEAR":
+        return q
+    if encoding == "DOUBLE":
+        return encode(g, encode(g, q))
+    power = g.vmath("POWER", q, (1.0 / gamma,) * 3)
+    if encoding == "GAMMA":
+        return power
+    difference = g.vmath("ABSOLUTE", g.vmath("SUBTRACT", encode(g, q), power))
+    return clip01(g, g.vmath("SCALE", difference, scale=difference_gain))
+
+
+def _color_pass_graph(g, *, encoding, gamma, difference_gain, storage_bits, storage_encoding, cvd, cvd_label,
+                      compare):
+    display = g.input("Display")
+    g.frame("Display-linear x = clip(srgb_decode(display))")
+    x = clip01(g, decode(g, display))
+    if cvd is not None:
+        g.frame(f"Colour vision: {cvd_label}")
+        x = clip01(g, _vision(g, x, cvd))
+    if storage_bits:
+        g.frame(f"Storage: {storage_bits}-bit {storage_encoding}")
+        x = _quantize(g, x, storage_bits, storage_encoding)
+    g.frame(f"Encoding: {encoding}")
+    shown = decode(g, _encoding(g, x, encoding, gamma, difference_gain))
+    if compare is not None:
+        g.frame("Comparison: without the pass | with it")
+        shown = compat.record_split(g, left=decode(g, display), right=shown, position=compare)
+    g.frame(None)
+    g.output(Image=shown)
+
+
+COLOR_PASS = GroupSpec(
+    id="color_pass",
+    name=COLOR_PASS_NAME,
+    version=1,
+    tree_type="CompositorNodeTree",
+    inputs=(Socket("Display", "COLOR", (0.0, 0.0, 0.0, 1.0),
+                   description="The image as the view transform shows it (display-encoded sRGB)"),),
+    outputs=(Socket("Image", "COLOR", description="Scene-linear values the Standard view writes as the codes shown"),),
+    graph=_color_pass_graph,
+    description="Shading Lab colour pass: sRGB/gamma encoding, storage quantisation, colour-vision deficiency",
+)

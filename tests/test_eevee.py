@@ -1,0 +1,126 @@
+"""The Blinn-Phong group in EEVEE against the same scene in Cycles, pixel by pixel.
+
+EEVEE renders in a fresh Blender process (tests/scripts/eevee_render.py: it can abort the
+process where EGL is missing), all cases in one call; the scenes are built by that script's
+``build``, here for Cycles (exact settings, one sample at each pixel centre) and there for
+EEVEE (``exact_eevee``: one TAA sample, filter 0, high-quality normals). Pixels next to a
+silhouette are left out: there the two engines may cover a pixel by different surfaces.
+
+Where the difference comes from (docs/eevee.md): EEVEE's film is half float and, on Mesa
+llvmpipe, rounds toward zero (relative error up to 2^-10), and its positions and normals differ
+from Cycles' by about 1e-4. The measured worst case is below 2e-3 (p <= 32, L up to 2.5).
+"""
+
+import json
+import sys
+
+import numpy as np
+import pytest
+
+import helpers
+
+sys.path.insert(0, str(helpers.SCRIPTS))
+import eevee_render  # noqa: E402
+
+TOLERANCE_EEVEE = 1e-2
+"""max |EEVEE - Cycles| on pixels away from silhouettes, for p <= 32 (the issue's requirement)."""
+
+HALF_FILM_RELATIVE = 2.0**-10
+"""What the film alone may cost: one half-float ulp relative (llvmpipe rounds toward zero)."""
+
+SILHOUETTE_JUMP = 0.3
+"""A neighbour whose Cycles position is further than this (world units) is across an edge."""
+SILHOUETTE_MARGIN = 1
+"""Pixels within this many pixels of an edge are not compared."""
+
+CASE_NAMES = list(eevee_render.CASES)
+
+
+class _Report:
+    """Prints the measured errors after the test session (pytest calls this plugin's hook)."""
+
+    def __init__(self):
+        self.lines = []
+
+    def pytest_terminal_summary(self, terminalreporter):
+        if self.lines:
+            terminalreporter.section("EEVEE against Cycles")
+            for line in self.lines:
+                terminalreporter.write_line(line)
+
+
+@pytest.fixture(scope="module")
+def report(request):
+    plugin = _Report()
+    request.config.pluginmanager.register(plugin, "shading-lab-eevee-report")
+    yield plugin.lines
+    # stays registered: the summary is written after the module finishes
+
+
+@pytest.fixture(scope="module")
+def eevee_renders(tmp_path_factory):
+    """(output folder, report) of one EEVEE process rendering every case, or the reason it failed."""
+    out = tmp_path_factory.mktemp("eevee")
+    try:
+        helpers.run_blender("eevee_render.py", out, *CASE_NAMES, timeout=900)
+    except Exception as error:  # noqa: BLE001 - each test fails with it (never a skip)
+        return None, f"EEVEE could not render in a fresh process: {error}"
+    return out, json.loads((out / "report.json").read_text())
+
+
+def away_from_silhouettes(probes, jump=SILHOUETTE_JUMP, margin=SILHOUETTE_MARGIN):
+    """The hit pixels whose 8 neighbours hit too, on the same surface (no position jump),
+    shrunk by margin more pixels."""
+    hit, position = probes["hit"], probes["Position"]
+    height, width = hit.shape
+    padded_hit = np.pad(hit, 1, constant_values=False)
+    padded_position = np.pad(position, ((1, 1), (1, 1), (0, 0)), mode="edge")
+    edge = np.zeros_like(hit)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            window = (slice(1 + dy, 1 + dy + height), slice(1 + dx, 1 + dx + width))
+            edge |= padded_hit[window] != hit
+            edge |= np.linalg.norm(padded_position[window] - position, axis=-1) > jump
+    for _ in range(margin):
+        padded = np.pad(edge, 1)
+        edge = np.logical_or.reduce([padded[1 + dy:1 + dy + height, 1 + dx:1 + dx + width]
+                                     for dy in (-1, 0, 1) for dx in (-1, 0, 1)])
+    return hit & ~edge
+
+
+def test_eevee_process_uses_the_engine_id_of_this_blender(sl, eevee_renders):
+    out, result = eevee_renders
+    if out is None:
+        pytest.fail(result)
+    compat = sys.modules[f"{sl.__name__}.addon.compat"]
+    import bpy
+    assert result["version"] == bpy.app.version_string
+    assert result["engine"] == compat.EEVEE_ENGINE
+
+
+@pytest.mark.parametrize("case", CASE_NAMES)
+def test_eevee_matches_cycles(api, scene, eevee_renders, report, record_property, case):
+    out, result = eevee_renders
+    if out is None:
+        pytest.fail(result)
+    eevee_render.build(api, scene, case)
+    cycles, _ = helpers.render(scene, f"eevee-cycles-{case}")
+    probes = helpers.probe(scene, f"eevee-cycles-{case}")
+    compared = away_from_silhouettes(probes)
+    assert compared.sum() > 0.4 * compared.size, "most of the frame should be away from silhouettes"
+    eevee = helpers.load_pixels(out / f"{case}.exr")
+    assert eevee.shape == cycles.shape
+
+    reference = cycles[..., :3][compared].astype(np.float64)
+    error = np.abs(eevee[..., :3][compared] - reference)
+    worst = float(error.max())
+    relative = float((error / np.maximum(np.abs(reference), 0.05)).max())
+    film_bound = float((error - HALF_FILM_RELATIVE * np.abs(reference)).max())
+    record_property("eevee_max_error", worst)
+    report.append(f"{case:20s} max |EEVEE - Cycles| {worst:.2e}  (relative {relative:.1e}, beyond one "
+                  f"half ulp {max(film_bound, 0.0):.1e}; {compared.sum()} pixels, Cycles max "
+                  f"{reference.max():.2f}, EEVEE render {result['times'][case]:.1f} s)")
+    assert reference.max() > 0.05, "the Cycles render should not be black"
+    assert worst <= TOLERANCE_EEVEE, (
+        f"{case}: max |EEVEE - Cycles| = {worst:.3g} > {TOLERANCE_EEVEE} on {compared.sum()} pixels "
+        f"away from silhouettes")
