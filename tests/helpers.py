@@ -295,3 +295,54 @@ def add_uv_plane(scene, material, *, size=(2.0, 2.0), name="Screen"):
     for loop, coordinate in zip(uv.data, ((0, 0), (1, 0), (1, 1), (0, 1))):
         loop.uv = coordinate
     return _link(scene, mesh, material, (0.0, 0.0, 0.0), name)
+
+
+# -- Dumps, to check that the add-on puts things back exactly -----------------------------------
+_SKIPPED_PROPERTIES = {"rna_type", "select", "is_active_output", "dimensions", "internal_links", "bl_static_type"}
+
+
+def dump_rna(struct, depth=0):
+    """The struct's writable simple properties (and its sockets' values), comparable with ==."""
+    dump = {}
+    for prop in struct.bl_rna.properties:
+        key = prop.identifier
+        if key in _SKIPPED_PROPERTIES:
+            continue
+        value = getattr(struct, key, None)
+        if prop.type in {"BOOLEAN", "INT", "FLOAT", "STRING", "ENUM"}:
+            dump[key] = tuple(value) if hasattr(value, "__len__") and not isinstance(value, str) else value
+            if isinstance(dump[key], set):
+                dump[key] = sorted(dump[key])
+        elif prop.type == "POINTER" and value is not None and depth < 2 and key not in ("id_data", "parent"):
+            dump[key] = value.name if isinstance(value, bpy.types.ID) else dump_rna(value, depth + 1)
+    return dump
+
+
+def dump_tree(tree):
+    if tree is None:
+        return None
+    nodes = {}
+    for node in tree.nodes:
+        nodes[node.name] = {
+            "node": dump_rna(node),
+            "inputs": [dump_rna(socket) for socket in node.inputs],
+            "outputs": [dump_rna(socket) for socket in node.outputs],
+            "custom": sorted(node.keys()),
+        }
+    links = sorted((link.from_node.name, link.from_socket.identifier, link.to_node.name, link.to_socket.identifier)
+                   for link in tree.links)
+    return {"name": tree.name, "nodes": nodes, "links": links}
+
+
+def dump_compositing(scene):
+    """Everything the colour pass may touch: the compositor, view and stamp settings, groups."""
+    return {
+        "compositor": dump_tree(scene.compositing_node_group if hasattr(scene, "compositing_node_group")
+                                else scene.node_tree),
+        "use_nodes": getattr(scene, "use_nodes", None) if not hasattr(scene, "compositing_node_group") else None,
+        "view": dump_rna(scene.view_settings),
+        "display": scene.display_settings.display_device,
+        "stamp": (scene.render.use_stamp_note, scene.render.stamp_note_text, scene.render.use_stamp),
+        "groups": sorted(group.name for group in bpy.data.node_groups),
+        "custom": sorted(scene.keys()),
+    }

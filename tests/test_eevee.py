@@ -11,9 +11,11 @@ llvmpipe, rounds toward zero (relative error up to 2^-10), and its positions and
 from Cycles' by about 1e-4. The measured worst case is below 2e-3 (p <= 32, L up to 2.5).
 """
 
+import importlib
 import json
 import sys
 
+import bpy
 import numpy as np
 import pytest
 
@@ -92,8 +94,7 @@ def test_eevee_process_uses_the_engine_id_of_this_blender(sl, eevee_renders):
     out, result = eevee_renders
     if out is None:
         pytest.fail(result)
-    compat = sys.modules[f"{sl.__name__}.addon.compat"]
-    import bpy
+    compat = importlib.import_module(f"{sl.__name__}.addon.compat")
     assert result["version"] == bpy.app.version_string
     assert result["engine"] == compat.EEVEE_ENGINE
 

@@ -1,0 +1,144 @@
+"""Run every Shading Lab benchmark; write bench/results/<name>.json and bench/results/README.md.
+
+    .venv/bin/python bench/run.py [--quick] [--only NAME ...] [--results DIR]
+
+Each benchmark runs in its own fresh process of the Blender whose Python runs this script
+(.venv: bpy 5.0.1, .venv-4.5: bpy 4.5.17). Ratios are measured side by side within one run.
+"""
+
+import argparse
+import datetime
+import json
+import os
+import pathlib
+import subprocess
+import sys
+import time
+
+BENCH = pathlib.Path(__file__).resolve().parent
+BENCHMARKS = (
+    ("material_cost", "bench_material_cost.py"),
+    ("light_scaling", "bench_light_scaling.py"),
+    ("enable_time", "bench_enable_time.py"),
+)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quick", action="store_true", help="fewer repeats (a smoke run)")
+    parser.add_argument("--only", nargs="*", choices=[name for name, _ in BENCHMARKS])
+    parser.add_argument("--results", type=pathlib.Path, default=BENCH / "results")
+    args = parser.parse_args()
+    args.results.mkdir(parents=True, exist_ok=True)
+    failed = []
+    for name, module in BENCHMARKS:
+        if args.only and name not in args.only:
+            continue
+        out = args.results / f"{name}.json"
+        command = [sys.executable, str(BENCH / module), "--out", str(out)] + (["--quick"] if args.quick else [])
+        print(f"== {name} ({module}{', quick' if args.quick else ''})", flush=True)
+        start = time.perf_counter()
+        result = subprocess.run(command, capture_output=True, text=True)
+        print(f"   {time.perf_counter() - start:.0f} s, exit {result.returncode}", flush=True)
+        if result.returncode != 0:
+            failed.append(name)
+            (args.results / f"{name}.log").write_text(result.stdout + "\n--- stderr ---\n" + result.stderr)
+            print(result.stderr[-3000:], file=sys.stderr)
+    results = {}
+    for name, _module in BENCHMARKS:
+        path = args.results / f"{name}.json"
+        if path.exists():
+            results[name] = json.loads(path.read_text())
+    (args.results / "README.md").write_text(readme(results))
+    print((args.results / "README.md").read_text())
+    return 1 if failed else 0
+
+
+def _fmt(value, digits=3):
+    return f"{value:.{digits}g}" if isinstance(value, float) else str(value)
+
+
+def _status(ok):
+    return "meets goal" if ok else "**misses goal**"
+
+
+def readme(results: dict) -> str:
+    first = next(iter(results.values()), {})
+    lines = [
+        "# Shading Lab benchmarks",
+        "",
+        "Written by `bench/run.py`; the numbers of each benchmark are in `<name>.json` next to this file.",
+        "",
+        "| | |",
+        "|---|---|",
+        f"| Date | {first.get('date', datetime.datetime.now().isoformat(timespec='seconds'))} |",
+        f"| Blender | {first.get('blender', '?')} (Python {first.get('python', '?')}) |",
+        f"| CPU | {first.get('cpu', '?')}, {first.get('cpu_count', os.cpu_count())} logical CPUs |",
+        f"| Load average at start | "
+        + ", ".join(f"{name}: {r['load_average_at_start'][0]:.2f}" for name, r in results.items()
+                    if "load_average_at_start" in r) + " |",
+        f"| Mode | {'quick' if any(r.get('quick') for r in results.values()) else 'full'} |",
+        "",
+        "Render times: Cycles CPU, 512x512, 16 samples, adaptive sampling and denoising off, F12 render "
+        "(scene sync and shader compile included, scene building not); variants rendered in rotating "
+        "order in one process; ratio = median(A) / median(B) (the median of per-repeat ratios and its "
+        "range in brackets).",
+        "",
+        "| Benchmark | Measure | Measured | Goal | Status |",
+        "|---|---|---|---|---|",
+    ]
+    material = results.get("material_cost")
+    if material:
+        s = material["seconds"]
+        for key, label in (("blinn_phong_over_principled", "Blinn-Phong / Principled BSDF"),
+                           ("blinn_phong_over_emission", "Blinn-Phong / flat Emission")):
+            r = material["ratios"][key]
+            lines.append(f"| 1. material cost | {label} render time | {r['ratio_of_medians']:.2f} "
+                         f"({r['median_pair_ratio']:.2f}, {r['min_pair_ratio']:.2f}-{r['max_pair_ratio']:.2f}) "
+                         f"| <= {material['goals'][key]} | {_status(material['meets_goals'][key])} |")
+        lines.append(f"| 1. material cost | median seconds: Blinn-Phong / Principled / Emission "
+                     f"(n = {s['blinn_phong']['n']}) | {s['blinn_phong']['median']:.3f} / "
+                     f"{s['principled']['median']:.3f} / {s['emission']['median']:.3f} | | |")
+        nodes = material["light_group_nodes"]
+        lines.append(f"| 1. material cost | nodes per light (\"Shading Lab Light\") | {nodes['functional']} "
+                     f"functional ({nodes['total']} with frames and group in/out; +{nodes['nested_group_nodes']} "
+                     f"in its nested sRGB group) | | |")
+        errors = sorted({e.split('|', 1)[-1].strip() for v in material["cycles_errors"].values() for e in v})
+        if errors:
+            lines.append(f"| 1. material cost | Cycles errors | {'; '.join(errors)} | none | **fails** |")
+    scaling = results.get("light_scaling")
+    if scaling:
+        per = ", ".join(f"{k}: {v:.3f} s" for k, v in scaling["median_seconds"].items())
+        lines.append(f"| 2. light scaling | median render time per light count (n = {scaling['settings']['repeats']}) "
+                     f"| {per} | near-linear | |")
+        fit = scaling["linear_fit"]
+        lines.append(f"| 2. light scaling | linear fit t = a + b N | a = {fit['intercept_s']:.3f} s, "
+                     f"b = {fit['slope_s_per_light'] * 1000:.1f} ms/light, R^2 = {fit['r_squared']:.4f}, "
+                     f"max deviation {fit['max_relative_deviation'] * 100:.1f} % | R^2 >= "
+                     f"{scaling['goals']['r_squared_min']}, deviation <= "
+                     f"{scaling['goals']['max_relative_deviation'] * 100:.0f} % | "
+                     f"{_status(scaling['meets_goals']['r_squared_min'] and scaling['meets_goals']['max_relative_deviation'])} |")
+        renders = ", ".join(f"{k}: {'ok' if ok else 'FAILS'}" for k, ok in scaling["renders"].items())
+        lines.append(f"| 2. light scaling | every count renders correctly | {renders} | all ok | "
+                     f"{_status(scaling['every_count_renders'])} |")
+        errors = sorted({e.split('|', 1)[-1].strip() for v in scaling["cycles_errors"].values() for e in v})
+        if errors:
+            lines.append(f"| 2. light scaling | Cycles errors | {'; '.join(errors)} | none | **fails** |")
+    enable = results.get("enable_time")
+    if enable:
+        r = enable["register_ms"]
+        lines.append(f"| 3. enable time | register() (first call, package imported; n = {r['n']} processes) "
+                     f"| {r['median']:.1f} ms (min {r['min']:.1f}, max {r['max']:.1f}) | <= "
+                     f"{enable['goals']['register_ms']:.0f} ms | {_status(enable['meets_goals']['register_ms'])} |")
+        w = enable["warm_register_ms"]
+        lines.append(f"| 3. enable time | register() again after unregister | {w['median']:.3f} ms | | |")
+        e = enable["first_enable_ms"]
+        lines.append(f"| 3. enable time | first addon_enable, import included (n = {e['n']} processes) "
+                     f"| {e['median']:.0f} ms (min {e['min']:.0f}, max {e['max']:.0f}) | | |")
+    lines += ["", "Benchmark wall times: " + ", ".join(
+        f"{name} {r.get('benchmark_seconds', 0):.0f} s" for name, r in results.items()), ""]
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
