@@ -70,7 +70,13 @@ def note(settings: dict) -> str:
     return "Shading Lab colour pass: " + ", ".join(parts)
 
 
-def _graph_parameters(settings: dict) -> dict:
+def _is_plain_standard(view: dict) -> bool:
+    """The user's view is Standard with nothing on top: the pass needs no view-transform node."""
+    return (view["view_transform"] == "Standard" and view["look"] == "None" and view["exposure"] == 0.0
+            and view["gamma"] == 1.0)
+
+
+def _graph_parameters(settings: dict, view: dict) -> dict:
     vision = label = None
     if settings["deficiency"] is not None:
         matrix_1, matrix_2, normal = cvd.simulation_parameters(
@@ -79,7 +85,7 @@ def _graph_parameters(settings: dict) -> dict:
                   tuple(map(float, normal)) if normal is not None else None)
         method = cvd.resolve_method(settings["deficiency"], settings["severity"], settings["method"])
         label = f"{settings['deficiency']} {settings['severity']:g} ({method})"
-    return dict(encoding=settings["encoding"], gamma=settings["gamma"],
+    return dict(encoded_input=not _is_plain_standard(view), encoding=settings["encoding"], gamma=settings["gamma"],
                 difference_gain=settings["difference_gain"], storage_bits=settings["storage_bits"],
                 storage_encoding=settings["storage_encoding"], cvd=vision, cvd_label=label,
                 compare=settings["compare"])
@@ -102,7 +108,8 @@ def apply(scene, settings: dict):
     record = state(scene)
     if record is None:
         _check_can_add(scene)
-    parameters = _graph_parameters(settings)  # may import colour-science: before any change
+    view = record["view"] if record else _user_view(scene)
+    parameters = _graph_parameters(settings, view)  # may import colour-science: before any change
     build_for_scene(pass_spec.COLOR_PASS, scene, **parameters)
     if record is None:
         record = _insert(scene)
@@ -137,7 +144,8 @@ def _insert(scene) -> dict:
     source = output.links[0].from_socket
     record["link"] = {"from_node": source.node.name, "from_socket": source.identifier,
                       "to_node": output.node.name, "to_socket": output.identifier}
-    view_nodes = compat.view_transform_nodes(tree, record["view"], scene.display_settings.display_device)
+    view_nodes = [] if _is_plain_standard(record["view"]) else compat.view_transform_nodes(
+        tree, record["view"], scene.display_settings.display_device)
     group = tree.nodes.new("CompositorNodeGroup")
     group.node_tree = scene_tree(pass_spec.COLOR_PASS, scene)
     group.label = group.name = "Shading Lab Color Pass"
@@ -147,7 +155,8 @@ def _insert(scene) -> dict:
         node[NODE_KEY] = "pass" if node is group else "view"
         node.location = (x - 260.0 * offset, y - 200.0)
     tree.links.new(source, chain[0].inputs[0])
-    tree.links.new(view_nodes[-1].outputs[0], group.inputs["Display"])
+    for before, after in zip(chain, chain[1:]):
+        tree.links.new(before.outputs[0], after.inputs[0])
     tree.links.new(group.outputs["Image"], output)
     view = scene.view_settings
     view.view_transform, view.look, view.exposure, view.gamma = "Standard", "None", 0.0, 1.0

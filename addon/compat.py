@@ -73,8 +73,8 @@ def remove_compositor(scene, state):
 
 def view_transform_nodes(tree, view_settings, display_device):
     """Nodes applying the scene's exposure, view transform, look and gamma to scene-linear
-    input, giving display-encoded values (what the view shows), linked in a chain; returns
-    them in order. 5.x: Convert to Display does the view and look (its exposure and gamma
+    input, giving display-encoded values (what the view shows), in the order they must be
+    linked. 5.x: Convert to Display does the view and look (its exposure and gamma
     are read-only); 4.5: Convert Colorspace to the view's display colour space."""
     nodes = []
     if view_settings["exposure"] != 0.0:
@@ -92,8 +92,6 @@ def view_transform_nodes(tree, view_settings, display_device):
     if view_settings["gamma"] != 1.0:
         clipped = _vector_math(tree, "MAXIMUM", (0.0, 0.0, 0.0))
         nodes += [clipped, _vector_math(tree, "POWER", (1.0 / view_settings["gamma"],) * 3)]
-    for before, after in zip(nodes, nodes[1:]):
-        tree.links.new(before.outputs[0], after.inputs[0])
     return nodes
 
 

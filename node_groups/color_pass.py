@@ -1,13 +1,14 @@
 """The colour pass: a compositor group that shows sRGB and gamma encoding, their classic
 mistakes, storage quantisation and colour-vision deficiencies on any render.
 
-Input ``Display`` is the image as the user's view transform shows it (display-encoded, from
-the Convert to Display / Convert Colorspace node in front of the group). Every pixel's
-display-linear value x = clip(srgb_decode(Display), 0, 1) is then
+Input ``Image`` is the render; for any view but a plain 'Standard' it comes display-encoded,
+from the view-transform nodes in front of the group (``encoded_input``). Every pixel's
+display-linear value x (clip(srgb_decode(Image), 0, 1), or clip(Image, 0, 1)) is then
   1. seen by the chosen colour-vision model (a 3x3 matrix, or Brettel's two half-planes),
   2. stored with N bits in LINEAR or SRGB storage encoding (N = 0: not quantised),
   3. shown with the chosen encoding, giving the display code c,
-and the group outputs srgb_decode(c), so that the scene's 'Standard' view writes c.
+and the group outputs srgb_decode(c), so that the scene's 'Standard' view writes c (written
+without the decode where it cancels an encode: exact, and cheaper).
 
 The graph is generated for the pass's settings (only the steps in use), so the numbers it
 holds are the pass's own and nothing is computed that is not shown.
@@ -51,25 +52,30 @@ def _quantize(g, x, bits, storage_encoding):
     return decode(g, quantized) if storage_encoding == "SRGB" else quantized
 
 
-def _encoding(g, q, encoding, gamma, difference_gain):
+def _shown(g, q, encoding, gamma, difference_gain):
+    """srgb_decode(code) for the encoding's display code of q."""
     if encoding == "SRGB":
-        return encode(g, q)
-    if encoding == "LINEAR":
         return q
     if encoding == "DOUBLE":
-        return encode(g, encode(g, q))
+        return encode(g, q)
+    if encoding == "LINEAR":
+        return decode(g, q)
     power = g.vmath("POWER", q, (1.0 / gamma,) * 3)
     if encoding == "GAMMA":
-        return power
+        return decode(g, power)
     difference = g.vmath("ABSOLUTE", g.vmath("SUBTRACT", encode(g, q), power))
-    return clip01(g, g.vmath("SCALE", difference, scale=difference_gain))
+    return decode(g, clip01(g, g.vmath("SCALE", difference, scale=difference_gain)))
 
 
-def _color_pass_graph(g, *, encoding, gamma, difference_gain, storage_bits, storage_encoding, cvd, cvd_label,
-                      compare):
-    display = g.input("Display")
-    g.frame("Display-linear x = clip(srgb_decode(display))")
-    x = clip01(g, decode(g, display))
+def _color_pass_graph(g, *, encoded_input, encoding, gamma, difference_gain, storage_bits, storage_encoding, cvd,
+                      cvd_label, compare):
+    if encoded_input:
+        g.frame("Display-linear x = clip(srgb_decode(image))")
+        unprocessed = decode(g, g.input("Image"))
+    else:
+        g.frame("Display-linear x = clip(image)")
+        unprocessed = g.input("Image")
+    x = clip01(g, unprocessed)
     if cvd is not None:
         g.frame(f"Colour vision: {cvd_label}")
         x = clip01(g, _vision(g, x, cvd))
@@ -77,10 +83,10 @@ def _color_pass_graph(g, *, encoding, gamma, difference_gain, storage_bits, stor
         g.frame(f"Storage: {storage_bits}-bit {storage_encoding}")
         x = _quantize(g, x, storage_bits, storage_encoding)
     g.frame(f"Encoding: {encoding}")
-    shown = decode(g, _encoding(g, x, encoding, gamma, difference_gain))
+    shown = _shown(g, x, encoding, gamma, difference_gain)
     if compare is not None:
         g.frame("Comparison: without the pass | with it")
-        shown = compat.record_split(g, left=decode(g, display), right=shown, position=compare)
+        shown = compat.record_split(g, left=unprocessed, right=shown, position=compare)
     g.frame(None)
     g.output(Image=shown)
 
@@ -90,8 +96,8 @@ COLOR_PASS = GroupSpec(
     name=COLOR_PASS_NAME,
     version=1,
     tree_type="CompositorNodeTree",
-    inputs=(Socket("Display", "COLOR", (0.0, 0.0, 0.0, 1.0),
-                   description="The image as the view transform shows it (display-encoded sRGB)"),),
+    inputs=(Socket("Image", "COLOR", (0.0, 0.0, 0.0, 1.0),
+                   description="The render (display-encoded when a view transform node comes first)"),),
     outputs=(Socket("Image", "COLOR", description="Scene-linear values the Standard view writes as the codes shown"),),
     graph=_color_pass_graph,
     description="Shading Lab colour pass: sRGB/gamma encoding, storage quantisation, colour-vision deficiency",

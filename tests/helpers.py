@@ -346,3 +346,35 @@ def dump_compositing(scene):
         "groups": sorted(group.name for group in bpy.data.node_groups),
         "custom": sorted(scene.keys()),
     }
+
+
+# -- Known colours through the compositor --------------------------------------------------------
+def known_colors_scene(scene, rgb):
+    """An orthographic view of a plane whose emission shows rgb texel for pixel."""
+    height, width = rgb.shape[:2]
+    exact_cycles(scene, width, height)
+    image = bpy.data.images.new("Known colours", width, height, float_buffer=True, alpha=True)
+    pixels = np.concatenate([rgb, np.ones((height, width, 1))], axis=-1)[::-1]
+    image.pixels.foreach_set(pixels.astype(np.float32).ravel())
+    material = bpy.data.materials.new("Known colours")
+    if material.node_tree is None:
+        material.use_nodes = True
+    tree = material.node_tree
+    tree.nodes.clear()
+    texture = tree.nodes.new("ShaderNodeTexImage")
+    texture.image = image
+    texture.interpolation = "Closest"
+    texture.extension = "EXTEND"
+    emission = tree.nodes.new("ShaderNodeEmission")
+    output = tree.nodes.new("ShaderNodeOutputMaterial")
+    tree.links.new(texture.outputs["Color"], emission.inputs["Color"])
+    tree.links.new(emission.outputs[0], output.inputs["Surface"])
+    aspect = height / width
+    add_uv_plane(scene, material, size=(2.0, 2.0 * aspect))
+    add_camera(scene, (0.0, 0.0, 5.0), ortho_scale=2.0)
+    return rgb
+
+
+def render_codes(scene, name, color_depth="8"):
+    pixels, path = render(scene, name, file_format="PNG", color_depth=color_depth)
+    return pixels[..., :3], path

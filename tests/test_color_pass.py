@@ -2,12 +2,9 @@
 against the contract computed with colour-science's own sRGB functions."""
 
 import importlib
-import math
 
-import bpy
 import numpy as np
 import pytest
-from PIL import Image as PILImage
 
 import helpers
 from conftest import PACKAGE
@@ -28,32 +25,6 @@ def known_linear_colors():
     rng = np.random.default_rng(7)
     rgb = np.stack([values, rng.permutation(values), values[::-1]], axis=-1)
     return rgb.reshape(HEIGHT, WIDTH, 3)
-
-
-def known_colors_scene(scene, rgb):
-    """An orthographic view of a plane whose emission shows rgb texel for pixel."""
-    height, width = rgb.shape[:2]
-    helpers.exact_cycles(scene, width, height)
-    image = bpy.data.images.new("Known colours", width, height, float_buffer=True, alpha=True)
-    pixels = np.concatenate([rgb, np.ones((height, width, 1))], axis=-1)[::-1]
-    image.pixels.foreach_set(pixels.astype(np.float32).ravel())
-    material = bpy.data.materials.new("Known colours")
-    if material.node_tree is None:
-        material.use_nodes = True
-    tree = material.node_tree
-    tree.nodes.clear()
-    texture = tree.nodes.new("ShaderNodeTexImage")
-    texture.image = image
-    texture.interpolation = "Closest"
-    texture.extension = "EXTEND"
-    emission = tree.nodes.new("ShaderNodeEmission")
-    output = tree.nodes.new("ShaderNodeOutputMaterial")
-    tree.links.new(texture.outputs["Color"], emission.inputs["Color"])
-    tree.links.new(emission.outputs[0], output.inputs["Surface"])
-    aspect = height / width
-    helpers.add_uv_plane(scene, material, size=(2.0, 2.0 * aspect))
-    helpers.add_camera(scene, (0.0, 0.0, 5.0), ortho_scale=2.0)
-    return rgb
 
 
 def encode(x):
@@ -83,11 +54,6 @@ def contract(x, encoding="SRGB", gamma=2.2, difference_gain=10.0, storage_bits=0
     return np.floor(255.0 * code + 0.5)
 
 
-def render_codes(scene, name, color_depth="8"):
-    pixels, path = helpers.render(scene, name, file_format="PNG", color_depth=color_depth)
-    return pixels[..., :3], path
-
-
 def assert_codes(actual_unit, expected_codes, name):
     actual = np.floor(actual_unit * 255.0 + 0.5)
     difference = np.abs(actual - expected_codes)
@@ -103,36 +69,36 @@ STORAGE = [(0, "SRGB"), (2, "LINEAR"), (2, "SRGB"), (5, "LINEAR"), (5, "SRGB"), 
 @pytest.mark.parametrize("storage_bits,storage_encoding", STORAGE)
 @pytest.mark.parametrize("encoding", ENCODINGS)
 def test_every_mode_follows_the_contract(api, scene, encoding, storage_bits, storage_encoding):
-    rgb = known_colors_scene(scene, known_linear_colors())
+    rgb = helpers.known_colors_scene(scene, known_linear_colors())
     settings = dict(encoding=encoding, storage_bits=storage_bits, storage_encoding=storage_encoding)
     if encoding == "GAMMA":
         settings["gamma"] = 1.8
     api.color_pass(scene, **settings)
-    codes, _ = render_codes(scene, f"pass-{encoding}-{storage_bits}-{storage_encoding}")
+    codes, _ = helpers.render_codes(scene, f"pass-{encoding}-{storage_bits}-{storage_encoding}")
     assert_codes(codes, contract(rgb, **settings), f"{encoding} {storage_bits}-bit {storage_encoding}")
 
 
 def test_pass_is_neutral_in_srgb_mode(api, scene):
-    rgb = known_colors_scene(scene, known_linear_colors())
-    plain, _ = render_codes(scene, "without-pass")
+    rgb = helpers.known_colors_scene(scene, known_linear_colors())
+    plain, _ = helpers.render_codes(scene, "without-pass")
     api.color_pass(scene)
-    with_pass, _ = render_codes(scene, "with-srgb-pass")
+    with_pass, _ = helpers.render_codes(scene, "with-srgb-pass")
     assert_codes(with_pass, np.floor(plain * 255 + 0.5), "SRGB pass against no pass")
     assert_codes(plain, contract(rgb), "Blender's own Standard view")
 
 
 @pytest.mark.parametrize("view", ["AgX", "Filmic"])
 def test_other_view_transforms(api, scene, view):
-    known_colors_scene(scene, known_linear_colors())
+    helpers.known_colors_scene(scene, known_linear_colors())
     scene.view_settings.view_transform = view
-    reference, _ = render_codes(scene, f"{view}-reference", color_depth="16")  # decoded to linear
+    reference, _ = helpers.render_codes(scene, f"{view}-reference", color_depth="16")  # decoded to linear
     api.color_pass(scene)
-    srgb_mode, _ = render_codes(scene, f"{view}-srgb")
+    srgb_mode, _ = helpers.render_codes(scene, f"{view}-srgb")
     assert_codes(srgb_mode, np.floor(255 * encode(np.clip(reference, 0, 1)) + 0.5), f"{view} SRGB mode")
     for settings in (dict(encoding="GAMMA"), dict(encoding="LINEAR", storage_bits=5, storage_encoding="LINEAR"),
                      dict(encoding="DOUBLE")):
         api.color_pass(scene, **dict(api_defaults(), **settings))
-        codes, _ = render_codes(scene, f"{view}-{settings['encoding']}")
+        codes, _ = helpers.render_codes(scene, f"{view}-{settings['encoding']}")
         assert_codes(codes, contract(reference, **settings), f"{view} {settings}")
     assert scene.view_settings.view_transform == "Standard"
     api.remove_color_pass(scene)
@@ -144,9 +110,9 @@ def api_defaults():
 
 
 def test_split_comparison(api, scene):
-    rgb = known_colors_scene(scene, known_linear_colors())
+    rgb = helpers.known_colors_scene(scene, known_linear_colors())
     api.color_pass(scene, encoding="LINEAR", compare=0.5)
-    codes, _ = render_codes(scene, "split")
+    codes, _ = helpers.render_codes(scene, "split")
     margin = 2  # the split line's own pixels
     left, right = slice(0, WIDTH // 2 - margin), slice(WIDTH // 2 + margin, WIDTH)
     assert_codes(codes[:, left], contract(rgb[:, left]), "left of the split: without the pass")

@@ -12,13 +12,13 @@ import numpy as np
 import pytest
 
 from conftest import PACKAGE
+from cvd_reference import (BRETTEL_VS_DALTONLENS_0_1_5, CODES, LINEAR, TOLERANCE_CODES_BRETTEL_VS_DALTONLENS,
+                           TOLERANCE_CODES_VIENOT_VS_DALTONLENS, daltonlens_linear)
 
 cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
 srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
 colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
 
-TOLERANCE_CODES_VIENOT_VS_DALTONLENS = 2
-TOLERANCE_CODES_BRETTEL_VS_DALTONLENS = 2
 TOLERANCE_LINEAR_BRETTEL_VS_DALTONLENS_0_1_5 = 0.012
 TOLERANCE_CHECK_VALUE = 5e-6  # check values printed with 5 decimals
 TOLERANCE_XY_4_DECIMALS = 5e-5
@@ -38,18 +38,6 @@ SUPPORTED = [(deficiency, method) for deficiency in DICHROMACIES
              if (deficiency, method) != ("TRITAN", "VIENOT1999")] + [("ACHROMAT", "AUTO")]
 
 
-def cube_and_greys():
-    """A 16x16x16 cube of 8-bit sRGB codes plus the 256 greys, uint8 (N, 3)."""
-    levels = np.linspace(0, 255, 16).astype(np.uint8)
-    cube = np.stack(np.meshgrid(levels, levels, levels, indexing="ij"), axis=-1)
-    greys = np.repeat(np.arange(256, dtype=np.uint8)[:, np.newaxis], 3, axis=1)
-    return np.concatenate([cube.reshape(-1, 3), greys])
-
-
-CODES = cube_and_greys()
-LINEAR = srgb.srgb_decode(CODES / 255)
-
-
 @pytest.fixture(scope="module")
 def colour():
     """colour-science as cvd imports it (Brettel and Machado need it)."""
@@ -59,15 +47,6 @@ def colour():
 @pytest.fixture(scope="module")
 def daltonlens_simulate():
     return importlib.import_module("daltonlens.simulate")
-
-
-def daltonlens_linear(simulator, deficiency):
-    """DaltonLens 0.1.5's float output, before its truncating uint8 cast."""
-    from daltonlens import convert, simulate
-
-    linear = convert.linearRGB_from_sRGB(convert.as_float32(CODES[np.newaxis]))
-    deficiency = simulate.Deficiency[deficiency]
-    return simulator._simulate_cvd_linear_rgb(linear, deficiency, 1.0)[0]
 
 
 def as_codes(linear):
@@ -109,12 +88,6 @@ def test_vienot_matches_daltonlens_0_1_5(daltonlens_simulate, deficiency):
     theirs = as_codes(daltonlens_linear(simulator, deficiency))
     ours = cvd.simulate_srgb8(CODES, deficiency, 1.0, "VIENOT1999")
     assert code_difference(ours, theirs).max() <= TOLERANCE_CODES_VIENOT_VS_DALTONLENS
-
-
-# Minimum share of colours within 2 codes of DaltonLens 0.1.5 and the largest
-# difference in codes, as measured on this cube (and on all 2^24 colours).
-BRETTEL_VS_DALTONLENS_0_1_5 = {"PROTAN": (0.98, 16), "DEUTAN": (0.99, 9),
-                               "TRITAN": (0.93, 21)}
 
 
 @pytest.mark.parametrize("deficiency", DICHROMACIES)
