@@ -1,0 +1,353 @@
+"""Render the lecture's figures with Shading Lab into a folder, with a contact sheet and an
+index.html:
+
+    .venv/bin/python examples/lecture_figures.py [--out DIR]          (default: out/)
+    blender -b -P examples/lecture_figures.py -- --out DIR
+
+Uses only the add-on's API for what is rendered; Pillow (from the development environment)
+lays out panels and writes the captions.
+"""
+
+import argparse
+import html
+import importlib
+import math
+import pathlib
+import sys
+import tempfile
+import time
+
+import bpy
+import numpy as np
+from PIL import Image, ImageDraw, ImageFont
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))  # the suite's loader: the extension from this checkout
+
+
+def load_api():
+    """The installed extension's API if Blender has one, else the checkout's."""
+    for name in list(sys.modules):
+        if name.startswith("bl_ext.") and name.endswith(".shading_lab"):
+            return importlib.import_module(f"{name}.api")
+    import extension_loader
+
+    extension_loader.add_checkout_repository()
+    return importlib.import_module(f"{extension_loader.enable().__name__}.api")
+
+
+api = load_api()
+PANEL = (256, 256)
+FONT = ImageFont.load_default()
+
+
+# -- rendering ----------------------------------------------------------------------------------
+def new_scene(width=PANEL[0], height=PANEL[1], samples=8):
+    bpy.ops.wm.read_homefile(use_factory_startup=True, use_empty=True)
+    scene = bpy.context.scene
+    scene.render.engine = "CYCLES"
+    scene.cycles.samples = samples
+    scene.cycles.use_denoising = False
+    scene.render.resolution_x, scene.render.resolution_y = width, height
+    scene.render.resolution_percentage = 100
+    scene.render.dither_intensity = 0.0
+    scene.view_settings.view_transform = "Standard"
+    scene.world = None
+    return scene
+
+
+def render(scene):
+    """The render as its 8-bit PNG's codes (H, W, 3) uint8."""
+    path = pathlib.Path(tempfile.mkdtemp(prefix="shading-lab-figure-")) / "render.png"
+    scene.render.image_settings.file_format = "PNG"
+    scene.render.image_settings.color_mode = "RGB"
+    scene.render.image_settings.color_depth = "8"
+    scene.render.filepath = str(path)
+    bpy.ops.render.render(write_still=True, scene=scene.name)
+    return np.asarray(Image.open(path).convert("RGB"))
+
+
+def add(scene, obj):
+    scene.collection.objects.link(obj)
+    return obj
+
+
+def sphere(scene, material, location=(0.0, 0.0, 0.0), radius=1.0):
+    bpy.ops.mesh.primitive_uv_sphere_add(segments=64, ring_count=32, radius=radius, location=location)
+    obj = bpy.context.active_object
+    bpy.ops.object.shade_smooth()
+    obj.data.materials.append(material)
+    return obj
+
+
+def floor(scene, material, size=12.0, z=-1.0):
+    bpy.ops.mesh.primitive_plane_add(size=size, location=(0.0, 0.0, z))
+    bpy.context.active_object.data.materials.append(material)
+
+
+def camera(scene, location=(0.0, 0.0, 6.0), rotation=(0.0, 0.0, 0.0), ortho_scale=None, lens=50.0):
+    data = bpy.data.cameras.new("Camera")
+    if ortho_scale:
+        data.type, data.ortho_scale = "ORTHO", ortho_scale
+    else:
+        data.lens = lens
+    obj = add(scene, bpy.data.objects.new("Camera", data))
+    obj.location, obj.rotation_euler = location, rotation
+    scene.camera = obj
+    return obj
+
+
+def light(scene, kind, name=None, location=(0.0, 0.0, 0.0), rotation=(0.0, 0.0, 0.0), color=(1.0, 1.0, 1.0),
+          **settings):
+    data = bpy.data.lights.new(name or kind.title(), kind)
+    data.color = color
+    for key, value in settings.items():
+        setattr(data, key, value)
+    obj = add(scene, bpy.data.objects.new(name or kind.title(), data))
+    obj.location, obj.rotation_euler = location, rotation
+    return obj
+
+
+def sun_from_right(scene):
+    """A sun shining from +X (its local +Z turned to +X), like the lecture's figures."""
+    return light(scene, "SUN", rotation=(0.0, math.radians(80), 0.0))
+
+
+def lecture_sphere(**material):
+    """The lecture's sphere, lit from the right, seen head-on."""
+    scene = new_scene()
+    sphere(scene, api.blinn_phong_material(scene=scene, **material))
+    camera(scene, ortho_scale=2.4)
+    sun_from_right(scene)
+    return scene
+
+
+# -- layout ---------------------------------------------------------------------------------------
+def figure(panels, caption, columns=None):
+    """Panels [(label, image)] side by side with their labels, the caption above."""
+    columns = columns or len(panels)
+    rows = math.ceil(len(panels) / columns)
+    width, height = panels[0][1].shape[1], panels[0][1].shape[0]
+    pad, label_h, caption_h = 8, 18, 22
+    sheet = Image.new("RGB", (columns * (width + pad) + pad, caption_h + rows * (height + label_h + pad) + pad),
+                      (32, 32, 32))
+    draw = ImageDraw.Draw(sheet)
+    draw.text((pad, 5), caption, fill=(235, 235, 235), font=FONT)
+    for index, (label, image) in enumerate(panels):
+        x = pad + (index % columns) * (width + pad)
+        y = caption_h + (index // columns) * (height + label_h + pad)
+        sheet.paste(Image.fromarray(image), (x, y))
+        draw.text((x, y + height + 3), label, fill=(210, 210, 210), font=FONT)
+    sheet.info["caption"] = caption
+    return sheet
+
+
+# -- the figures ----------------------------------------------------------------------------------
+def fig_ambient():
+    panels = [(label, render(lecture_sphere(terms=terms, specular=(0.0, 0.0, 0.0))))
+              for label, terms in (("Without ambient", ("DIFFUSE",)), ("With ambient", ("AMBIENT", "DIFFUSE")))]
+    return figure(panels, "Light is coming from the right: ambient light lifts the unlit side to ka Ia")
+
+
+def fig_terms():
+    panels = [(label, render(lecture_sphere(terms=terms, ambient=(0.15, 0.15, 0.2))))
+              for label, terms in (("Ambient ka Ia", ("AMBIENT",)), ("Diffuse (Lambert)", ("DIFFUSE",)),
+                                   ("Specular (Blinn-Phong)", ("SPECULAR",)),
+                                   ("Sum: Blinn-Phong reflectance", ("AMBIENT", "DIFFUSE", "SPECULAR")))]
+    return figure(panels, "Ambient + Diffuse + Specular = Blinn-Phong reflectance model")
+
+
+def fig_exponent():
+    panels = [(f"p = {p}", render(lecture_sphere(shininess=float(p), specular=(0.8, 0.8, 0.8))))
+              for p in (1, 8, 32, 128, 512)]
+    return figure(panels, "The Phong exponent p: a larger p gives a smaller, sharper highlight")
+
+
+def fig_coloured_lights():
+    scene = new_scene(384, 256)
+    sphere(scene, api.blinn_phong_material(scene=scene, diffuse=(0.8, 0.8, 0.8), specular=(0.6, 0.6, 0.6)))
+    camera(scene, ortho_scale=2.6)
+    light(scene, "SUN", rotation=(0.0, math.radians(60), 0.0), color=(1.0, 0.25, 0.2))
+    light(scene, "SUN", rotation=(0.0, math.radians(-60), 0.0), color=(0.2, 0.35, 1.0))
+    light(scene, "SUN", rotation=(math.radians(-55), 0.0, 0.0), color=(0.25, 1.0, 0.3))
+    return figure([("Red, green and blue suns", render(scene))],
+                  "Several lights: diffuse and specular terms add up per light, colours componentwise")
+
+
+def fig_phong():
+    q = 16.0
+    panels = [("Phong (r.v)^16", render(lecture_sphere(specular_model="PHONG", shininess=q))),
+              ("Blinn-Phong (n.h)^64", render(lecture_sphere(shininess=4 * q)))]
+    return figure(panels, "Phong against Blinn-Phong: the same highlight size needs about 4x the exponent")
+
+
+def fig_gamma_shading():
+    panels = [("Linear space (correct)", render(lecture_sphere(diffuse=(0.6, 0.3, 0.1)))),
+              ("Gamma space (the mistake)", render(lecture_sphere(diffuse=(0.6, 0.3, 0.1), shading_space="GAMMA")))]
+    return figure(panels, "Shading must be computed in linear space: shaded in gamma space the falloff is wrong")
+
+
+def fig_local_model():
+    scene = new_scene(384, 256, samples=16)
+    material = api.blinn_phong_material(scene=scene, diffuse=(0.7, 0.35, 0.2))
+    sphere(scene, material, location=(0.0, 0.0, 0.0))
+    floor(scene, api.blinn_phong_material("Floor", scene=scene, diffuse=(0.6, 0.6, 0.6), specular=(0.0, 0.0, 0.0)))
+    camera(scene, location=(0.0, -6.5, 2.2), rotation=(math.radians(75), 0.0, 0.0), lens=40.0)
+    point = light(scene, "POINT", location=(2.5, -1.5, 3.0), shadow_soft_size=0.1, energy=800.0)
+    api.set_classic_light(point, intensity=12.0, quadratic=1.0)
+    ours = render(scene)
+    principled = bpy.data.materials.new("Principled")
+    if principled.node_tree is None:
+        principled.use_nodes = True
+    bsdf = next(n for n in principled.node_tree.nodes if n.bl_idname == "ShaderNodeBsdfPrincipled")
+    bsdf.inputs["Base Color"].default_value = (0.7, 0.35, 0.2, 1.0)
+    bsdf.inputs["Roughness"].default_value = 0.4
+    for obj in scene.objects:
+        if obj.type == "MESH":
+            obj.data.materials[0] = principled
+    scene.cycles.samples = 64
+    return figure([("Blinn-Phong: a local model", ours), ("Cycles path tracing (Principled BSDF)", render(scene))],
+                  "What a local model does not capture: shadows and light bounced between objects")
+
+
+def ramp_scene(width=352, height=64, values=np.round(np.arange(11) * 0.1, 1)):
+    """An orthographic view of emission patches with these linear values."""
+    scene = new_scene(width, height, samples=1)
+    camera(scene, location=(0.0, 0.0, 5.0), ortho_scale=2.0 * width / height)
+    patch = width / height * 2.0 / len(values)
+    for index, value in enumerate(values):
+        bpy.ops.mesh.primitive_plane_add(size=1.0, location=(-width / height + patch * (index + 0.5), 0.0, 0.0))
+        plane = bpy.context.active_object
+        plane.scale = (patch, 2.0, 1.0)
+        material = bpy.data.materials.new(f"Value {value}")
+        if material.node_tree is None:
+            material.use_nodes = True
+        tree = material.node_tree
+        tree.nodes.clear()
+        emission = tree.nodes.new("ShaderNodeEmission")
+        emission.inputs["Color"].default_value = (value, value, value, 1.0)
+        output = tree.nodes.new("ShaderNodeOutputMaterial")
+        tree.links.new(emission.outputs[0], output.inputs["Surface"])
+        plane.data.materials.append(material)
+    return scene
+
+
+def fig_ramp():
+    scene = ramp_scene()
+    api.color_pass(scene, encoding="LINEAR")
+    linear = render(scene)
+    api.color_pass(scene, encoding="SRGB")
+    encoded = render(scene)
+    return figure([("Values 0.0 ... 1.0 stored without encoding (linear)", linear),
+                   ("The same values sRGB-encoded (what the display expects)", encoded)],
+                  "A grey ramp in 0.1 steps: linear encoding against gamma (sRGB) encoding", columns=1)
+
+
+def fig_banding():
+    scene = ramp_scene(352, 64, values=np.linspace(0.0, 0.25, 32))
+    panels = []
+    for storage in ("LINEAR", "SRGB"):
+        api.color_pass(scene, storage_bits=5, storage_encoding=storage)
+        panels.append((f"5-bit {storage.lower()} storage", render(scene)))
+    return figure(panels, "Why gamma encoding: 5-bit storage bands the darks when stored linearly", columns=1)
+
+
+def fig_difference():
+    scene = ramp_scene(352, 64, values=np.linspace(0.0, 1.0, 32))
+    api.color_pass(scene, encoding="DIFFERENCE", gamma=2.2, difference_gain=10.0)
+    return figure([("|srgb(x) - x^(1/2.2)| x 10", render(scene))],
+                  "sRGB is not a pure gamma 2.2: their difference is largest in the darks", columns=1)
+
+
+def demo_scene(width=448, height=252, samples=8):
+    scene = new_scene(width, height, samples)
+    importlib.import_module(api.__name__.rsplit(".", 1)[0] + ".addon.demo").build_demo_scene(
+        scene, resolution=(width, height))
+    scene.cycles.samples = samples
+    return scene
+
+
+def fig_split():
+    scene = demo_scene()
+    api.color_pass(scene, encoding="LINEAR", compare=0.5)
+    return figure([("Left: correct sRGB output | right: not encoded", render(scene))],
+                  "A split comparison on a shaded scene: forgetting the output encoding darkens everything")
+
+
+def fig_cvd():
+    scene = demo_scene(320, 180)
+    panels = [("Normal vision", render(scene))]
+    for label, deficiency in (("Deuteranopia", "DEUTAN"), ("Tritanopia", "TRITAN")):
+        api.color_pass(scene, deficiency=deficiency)
+        panels.append((label, render(scene)))
+    return figure(panels, "Colour blindness: normal vision, deuteranopia (Vienot 1999), tritanopia (Brettel 1997)")
+
+
+def fig_severity():
+    scene = demo_scene(192, 108)
+    panels = []
+    for deficiency in ("PROTAN", "DEUTAN"):
+        for severity in (0.0, 0.25, 0.5, 0.75, 1.0):
+            api.color_pass(scene, deficiency=deficiency, severity=severity)
+            panels.append((f"{deficiency.title()} {severity:g}", render(scene)))
+    return figure(panels, "Severity: anomalous trichromacy (Machado 2009) up to dichromacy (Vienot 1999)", columns=5)
+
+
+FIGURES = [
+    ("ambient", fig_ambient), ("terms", fig_terms), ("exponent", fig_exponent),
+    ("coloured_lights", fig_coloured_lights), ("phong_vs_blinn_phong", fig_phong),
+    ("linear_vs_gamma_shading", fig_gamma_shading), ("local_model", fig_local_model),
+    ("grey_ramp", fig_ramp), ("banding", fig_banding), ("srgb_vs_gamma", fig_difference),
+    ("split_comparison", fig_split), ("colour_blindness", fig_cvd), ("severity", fig_severity),
+]
+
+
+def contact_sheet(images, width=1400):
+    """Every figure scaled to one column width, stacked."""
+    scaled = [image.resize((width, round(image.height * width / image.width))) if image.width > width else image
+              for image in images]
+    sheet = Image.new("RGB", (width, sum(image.height for image in scaled)), (20, 20, 20))
+    y = 0
+    for image in scaled:
+        sheet.paste(image, (0, y))
+        y += image.height
+    return sheet
+
+
+def write_index(out, entries):
+    items = "\n".join(
+        f'<figure><img src="{name}.png" alt="{html.escape(caption)}"><figcaption>{html.escape(caption)}'
+        f"</figcaption></figure>" for name, caption in entries)
+    (out / "index.html").write_text(
+        "<!doctype html><meta charset=utf-8><title>Shading Lab: the lecture's figures</title>"
+        "<style>body{background:#202020;color:#ddd;font-family:sans-serif}img{max-width:100%}"
+        "figure{margin:2em 0}</style>\n<h1>Shading Lab: the lecture's figures</h1>\n"
+        f'{items}\n<p><a href="contact_sheet.png">Contact sheet</a></p>\n')
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description="Render the lecture's figures with Shading Lab.")
+    parser.add_argument("--out", default=str(ROOT / "out"), help="output folder (default: out/)")
+    parser.add_argument("--only", nargs="*", help="render only these figures (names as in index.html)")
+    args = parser.parse_args(argv)
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    chosen = [(name, make) for name, make in FIGURES if not args.only or name in args.only]
+    start, images, entries = time.perf_counter(), [], []
+    for index, (name, make) in enumerate(chosen, start=1):
+        image = make()
+        image.save(out / f"{name}.png")
+        images.append(image)
+        entries.append((name, image.info["caption"]))
+        elapsed = time.perf_counter() - start
+        remaining = elapsed / index * (len(chosen) - index)
+        print(f"figure {index} of {len(chosen)}: {name} ({elapsed:.0f} s elapsed, about {remaining:.0f} s left)",
+              flush=True)
+    contact_sheet(images).save(out / "contact_sheet.png")
+    write_index(out, entries)
+    print(f"wrote {len(chosen)} figures, contact_sheet.png and index.html to {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else sys.argv[1:]))
