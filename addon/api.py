@@ -8,7 +8,7 @@ from . import errors, materials
 from ..node_groups import blinn_phong as bp_spec
 
 __all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light", "color_pass",
-           "remove_color_pass"]
+           "remove_color_pass", "convert_material", "restore_material"]
 
 
 def blinn_phong_material(name="Blinn-Phong", *, scene=None, ambient=(0.1, 0.1, 0.1),
@@ -43,6 +43,25 @@ def update_blinn_phong_material(material, **keywords) -> None:
         raise ValueError(f"material={material.name!r} has no Shading Lab Blinn-Phong node: "
                          "make it with blinn_phong_material or convert_material")
     materials.apply(node, materials.socket_values(**keywords))
+
+
+def convert_material(material, *, scene=None, **keywords) -> None:
+    """Turn an existing material into a Blinn-Phong one (blinn_phong_material's keywords but
+    name), keeping its nodes: they stay in its node tree, in a frame labelled "Original
+    (Shading Lab)", with their Material Output inactive; restore_material switches back."""
+    if not isinstance(material, bpy.types.Material):
+        raise ValueError(f"material={material!r}: expected a bpy.types.Material")
+    errors.editable("material", material)
+    scene = errors.editable("scene", scene or bpy.context.scene)
+    materials.convert(material, scene, materials.socket_values(**keywords))
+
+
+def restore_material(material) -> None:
+    """Put back the surface convert_material replaced, exactly (its nodes, links, locations,
+    active output and render settings); the Blinn-Phong nodes it added are removed."""
+    if not isinstance(material, bpy.types.Material):
+        raise ValueError(f"material={material!r}: expected a bpy.types.Material")
+    materials.restore(material)
 
 
 def set_classic_light(light_object, *, intensity=1.0, constant=1.0, linear=0.0, quadratic=0.0) -> None:

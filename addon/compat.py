@@ -139,3 +139,23 @@ def record_split(g, *, left, right, position):
         node = g.add("CompositorNodeSplit", {"Image": right, "Image_001": left}, axis="X",
                      factor=round(position * 100))
     return node.out
+
+
+# -- materials ----------------------------------------------------------------------------------
+def material_uses_nodes(material) -> bool:
+    """Whether the material renders its node tree (4.5's use_nodes; 5.x materials always do)."""
+    if IS_5:
+        return material.node_tree is not None
+    return bool(material.use_nodes)
+
+
+def set_material_uses_nodes(material, value: bool):
+    """Undo material_node_tree's switch (4.5); 5.x has nothing to switch."""
+    if not IS_5:
+        material.use_nodes = value
+
+
+# -- the user interface -------------------------------------------------------------------------
+def node_add_menu():
+    """The node editor's Add (Shift+A) menu class, to which the add-on appends its submenu."""
+    return bpy.types.NODE_MT_add

@@ -1,0 +1,447 @@
+"""
+Spectral Light Colours
+======================
+
+Defines the colour of a light from its spectral distribution, the way a
+*D65* sRGB display shows that light:
+
+-   :func:`illuminant_spectrum`: a CIE (or other) illuminant tabulated by
+    colour-science, ``colour.SDS_ILLUMINANTS[name]``.
+-   :func:`blackbody_spectrum`: *Planck*'s law at a temperature in kelvin.
+-   :func:`read_spectrum_csv`: a two-column CSV file (wavelength in nm, value).
+-   :func:`emitter_xyz`: *CIE 1931* tristimulus values of an emitter.
+-   :func:`linear_rec709_from_xyz`: linear *Rec.709* / sRGB values.
+-   :func:`light_color`: all of the above, scaled to a light colour.
+
+A spectrum is a pair ``(wavelengths, values)`` of 1-D float64 arrays, the
+wavelengths in nm and strictly increasing, the values non-negative spectral
+power in any unit (only the shape of the distribution matters).
+
+Integration
+-----------
+The distribution is used at its own wavelengths within the range of the
+*CIE 1931 2 Degree Standard Observer* (360 - 830 nm); nothing is assumed
+outside the wavelengths it gives (no extrapolation). The colour matching
+functions are taken from colour-science's 1 nm table at those wavelengths
+(exact for integer wavelengths, linearly interpolated between table entries
+otherwise) and
+
+    XYZ = sum_i S(l_i) [x(l_i), y(l_i), z(l_i)] w_i,
+
+with w_i = (l_{i+1} - l_{i-1}) / 2 (``numpy.gradient``): for uniformly
+spaced data this is colour-science's ``sd_to_XYZ(..., method="Integration")``
+of the distribution as an emitter (under illuminant *E*, normalised by *Y*),
+which the tests check. ``colour.sd_to_XYZ`` treats its argument as a
+reflectance by default, which is why it is not called directly.
+
+Linear Rec.709 values come from *XYZ* with the lecture's (and *IEC
+61966-2-1*'s) 4-decimal *XYZ* to sRGB matrix, without chromatic adaptation:
+the light's colour as a *D65* display shows it, so illuminant *A* is
+orange and *D65* is white. Light colours cannot be negative: components of
+out-of-gamut lights (for example blackbodies below about 1600 K) are clipped
+to 0 before scaling.
+
+colour-science is imported lazily, only by :func:`illuminant_spectrum` and
+the colour matching functions (:func:`cmfs_cie1931`).
+
+References
+----------
+-   :cite:`CIE2004` : CIE. (2004). CIE 15:2004 Colorimetry, 3rd edition:
+    section 7 (tristimulus values of emitters, summation at 1 nm or 5 nm),
+    table T.1 (illuminant *A*), T.8 (fluorescent illuminants), and the
+    *Planck* radiation law with c2 = 1.4388e-2 m K (section 3.1).
+-   :cite:`CIE1932` : CIE. (1932). Commission internationale de l'Eclairage
+    proceedings, 1931 (the 2 degree standard observer).
+-   :cite:`IEC1999` : IEC 61966-2-1:1999, sRGB (*XYZ* to linear sRGB matrix).
+-   :cite:`Mansencal2024` : Mansencal, T., et al. colour-science 0.4.x,
+    ``colour.SDS_ILLUMINANTS``, ``colour.sd_blackbody``,
+    ``colour.sd_to_XYZ``, ``colour.XYZ_to_RGB`` (the implementations these
+    functions are checked against).
+"""
+
+from __future__ import annotations
+
+import csv
+import os
+import re
+
+import numpy as np
+
+from .colour_science import import_colour
+from .srgb import _check_choice, _check_real, _describe
+
+__all__ = [
+    "CMFS_NAME",
+    "CMFS_RANGE",
+    "SCALES",
+    "PLANCK_C1",
+    "PLANCK_C2",
+    "XYZ_TO_LINEAR_SRGB",
+    "REC709_LUMINANCE_WEIGHTS",
+    "cmfs_cie1931",
+    "illuminant_names",
+    "illuminant_spectrum",
+    "blackbody_spectrum",
+    "read_spectrum_csv",
+    "check_spectrum",
+    "emitter_xyz",
+    "linear_rec709_from_xyz",
+    "light_color",
+]
+
+CMFS_NAME = "CIE 1931 2 Degree Standard Observer"
+CMFS_RANGE = (360.0, 830.0)
+SCALES = ("MAX", "Y")
+
+# First and second radiation constants as CIE 15:2004 and colour-science use
+# them (c2 = 1.4388e-2 m K is the value that defines illuminant A).
+PLANCK_C1 = 3.741771e-16  # W m^2
+PLANCK_C2 = 1.4388e-2  # m K
+
+# The lecture's XYZ -> linear sRGB matrix (IEC 61966-2-1, 4 decimals); it is
+# colour-science's RGB_COLOURSPACES["sRGB"].matrix_XYZ_to_RGB.
+XYZ_TO_LINEAR_SRGB = np.array([
+    [3.2406, -1.5372, -0.4986],
+    [-0.9689, 1.8758, 0.0415],
+    [0.0557, -0.2040, 1.0570],
+])
+REC709_LUMINANCE_WEIGHTS = np.array([0.2126, 0.7152, 0.0722])
+
+_CSV_DELIMITERS = re.compile(r"[,;\t ]+")
+
+
+def cmfs_cie1931() -> tuple[np.ndarray, np.ndarray]:
+    """
+    Return the *CIE 1931 2 Degree Standard Observer* colour matching functions.
+
+    Returns
+    -------
+    tuple
+        ``(wavelengths, xyz_bar)``: 360 - 830 nm at 1 nm, shape (471,), and
+        the tabulated x, y, z values, shape (471, 3).
+
+    References
+    ----------
+    :cite:`CIE1932`, :cite:`CIE2004`
+    """
+
+    cmfs = import_colour().MSDS_CMFS[CMFS_NAME]
+    return (np.array(cmfs.wavelengths, dtype=np.float64),
+            np.array(cmfs.values, dtype=np.float64))
+
+
+def illuminant_names() -> tuple[str, ...]:
+    """Return the names :func:`illuminant_spectrum` accepts, sorted."""
+
+    return tuple(sorted(import_colour().SDS_ILLUMINANTS))
+
+
+def illuminant_spectrum(name: str) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Return the spectral distribution of a tabulated illuminant.
+
+    Parameters
+    ----------
+    name
+        A key of ``colour.SDS_ILLUMINANTS``: ``"A"`` (incandescent, 2856 K),
+        ``"D65"`` (daylight), ``"FL2"`` (cool white fluorescent), ``"LED-B3"``
+        ... (see :func:`illuminant_names`).
+
+    Returns
+    -------
+    tuple
+        ``(wavelengths, values)`` as tabulated (A and D65: 300 - 780 nm at
+        5 nm; FL2: 380 - 780 nm at 5 nm).
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is not a known illuminant.
+
+    References
+    ----------
+    :cite:`CIE2004`, :cite:`Mansencal2024`
+
+    Examples
+    --------
+    >>> wavelengths, values = illuminant_spectrum("A")
+    >>> float(values[wavelengths == 560][0])  # doctest: +ELLIPSIS
+    100.0...
+    """
+
+    illuminants = import_colour().SDS_ILLUMINANTS
+    if not isinstance(name, str) or name not in illuminants:
+        raise ValueError(
+            f"illuminant must be one of {', '.join(sorted(illuminants))}; "
+            f"got {_describe(name)}"
+        )
+    sd = illuminants[name]
+    return (np.array(sd.wavelengths, dtype=np.float64),
+            np.array(sd.values, dtype=np.float64))
+
+
+def blackbody_spectrum(kelvin: float, wavelengths=None) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Return the spectral radiance of a blackbody (*Planck*'s law).
+
+    Parameters
+    ----------
+    kelvin
+        Temperature in kelvin, > 0.
+    wavelengths
+        Wavelengths in nm; default: 360 - 830 nm at 1 nm (the colour matching
+        functions' table).
+
+    Returns
+    -------
+    tuple
+        ``(wavelengths, values)``, the values in W sr^-1 m^-2 nm^-1 with
+        c1 = 3.741771e-16 W m^2 and c2 = 1.4388e-2 m K, as
+        ``colour.sd_blackbody``.
+
+    Raises
+    ------
+    ValueError
+        If ``kelvin`` is not a finite number > 0.
+
+    References
+    ----------
+    :cite:`CIE2004`
+
+    Examples
+    --------
+    >>> wavelengths, values = blackbody_spectrum(5000, [500.0])
+    >>> float(values[0])  # doctest: +ELLIPSIS
+    12106.0645...
+    """
+
+    kelvin = _check_real(kelvin, "temperature", 0.0, above_minimum=True)
+    if wavelengths is None:
+        wavelengths = np.arange(CMFS_RANGE[0], CMFS_RANGE[1] + 0.5, 1.0)
+    metres = np.asarray(wavelengths, dtype=np.float64) * 1e-9
+    with np.errstate(over="ignore"):
+        values = PLANCK_C1 / np.pi * metres**-5 / np.expm1(PLANCK_C2 / (metres * kelvin)) * 1e-9
+    return metres * 1e9, values
+
+
+def check_spectrum(wavelengths, values, name: str = "spectrum") -> tuple[np.ndarray, np.ndarray]:
+    """
+    Check a spectral distribution and return it as float64 arrays.
+
+    Raises
+    ------
+    ValueError
+        Naming ``name`` if the arrays are not 1-D of the same length >= 2,
+        not finite, the wavelengths not strictly increasing or not
+        overlapping 360 - 830 nm, or any value negative.
+    """
+
+    try:
+        wavelengths = np.asarray(wavelengths, dtype=np.float64)
+        values = np.asarray(values, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name}: expected arrays of real numbers; got "
+                         f"{_describe(wavelengths)}, {_describe(values)}") from None
+    if wavelengths.ndim != 1 or wavelengths.shape != values.shape or wavelengths.size < 2:
+        raise ValueError(f"{name}: expected two 1-D arrays of the same length >= 2; got shapes "
+                         f"{wavelengths.shape} and {values.shape}")
+    if not (np.all(np.isfinite(wavelengths)) and np.all(np.isfinite(values))):
+        raise ValueError(f"{name}: wavelengths and values must be finite numbers")
+    if np.any(np.diff(wavelengths) <= 0):
+        at = int(np.argmax(np.diff(wavelengths) <= 0)) + 1
+        raise ValueError(f"{name}: wavelengths must be strictly increasing; got {wavelengths[at - 1]:g} "
+                         f"then {wavelengths[at]:g} nm")
+    if np.any(values < 0):
+        at = int(np.argmax(values < 0))
+        raise ValueError(f"{name}: values must be >= 0 (spectral power); got {values[at]:g} at "
+                         f"{wavelengths[at]:g} nm")
+    inside = (wavelengths >= CMFS_RANGE[0]) & (wavelengths <= CMFS_RANGE[1])
+    if inside.sum() < 2:
+        raise ValueError(f"{name}: needs at least 2 wavelengths (in nm) within {CMFS_RANGE[0]:g} - "
+                         f"{CMFS_RANGE[1]:g} nm; got {wavelengths[0]:g} - {wavelengths[-1]:g}")
+    return wavelengths, values
+
+
+def read_spectrum_csv(path) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Read a spectral distribution from a two-column CSV file.
+
+    Parameters
+    ----------
+    path
+        A text file, one sample a line: wavelength in nm, value, separated by
+        a comma, semicolon, tab or spaces. Blank lines and lines starting with
+        ``#`` are skipped; the first other line may be a header of
+        non-numeric fields (``wavelength,power``).
+
+    Returns
+    -------
+    tuple
+        ``(wavelengths, values)`` as float64 arrays.
+
+    Raises
+    ------
+    ValueError
+        Naming ``spd_csv``, the file and the line if the file cannot be read,
+        a line does not have exactly two numeric fields, the wavelengths do
+        not increase strictly, a value is negative or the data misses
+        360 - 830 nm (see :func:`check_spectrum`).
+    """
+
+    name = f"spd_csv={os.fspath(path)!r}" if isinstance(path, (str, os.PathLike)) else "spd_csv"
+    if not isinstance(path, (str, os.PathLike)) or not os.fspath(path):
+        raise ValueError(f"spd_csv must be the path of a CSV file; got {_describe(path)}")
+    try:
+        with open(path, encoding="utf-8-sig", newline="") as file:
+            lines = file.read().splitlines()
+    except (OSError, UnicodeDecodeError) as error:
+        raise ValueError(f"{name}: cannot read the file ({error})") from None
+    rows = []
+    header_allowed = True
+    for number, line in enumerate(lines, start=1):
+        text = line.strip()
+        if not text or text.startswith("#"):
+            continue
+        fields = next(csv.reader([text])) if "," in text else _CSV_DELIMITERS.split(text)
+        fields = [field.strip() for field in fields]
+        numbers = [_parse_float(field) for field in fields]
+        if header_allowed and all(value is None for value in numbers):
+            header_allowed = False
+            continue
+        header_allowed = False
+        if len(fields) != 2:
+            raise ValueError(f"{name}: line {number} has {len(fields)} column(s), expected 2 "
+                             f"(wavelength in nm, value): {text!r}")
+        if None in numbers:
+            raise ValueError(f"{name}: line {number} is not numeric, expected 2 numbers "
+                             f"(wavelength in nm, value): {text!r}")
+        rows.append(numbers)
+    if len(rows) < 2:
+        raise ValueError(f"{name}: expected at least 2 lines of 2 columns (wavelength in nm, value); "
+                         f"got {len(rows)}")
+    data = np.array(rows, dtype=np.float64)
+    return check_spectrum(data[:, 0], data[:, 1], name)
+
+
+def _parse_float(field: str):
+    try:
+        return float(field)
+    except ValueError:
+        return None
+
+
+def emitter_xyz(wavelengths, values) -> np.ndarray:
+    """
+    Return the *CIE 1931* tristimulus values of an emitter, normalised to
+    *Y* = 1.
+
+    Parameters
+    ----------
+    wavelengths, values
+        The spectral distribution (see :func:`check_spectrum`).
+
+    Returns
+    -------
+    numpy.ndarray
+        *XYZ*, shape (3,), with *Y* = 1.
+
+    Raises
+    ------
+    ValueError
+        If the spectrum is malformed or emits nothing the observer sees.
+
+    Notes
+    -----
+    The sum of the module docstring ("Integration"); the relative values of
+    *XYZ* (and so the chromaticity) do not depend on the spectrum's unit.
+
+    References
+    ----------
+    :cite:`CIE2004` (section 7.1)
+
+    Examples
+    --------
+    >>> emitter_xyz(*illuminant_spectrum("D65")).round(4)
+    array([0.9505, 1.    , 1.089 ])
+    """
+
+    wavelengths, values = check_spectrum(wavelengths, values)
+    inside = (wavelengths >= CMFS_RANGE[0]) & (wavelengths <= CMFS_RANGE[1])
+    wavelengths, values = wavelengths[inside], values[inside]
+    table_wavelengths, table = cmfs_cie1931()
+    xyz_bar = np.stack([np.interp(wavelengths, table_wavelengths, table[:, i]) for i in range(3)], axis=-1)
+    xyz = (values * np.gradient(wavelengths)) @ xyz_bar
+    if not xyz[1] > 0:
+        raise ValueError("spectrum: emits nothing within 360 - 830 nm (Y = 0)")
+    return xyz / xyz[1]
+
+
+def linear_rec709_from_xyz(xyz) -> np.ndarray:
+    """
+    Convert *CIE XYZ* to linear *Rec.709* / sRGB values, without chromatic
+    adaptation.
+
+    Parameters
+    ----------
+    xyz
+        *XYZ* values, shape (..., 3).
+
+    Returns
+    -------
+    numpy.ndarray
+        Linear RGB, shape (..., 3); out-of-gamut colours have negative
+        components (not clipped here).
+
+    References
+    ----------
+    :cite:`IEC1999`
+
+    Examples
+    --------
+    >>> linear_rec709_from_xyz([0.9505, 1.0, 1.0888]).round(3)
+    array([1., 1., 1.])
+    """
+
+    xyz = np.asarray(xyz, dtype=np.float64)
+    if xyz.ndim == 0 or xyz.shape[-1] != 3:
+        raise ValueError(f"xyz must have shape (..., 3); got {xyz.shape}")
+    return xyz @ XYZ_TO_LINEAR_SRGB.T
+
+
+def light_color(wavelengths, values, scale: str = "MAX") -> tuple[float, float, float]:
+    """
+    Return the linear *Rec.709* colour of a light with the given spectrum.
+
+    Parameters
+    ----------
+    wavelengths, values
+        The spectral distribution (see :func:`check_spectrum`).
+    scale
+        ``"MAX"``: the largest component is 1. ``"Y"``: the light's luminance
+        *Y* is 1 (its *XYZ* is normalised to *Y* = 1 before conversion, so
+        0.2126 R + 0.7152 G + 0.0722 B = 1 up to the matrix's 4-decimal
+        rounding, for colours inside the gamut).
+
+    Returns
+    -------
+    tuple
+        ``(R, G, B)`` floats >= 0: negative (out-of-gamut) components are
+        clipped to 0 before scaling.
+
+    Raises
+    ------
+    ValueError
+        If ``scale`` is unknown or the spectrum malformed.
+
+    Examples
+    --------
+    >>> [round(c, 4) for c in light_color(*illuminant_spectrum("A"))]
+    [1.0, 0.4478, 0.1265]
+    """
+
+    scale = _check_choice(scale, "scale", SCALES)
+    rgb = np.maximum(linear_rec709_from_xyz(emitter_xyz(wavelengths, values)), 0.0)
+    if scale == "MAX":
+        rgb = rgb / rgb.max()
+    return tuple(float(c) for c in rgb)
+

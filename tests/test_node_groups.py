@@ -1,0 +1,128 @@
+"""The node groups are built idempotently, upgraded in place from older versions (keeping the
+user's values and links), readable, and their inputs can be linked (textures, normal maps)."""
+
+import importlib
+
+import bpy
+import numpy as np
+import pytest
+
+import helpers
+from conftest import PACKAGE
+from helpers import TOLERANCE_FLOAT32, make, stage
+
+builder = importlib.import_module(f"{PACKAGE}.node_groups.builder")
+bp_spec = importlib.import_module(f"{PACKAGE}.node_groups.blinn_phong")
+lights = importlib.import_module(f"{PACKAGE}.addon.lights")
+
+
+def group_names():
+    return sorted(group.name for group in bpy.data.node_groups)
+
+
+def test_building_again_updates_in_place(api, scene):
+    helpers.add_light(scene, "SUN")
+    api.blinn_phong_material(scene=scene)
+    names = group_names()
+    api.blinn_phong_material("Second", scene=scene)
+    for spec in lights.STATIC_SPECS:
+        builder.build(spec)
+    assert group_names() == names
+    assert not [name for name in names if name.endswith(".001")]
+
+
+def test_every_socket_has_a_description_and_panels_group_the_inputs(api, scene):
+    api.blinn_phong_material(scene=scene)
+    tree = bpy.data.node_groups[bp_spec.BLINN_PHONG_NAME]
+    sockets = [item for item in tree.interface.items_tree if item.item_type == "SOCKET"]
+    assert all(item.description for item in sockets)
+    panels = {item.name for item in tree.interface.items_tree if item.item_type == "PANEL"}
+    assert panels == {"Material", "Terms", "Options"}
+    frames = {node.label for node in tree.nodes if node.bl_idname == "NodeFrame"}
+    assert {"Ambient ka Ia", "Lights"} <= frames
+
+
+def test_older_group_in_a_saved_file_is_upgraded_keeping_values_and_links(api, scene, tmp_path):
+    helpers.add_light(scene, "POINT", location=(1.0, 1.0, 2.0))
+    material = api.blinn_phong_material(scene=scene, shininess=12.0, diffuse=(0.2, 0.4, 0.6))
+    helpers.add_sphere(scene, material)
+    tree = material.node_tree
+    group_node = next(node for node in tree.nodes if node.bl_idname == "ShaderNodeGroup")
+    checker = tree.nodes.new("ShaderNodeTexChecker")
+    tree.links.new(checker.outputs["Color"], group_node.inputs["Specular"])
+    old = bpy.data.node_groups[bp_spec.BLINN_PHONG_NAME]
+    old[builder.VERSION_KEY] = 0  # as an older release made it
+    old.nodes.clear()             # and with an older graph
+    path = tmp_path / "old.blend"
+    material_name = material.name
+    bpy.ops.wm.save_as_mainfile(filepath=str(path))
+    bpy.ops.wm.open_mainfile(filepath=str(path))  # the add-on meets the file
+
+    upgraded = bpy.data.node_groups[bp_spec.BLINN_PHONG_NAME]
+    assert upgraded[builder.VERSION_KEY] == bp_spec.BLINN_PHONG.version
+    assert len(upgraded.nodes) > 20
+    assert not [name for name in group_names() if name.endswith(".001")]
+    material = bpy.data.materials[material_name]
+    group_node = next(node for node in material.node_tree.nodes if node.bl_idname == "ShaderNodeGroup")
+    assert group_node.node_tree == upgraded
+    assert group_node.inputs["Shininess"].default_value == 12.0
+    assert tuple(group_node.inputs["Diffuse"].default_value)[:3] == pytest.approx((0.2, 0.4, 0.6), abs=1e-7)
+    assert group_node.inputs["Specular"].links[0].from_node.bl_idname == "ShaderNodeTexChecker"
+
+
+def socket_probe(scene, material, node_name, output):
+    """Render with the material's own node output shown as emission (per-pixel input values)."""
+    probe = material.copy()
+    tree = probe.node_tree
+    emission = tree.nodes.new("ShaderNodeEmission")
+    tree.links.new(tree.nodes[node_name].outputs[output], emission.inputs["Color"])
+    out = next(node for node in tree.nodes if node.bl_idname == "ShaderNodeOutputMaterial")
+    tree.links.new(emission.outputs[0], out.inputs["Surface"])
+    view_layer = scene.view_layers[0]
+    view_layer.material_override = probe
+    try:
+        pixels, _ = helpers.render(scene, f"socket-probe-{node_name}-{output}")
+    finally:
+        view_layer.material_override = None
+    return pixels[..., :3].astype(np.float64)
+
+
+def test_linked_texture_and_normal_map(api, scene):
+    stage(scene)
+    material = make(api, scene, back_plane=False)
+    sphere = next(obj for obj in scene.objects if obj.type == "MESH")
+    sphere.data.uv_layers.new(name="UVMap")
+    helpers.add_light(scene, "SUN", rotation=(0.4, 0.6, 0.0))
+    helpers.add_light(scene, "POINT", location=(-2.0, 1.0, 3.0), color=(0.4, 0.6, 1.0))
+    tree = material.node_tree
+    group_node = next(node for node in tree.nodes if node.bl_idname == "ShaderNodeGroup")
+    checker = tree.nodes.new("ShaderNodeTexChecker")
+    checker.name = "Checker"
+    checker.inputs["Color1"].default_value = (0.9, 0.2, 0.1, 1.0)
+    checker.inputs["Color2"].default_value = (0.1, 0.3, 0.8, 1.0)
+    checker.inputs["Scale"].default_value = 4.0
+    waves = tree.nodes.new("ShaderNodeTexWave")
+    waves.inputs["Scale"].default_value = 12.0
+    waves.inputs["Distortion"].default_value = 4.0
+    bump = tree.nodes.new("ShaderNodeBump")
+    bump.name = "Bump"
+    bump.inputs["Strength"].default_value = 1.0
+    bump.inputs["Distance"].default_value = 4.0
+    tree.links.new(waves.outputs["Fac"], bump.inputs["Height"])
+    tree.links.new(checker.outputs["Color"], group_node.inputs["Diffuse"])
+    tree.links.new(bump.outputs["Normal"], group_node.inputs["Normal"])
+
+    pixels, _ = helpers.render(scene, "linked")
+    probes = helpers.probe(scene, "linked")
+    kd = socket_probe(scene, material, "Checker", "Color")
+    normal = socket_probe(scene, material, "Bump", "Normal")
+    bp = helpers.reference_model()
+    options = bp.Options(camera_axis=helpers.world_axis(scene.camera, 2))
+    reference = bp.shade(probes["Position"], normal, probes["Incoming"], probes["Backfacing"],
+                         [helpers.reference_light(o) for o in scene.objects if o.type == "LIGHT"],
+                         bp.Material(diffuse=kd), options)["color"]
+    hit = probes["hit"]
+    error = np.abs(pixels[..., :3] - reference)[hit]
+    assert error.max() <= TOLERANCE_FLOAT32 * max(1.0, np.abs(reference[hit]).max())
+    assert np.ptp(kd[hit], axis=0).max() > 0.5, "the texture should vary across the sphere"
+    assert np.abs(normal - probes["Normal"])[hit].max() > 0.05, "the bump should change the normal"
