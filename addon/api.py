@@ -4,7 +4,8 @@ ValueError naming the parameter, its value and what is allowed, and changes noth
 import bpy
 
 from . import color_pass as color_pass_setup
-from . import errors, materials
+from . import materials
+from .maths import checks
 from ..node_groups import blinn_phong as bp_spec
 
 __all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light", "color_pass",
@@ -25,7 +26,7 @@ def blinn_phong_material(name="Blinn-Phong", *, scene=None, ambient=(0.1, 0.1, 0
     """
     if not isinstance(name, str) or not name:
         raise ValueError(f"name={name!r}: expected a non-empty string")
-    scene = errors.editable("scene", scene or bpy.context.scene)
+    scene = checks.editable(scene or bpy.context.scene, "scene")
     values = materials.socket_values(
         ambient=ambient, ambient_light=ambient_light, diffuse=diffuse, specular=specular,
         shininess=shininess, emission=emission, units=units, specular_model=specular_model,
@@ -37,7 +38,7 @@ def blinn_phong_material(name="Blinn-Phong", *, scene=None, ambient=(0.1, 0.1, 0
 
 def update_blinn_phong_material(material, **keywords) -> None:
     """Change any of blinn_phong_material's keywords (except name and scene) on material."""
-    errors.editable("material", material)
+    checks.editable(material, "material")
     node = materials.group_node(material)
     if node is None:
         raise ValueError(f"material={material.name!r} has no Shading Lab Blinn-Phong node: "
@@ -51,8 +52,8 @@ def convert_material(material, *, scene=None, **keywords) -> None:
     (Shading Lab)", with their Material Output inactive; restore_material switches back."""
     if not isinstance(material, bpy.types.Material):
         raise ValueError(f"material={material!r}: expected a bpy.types.Material")
-    errors.editable("material", material)
-    scene = errors.editable("scene", scene or bpy.context.scene)
+    checks.editable(material, "material")
+    scene = checks.editable(scene or bpy.context.scene, "scene")
     materials.convert(material, scene, materials.socket_values(**keywords))
 
 
@@ -72,14 +73,14 @@ def set_classic_light(light_object, *, intensity=1.0, constant=1.0, linear=0.0, 
         raise ValueError(f"light_object={getattr(light_object, 'name', light_object)!r} is a {kind}, "
                          "expected a light object")
     values = {
-        "intensity": errors.real("intensity", intensity, minimum=0.0),
-        "constant": errors.real("constant", constant, minimum=0.0),
-        "linear": errors.real("linear", linear, minimum=0.0),
-        "quadratic": errors.real("quadratic", quadratic, minimum=0.0),
+        "intensity": checks.real(intensity, "intensity", minimum=0.0),
+        "constant": checks.real(constant, "constant", minimum=0.0),
+        "linear": checks.real(linear, "linear", minimum=0.0),
+        "quadratic": checks.real(quadratic, "quadratic", minimum=0.0),
     }
     if values["constant"] == values["linear"] == values["quadratic"] == 0.0:
         raise ValueError("constant=linear=quadratic=0: at least one attenuation constant must be positive")
-    data = errors.editable("light_object.data", light_object.data)
+    data = checks.editable(light_object.data, "light_object.data")
     for key, value in values.items():
         data[bp_spec.CLASSIC_KEYS[key]] = value
 
@@ -106,3 +107,15 @@ def color_pass(scene, *, encoding="SRGB", gamma=2.2, difference_gain=10.0, stora
 def remove_color_pass(scene) -> None:
     """Remove the colour pass and put the scene's compositor and view settings back exactly."""
     color_pass_setup.remove(scene)
+
+
+def batch(argv) -> int:
+    """Run the batch command line (as `blender -c shading_lab ARGV...`, e.g. ["render", "--demo",
+    "--out", DIR, "--vary", "shininess=8,64"]; ["--help"] documents it); return the exit code.
+    Rendering opens files, so it runs only in a headless Blender."""
+    from . import batch as batch_command
+
+    return batch_command.main(argv)
+
+
+__all__ += ["batch"]

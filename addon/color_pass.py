@@ -12,9 +12,9 @@ import json
 
 import bpy
 
-from . import compat, errors
+from . import compat
 from .groups import build_for_scene, scene_tree
-from .maths import cvd, srgb
+from .maths import checks, cvd, srgb
 from ..node_groups import color_pass as pass_spec
 
 STATE_KEY = "shading_lab_color_pass"
@@ -33,22 +33,20 @@ STAMP_KEYS = ("use_stamp_note", "stamp_note_text")
 def check_settings(settings: dict) -> dict:
     """Validate the pass's keywords; return them normalised (ValueError names the bad one)."""
     checked = dict(settings)
-    checked["encoding"] = errors.choice("encoding", settings["encoding"], srgb.ENCODINGS)
-    checked["storage_encoding"] = errors.choice("storage_encoding", settings["storage_encoding"],
+    checked["encoding"] = checks.choice(settings["encoding"], "encoding", srgb.ENCODINGS)
+    checked["storage_encoding"] = checks.choice(settings["storage_encoding"], "storage_encoding",
                                                 srgb.STORAGE_ENCODINGS)
-    checked["gamma"] = errors.real("gamma", settings["gamma"], minimum=0.0, exclusive_minimum=True)
-    checked["difference_gain"] = errors.real("difference_gain", settings["difference_gain"], minimum=0.0)
-    bits = settings["storage_bits"]
-    if isinstance(bits, bool) or not isinstance(bits, int) or not 0 <= bits <= srgb.MAX_STORAGE_BITS:
-        raise ValueError(f"storage_bits={bits!r}: expected a whole number from 0 (off) to {srgb.MAX_STORAGE_BITS}")
+    checked["gamma"] = checks.real(settings["gamma"], "gamma", minimum=0.0, above_minimum=True)
+    checked["difference_gain"] = checks.real(settings["difference_gain"], "difference_gain", minimum=0.0)
+    checked["storage_bits"] = checks.integer(settings["storage_bits"], "storage_bits", 0, srgb.MAX_STORAGE_BITS)
     if settings["compare"] is not None:
-        checked["compare"] = errors.real("compare", settings["compare"], minimum=0.0, exclusive_minimum=True)
+        checked["compare"] = checks.real(settings["compare"], "compare", minimum=0.0, above_minimum=True)
         if checked["compare"] >= 1.0:
-            raise ValueError(f"compare={settings['compare']!r}: expected None or a split position in (0, 1)")
-    checked["severity"] = errors.real("severity", settings["severity"], minimum=0.0, maximum=1.0)
-    checked["method"] = errors.choice("method", settings["method"], cvd.METHODS)
+            raise ValueError(f"compare must be None or a split position in (0, 1); got {settings['compare']!r}")
+    checked["severity"] = checks.real(settings["severity"], "severity", minimum=0.0, maximum=1.0)
+    checked["method"] = checks.choice(settings["method"], "method", cvd.METHODS)
     if settings["deficiency"] is not None:
-        checked["deficiency"] = errors.choice("deficiency", settings["deficiency"], cvd.DEFICIENCIES)
+        checked["deficiency"] = checks.choice(settings["deficiency"], "deficiency", cvd.DEFICIENCIES)
         cvd.resolve_method(checked["deficiency"], checked["severity"], checked["method"])
     return checked
 
@@ -103,7 +101,7 @@ def state(scene):
 
 def apply(scene, settings: dict):
     """Add the pass with these settings, or update the active one in place."""
-    errors.editable("scene", scene)
+    checks.editable(scene, "scene")
     settings = check_settings(settings)
     record = state(scene)
     if record is None:
@@ -166,7 +164,7 @@ def _insert(scene) -> dict:
 
 def remove(scene):
     """Take the pass out and put back exactly what was there; no pass: nothing happens."""
-    errors.editable("scene", scene)
+    checks.editable(scene, "scene")
     record = state(scene)
     if record is None:
         return

@@ -13,7 +13,8 @@ import json
 
 import bpy
 
-from . import compat, errors, lights
+from . import compat, lights
+from .maths import checks
 from ..node_groups import blinn_phong as bp_spec
 
 DEFAULTS = {
@@ -64,14 +65,14 @@ def socket_values(**keywords) -> dict:
     values = {}
     for key, value in keywords.items():
         if key in _COLOR_SOCKETS:
-            values[_COLOR_SOCKETS[key]] = (*errors.color(key, value), 1.0)
+            values[_COLOR_SOCKETS[key]] = (*checks.color(value, key), 1.0)
         elif key in _CHOICE_SOCKETS:
             socket, allowed, true_value = _CHOICE_SOCKETS[key]
-            values[socket] = errors.choice(key, value, allowed) == true_value
+            values[socket] = checks.choice(value, key, allowed) == true_value
         elif key in _FLAG_SOCKETS:
-            values[_FLAG_SOCKETS[key]] = errors.flag(key, value)
+            values[_FLAG_SOCKETS[key]] = checks.flag(value, key)
         elif key == "shininess":
-            values["Shininess"] = errors.real(key, value, minimum=0.0)
+            values["Shininess"] = checks.real(value, key, minimum=0.0)
         elif key == "terms":
             chosen = _terms(value)
             values.update({socket: term in chosen for term, socket in _TERM_SOCKETS.items()})
@@ -86,7 +87,7 @@ def _terms(value) -> set:
     except TypeError:
         raise ValueError(f"terms={value!r}: expected a collection of {', '.join(map(repr, TERMS))}") from None
     for term in chosen:
-        errors.choice("terms", term, TERMS)
+        checks.choice(term, "terms", TERMS)
     return chosen
 
 
@@ -144,7 +145,7 @@ def is_converted(material) -> bool:
 
 def convert(material, scene, values: dict):
     """Make an existing material Blinn-Phong, keeping its nodes (values already checked)."""
-    errors.editable("material", material)
+    checks.editable(material, "material")
     if group_node(material) is not None:
         raise ValueError(f"material={material.name!r} is already a Shading Lab Blinn-Phong material")
     group = lights.ensure_scene_groups(scene)
@@ -192,7 +193,7 @@ def convert(material, scene, values: dict):
 
 def restore(material):
     """Put back the surface convert replaced, exactly; a material convert did not make: ValueError."""
-    errors.editable("material", material)
+    checks.editable(material, "material")
     if not is_converted(material):
         raise ValueError(f"material={material.name!r} was not converted by Shading Lab: "
                          "there is no original surface to switch back to")

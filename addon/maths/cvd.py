@@ -49,16 +49,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from .checks import as_float_array, choice, describe, real
 from .colour_science import import_colour
-from .srgb import (
-    _as_float_array,
-    _check_choice,
-    _check_real,
-    _describe,
-    code8,
-    srgb_decode,
-    srgb_encode,
-)
+from .srgb import code8, srgb_decode, srgb_encode
 
 __all__ = [
     "DEFICIENCIES",
@@ -147,7 +140,7 @@ def judd_vos_xy(xy):
     [0.6384, 0.3326]
     """
 
-    xy = _as_float_array(xy, "xy")
+    xy = as_float_array(xy, "xy")
     _check_last_axis(xy, "xy", 2)
     x, y = xy[..., 0], xy[..., 1]
     denominator = 0.03845 * x + 0.01496 * y + 1
@@ -186,8 +179,8 @@ def rgb_to_xyz_matrix(primaries_xy, white_xy):
     SMPTE RP 177:1993, Derivation of Basic Television Color Equations.
     """
 
-    primaries_xy = _as_float_array(primaries_xy, "primaries_xy")
-    white_xy = _as_float_array(white_xy, "white_xy")
+    primaries_xy = as_float_array(primaries_xy, "primaries_xy")
+    white_xy = as_float_array(white_xy, "white_xy")
     if primaries_xy.shape != (3, 2):
         raise ValueError(
             f"primaries_xy must have shape (3, 2); got shape {primaries_xy.shape}"
@@ -208,11 +201,11 @@ LINEAR_RGB_FROM_LMS = np.linalg.inv(LMS_FROM_LINEAR_RGB)
 
 
 def _check_severity(severity) -> float:
-    return _check_real(severity, "severity", 0.0, 1.0)
+    return real(severity, "severity", 0.0, 1.0)
 
 
 def _check_deficiency(deficiency, modelled_by: str, modelled: tuple) -> str:
-    deficiency = _check_choice(deficiency, "deficiency", DEFICIENCIES)
+    deficiency = choice(deficiency, "deficiency", DEFICIENCIES)
     if deficiency not in modelled:
         use = "BRETTEL1997 or MACHADO2009" if deficiency == "TRITAN" else "AUTO"
         raise ValueError(
@@ -415,9 +408,9 @@ def resolve_method(deficiency, severity, method):
     :cite:`Burrus2021`
     """
 
-    deficiency = _check_choice(deficiency, "deficiency", DEFICIENCIES)
+    deficiency = choice(deficiency, "deficiency", DEFICIENCIES)
     severity = _check_severity(severity)
-    method = _check_choice(method, "method", METHODS)
+    method = choice(method, "method", METHODS)
     if deficiency == "ACHROMAT":
         if method != "AUTO":
             raise ValueError(
@@ -513,11 +506,11 @@ def simulate_linear(rgb, deficiency, severity=1.0, method="AUTO"):
     :cite:`Burrus2021`
     """
 
-    rgb = _as_float_array(rgb, "rgb")
+    rgb = as_float_array(rgb, "rgb")
     _check_last_axis(rgb, "rgb", 3)
     if deficiency is None:
         _check_severity(severity)
-        _check_choice(method, "method", METHODS)
+        choice(method, "method", METHODS)
         return rgb
     matrix_1, matrix_2, normal = simulation_parameters(deficiency, severity, method)
     if normal is None:
@@ -551,7 +544,7 @@ def simulate_srgb8(codes, deficiency, severity=1.0, method="AUTO"):
     is_integer = array.dtype.kind in "iu"
     if not is_integer or (array.size and (array.min() < 0 or array.max() > 255)):
         raise ValueError(
-            f"codes must be integers in [0, 255]; got {_describe(codes)}"
+            f"codes must be integers in [0, 255]; got {describe(codes)}"
         )
     _check_last_axis(array, "codes", 3)
     linear = simulate_linear(srgb_decode(array / 255), deficiency, severity, method)

@@ -28,11 +28,9 @@ References
 
 from __future__ import annotations
 
-import math
-import numbers
-import reprlib
-
 import numpy as np
+
+from .checks import as_float_array, choice, describe, integer, real
 
 __all__ = [
     "SRGB_LINEAR_THRESHOLD",
@@ -72,59 +70,6 @@ CIE_EPSILON = (6 / 29) ** 3
 CIE_KAPPA = (29 / 3) ** 3
 
 
-# Validation helpers, shared with :mod:`cvd`.
-def _describe(value) -> str:
-    return reprlib.repr(value)
-
-
-def _as_float_array(value, name: str) -> np.ndarray:
-    """Return ``value`` as a float64 array or raise a ValueError naming it."""
-    try:
-        array = np.asarray(value)
-    except (TypeError, ValueError):
-        array = None
-    if array is None or array.dtype.kind not in "biuf":
-        raise ValueError(
-            f"{name} must be a real number or an array of real numbers; "
-            f"got {_describe(value)}"
-        )
-    return array.astype(np.float64)
-
-
-def _check_choice(value, name: str, allowed: tuple) -> str:
-    if not isinstance(value, str) or value not in allowed:
-        raise ValueError(
-            f"{name} must be one of {', '.join(allowed)}; got {_describe(value)}"
-        )
-    return value
-
-
-def _check_real(value, name: str, minimum=-np.inf, maximum=np.inf, *,
-                above_minimum=False) -> float:
-    """Return ``value`` as a float if it is a finite real in the interval."""
-    is_real = isinstance(value, numbers.Real) and not isinstance(value, bool)
-    if is_real and math.isfinite(value) and value <= maximum and (
-        value > minimum if above_minimum else value >= minimum
-    ):
-        return float(value)
-    if np.isinf(maximum):
-        interval = f"{'>' if above_minimum else '>='} {minimum:g}"
-    else:
-        interval = f"in {'(' if above_minimum else '['}{minimum:g}, {maximum:g}]"
-    raise ValueError(
-        f"{name} must be a finite real number {interval}; got {_describe(value)}"
-    )
-
-
-def _check_integer(value, name: str, minimum: int, maximum: int) -> int:
-    is_integer = isinstance(value, numbers.Integral) and not isinstance(value, bool)
-    if is_integer and minimum <= value <= maximum:
-        return int(value)
-    raise ValueError(
-        f"{name} must be an integer in [{minimum}, {maximum}]; got {_describe(value)}"
-    )
-
-
 def _unwrap(array: np.ndarray):
     """Return 0-d arrays as numpy scalars, other arrays unchanged."""
     return array[()]
@@ -161,7 +106,7 @@ def srgb_encode(x):
     0.4613561...
     """
 
-    x = _as_float_array(x, "x")
+    x = as_float_array(x, "x")
     power = np.power(np.maximum(x, SRGB_LINEAR_THRESHOLD), 1 / SRGB_EXPONENT)
     # 1.055 p - 0.055, written so that 1 encodes to exactly 1.
     encoded = np.where(
@@ -198,7 +143,7 @@ def srgb_decode(v):
     0.0003035...
     """
 
-    v = _as_float_array(v, "v")
+    v = as_float_array(v, "v")
     base = (np.maximum(v, SRGB_ENCODED_THRESHOLD) + SRGB_OFFSET) / (1 + SRGB_OFFSET)
     decoded = np.where(
         v <= SRGB_ENCODED_THRESHOLD,
@@ -229,8 +174,8 @@ def gamma_encode(x, gamma):
     :cite:`IEC1999` (annex: the 2.2 power law that sRGB approximates)
     """
 
-    x = _as_float_array(x, "x")
-    gamma = _check_real(gamma, "gamma", 0.0, above_minimum=True)
+    x = as_float_array(x, "x")
+    gamma = real(gamma, "gamma", 0.0, above_minimum=True)
     return _unwrap(np.power(np.maximum(x, 0.0), 1 / gamma))
 
 
@@ -251,8 +196,8 @@ def gamma_decode(v, gamma):
         Linear values.
     """
 
-    v = _as_float_array(v, "v")
-    gamma = _check_real(gamma, "gamma", 0.0, above_minimum=True)
+    v = as_float_array(v, "v")
+    gamma = real(gamma, "gamma", 0.0, above_minimum=True)
     return _unwrap(np.power(np.maximum(v, 0.0), gamma))
 
 
@@ -287,9 +232,9 @@ def quantize(x, bits, storage_encoding):
     True
     """
 
-    x = _as_float_array(x, "x")
-    bits = _check_integer(bits, "bits", 0, MAX_STORAGE_BITS)
-    storage_encoding = _check_choice(
+    x = as_float_array(x, "x")
+    bits = integer(bits, "bits", 0, MAX_STORAGE_BITS)
+    storage_encoding = choice(
         storage_encoding, "storage_encoding", STORAGE_ENCODINGS
     )
     if bits == 0:
@@ -341,12 +286,12 @@ def display_code(x, *, encoding="SRGB", gamma=2.2, difference_gain=10.0,
     :cite:`IEC1999`
     """
 
-    x = np.clip(_as_float_array(x, "x"), 0.0, 1.0)
-    encoding = _check_choice(encoding, "encoding", ENCODINGS)
-    gamma = _check_real(gamma, "gamma", 0.0, above_minimum=True)
-    difference_gain = _check_real(difference_gain, "difference_gain", 0.0)
-    _check_integer(storage_bits, "storage_bits", 0, MAX_STORAGE_BITS)
-    _check_choice(storage_encoding, "storage_encoding", STORAGE_ENCODINGS)
+    x = np.clip(as_float_array(x, "x"), 0.0, 1.0)
+    encoding = choice(encoding, "encoding", ENCODINGS)
+    gamma = real(gamma, "gamma", 0.0, above_minimum=True)
+    difference_gain = real(difference_gain, "difference_gain", 0.0)
+    integer(storage_bits, "storage_bits", 0, MAX_STORAGE_BITS)
+    choice(storage_encoding, "storage_encoding", STORAGE_ENCODINGS)
 
     q = quantize(x, storage_bits, storage_encoding)
     if encoding == "SRGB":
@@ -398,9 +343,9 @@ def code8(v):
         Codes in [0, 255].
     """
 
-    v = _as_float_array(v, "v")
+    v = as_float_array(v, "v")
     if np.isnan(v).any():
-        raise ValueError(f"v must not contain NaN; got {_describe(v)}")
+        raise ValueError(f"v must not contain NaN; got {describe(v)}")
     codes = _round_half_up(255 * np.clip(v, 0.0, 1.0)).astype(np.int64)
     return int(codes) if codes.ndim == 0 else codes
 
@@ -426,15 +371,15 @@ def lightness_cie1976(y):
     :cite:`CIE2004`
     """
 
-    y = _as_float_array(y, "y")
+    y = as_float_array(y, "y")
     cube_root = 116 * np.cbrt(y) - 16
     return _unwrap(np.where(y > CIE_EPSILON, cube_root, CIE_KAPPA * y))
 
 
 def _storage_lightness(bits, storage_encoding) -> np.ndarray:
     """Return L* of every code of an N-bit storage, in code order."""
-    bits = _check_integer(bits, "bits", 1, MAX_STORAGE_BITS)
-    storage_encoding = _check_choice(
+    bits = integer(bits, "bits", 1, MAX_STORAGE_BITS)
+    storage_encoding = choice(
         storage_encoding, "storage_encoding", STORAGE_ENCODINGS
     )
     codes = np.arange(2**bits) / (2**bits - 1)
@@ -467,7 +412,7 @@ def codes_below_lightness(bits, storage_encoding, lightness=50.0) -> int:
     :cite:`CIE2004`, :cite:`IEC1999`
     """
 
-    lightness = _check_real(lightness, "lightness", 0.0, 100.0, above_minimum=True)
+    lightness = real(lightness, "lightness", 0.0, 100.0, above_minimum=True)
     below = _storage_lightness(bits, storage_encoding) < lightness
     return int(np.count_nonzero(below))
 
@@ -498,7 +443,7 @@ def max_lightness_step(bits, storage_encoding, below=50.0) -> float:
     :cite:`CIE2004`, :cite:`IEC1999`
     """
 
-    below = _check_real(below, "below", 0.0, 100.0, above_minimum=True)
+    below = real(below, "below", 0.0, 100.0, above_minimum=True)
     lightness = _storage_lightness(bits, storage_encoding)
     starts_below = lightness[:-1] < below
     return float(np.diff(lightness)[starts_below].max())
