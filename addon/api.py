@@ -4,12 +4,13 @@ ValueError naming the parameter, its value and what is allowed, and changes noth
 import bpy
 
 from . import color_pass as color_pass_setup
-from . import materials
+from . import chromaticity as chromaticity_setup
+from . import spectral as spectral_setup
+from . import lights, materials
 from .maths import checks
-from ..node_groups import blinn_phong as bp_spec
 
 __all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light", "color_pass",
-           "remove_color_pass", "convert_material", "restore_material"]
+           "remove_color_pass", "cvd_sheet", "convert_material", "restore_material"]
 
 
 def blinn_phong_material(name="Blinn-Phong", *, scene=None, ambient=(0.1, 0.1, 0.1),
@@ -82,7 +83,7 @@ def set_classic_light(light_object, *, intensity=1.0, constant=1.0, linear=0.0, 
         raise ValueError("constant=linear=quadratic=0: at least one attenuation constant must be positive")
     data = checks.editable(light_object.data, "light_object.data")
     for key, value in values.items():
-        data[bp_spec.CLASSIC_KEYS[key]] = value
+        lights.set_classic_property(data, key, value)
 
 
 def color_pass(scene, *, encoding="SRGB", gamma=2.2, difference_gain=10.0, storage_bits=0,
@@ -104,6 +105,16 @@ def color_pass(scene, *, encoding="SRGB", gamma=2.2, difference_gain=10.0, stora
         method=method))
 
 
+def cvd_sheet(scene, filepath, *, deficiencies=(None, "PROTAN", "DEUTAN", "TRITAN"), severity=1.0,
+              method="AUTO") -> str:
+    """Render the scene once per deficiency (None: normal vision) through the colour pass and
+    write them side by side with labels as a PNG; return the path written. The scene's own
+    colour pass (or none) is put back afterwards."""
+    from . import comparison
+
+    return comparison.cvd_sheet(scene, filepath, deficiencies, severity, method)
+
+
 def remove_color_pass(scene) -> None:
     """Remove the colour pass and put the scene's compositor and view settings back exactly."""
     color_pass_setup.remove(scene)
@@ -119,3 +130,30 @@ def batch(argv) -> int:
 
 
 __all__ += ["batch"]
+
+
+def light_color_from_spectrum(light_object, *, illuminant=None, temperature=None, spd_csv=None,
+                              scale="MAX") -> tuple[float, float, float]:
+    """Set (and return) the light's colour as the linear Rec.709 colour of exactly one spectral
+    source: illuminant, a key of colour.SDS_ILLUMINANTS ("A" incandescent, "D65", "FL2"...);
+    temperature, a blackbody in kelvin (> 0); or spd_csv, a two-column CSV file (wavelength in
+    nm, value). The spectrum is integrated against the CIE 1931 2-degree observer and converted
+    without chromatic adaptation (the colour a D65 sRGB display shows for that light);
+    out-of-gamut (negative) components are clipped to 0; then scale "MAX" makes the largest
+    component 1, "Y" the luminance 1. Blender's own light temperature (use_temperature) is
+    switched off. The colour is on the light's datablock, shared by its users."""
+    return spectral_setup.set_light_color(light_object, illuminant=illuminant, temperature=temperature,
+                                          spd_csv=spd_csv, scale=scale)
+
+
+def chromaticity_diagram(image, filepath, *, color_space="sRGB") -> str:
+    """Write the CIE 1931 xy chromaticity diagram (spectral locus, the colour space's gamut
+    triangle and white point) with the chromaticities of the image's pixels on it, as a PNG
+    at filepath (must end in .png; its folder must exist); return the path written. image: a
+    bpy.types.Image or the path of an image file. 8-bit sRGB pixels are decoded, float pixels
+    used as scene-linear Rec.709; black and fully transparent pixels have no chromaticity and
+    are left out. Only color_space "sRGB" is supported. Nothing is added to bpy.data."""
+    return chromaticity_setup.write_diagram(image, filepath, color_space=color_space)
+
+
+__all__ += ["light_color_from_spectrum", "chromaticity_diagram"]

@@ -92,11 +92,19 @@ def ensure_classic_properties(light_data):
     """Give a light datablock the classic intensity and attenuation properties it lacks."""
     if light_data.library is not None:
         return  # linked lights cannot be changed; their drivers fall back to the socket defaults
-    for key, prop in bp_spec.CLASSIC_KEYS.items():
-        if prop not in light_data:
-            light_data[prop] = bp_spec.CLASSIC_DEFAULTS[key]
-            light_data.id_properties_ui(prop).update(min=0.0, soft_max=10.0 if key == "intensity" else 1.0,
-                                                     description=CLASSIC_DESCRIPTIONS[key])
+    missing = [key for key, prop in bp_spec.CLASSIC_KEYS.items() if prop not in light_data]
+    for key in missing:
+        set_classic_property(light_data, key, bp_spec.CLASSIC_DEFAULTS[key])
+
+
+def set_classic_property(light_data, key, value):
+    """Set one classic property (intensity, constant, linear, quadratic) on a light datablock."""
+    prop = bp_spec.CLASSIC_KEYS[key]
+    light_data[prop] = value
+    light_data.id_properties_ui(prop).update(min=0.0, soft_max=10.0 if key == "intensity" else 1.0,
+                                             description=CLASSIC_DESCRIPTIONS[key])
+    # Setting an ID property does not tell the depsgraph; drivers read the evaluated copy.
+    light_data.update_tag()
 
 
 CLASSIC_DESCRIPTIONS = {

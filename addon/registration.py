@@ -2,11 +2,18 @@
 
 import bpy
 
-from . import handlers
+from . import cli, handlers, menus, operators, panels, preferences, properties
 
-CLASSES = ()
+CLASSES = (
+    *preferences.CLASSES,
+    *properties.CLASSES,
+    *operators.CLASSES,
+    *menus.CLASSES,
+    *panels.CLASSES,
+)
 
-MODULES = (handlers,)
+MODULES = (handlers, properties, operators, menus, cli)
+"""Modules with register()/unregister() of their own, run after the classes are registered."""
 
 
 def register():

@@ -23,6 +23,9 @@ def test_move_rename_recolour_add_hide_delete_exclude(api, scene):
     key.data.color = (1.0, 0.4, 0.2)
     assert_matches_reference(scene, {}, "live-moved-recoloured")
 
+    api.set_classic_light(key, intensity=2.5, linear=0.3)
+    assert_matches_reference(scene, {}, "live-classic-changed")
+
     key.name = "Renamed Key"
     key.data.name = "Renamed Key Data"
     assert_matches_reference(scene, {}, "live-renamed")
@@ -73,3 +76,13 @@ def test_scene_without_lights_renders_ambient_and_emission(api, scene):
     make(api, scene, **keywords)
     _, reference, hit = assert_matches_reference(scene, keywords, "no-lights", lights=[])
     assert abs(reference[hit] - (0.25, 0.1, 0.15)).max() < 1e-12
+
+
+def test_frame_change_before_the_first_evaluation(api, scene):
+    # A light added after the material, its classic properties created by the add-on, and a
+    # frame change before anything was evaluated: the drivers must still see the properties.
+    stage(scene)
+    make(api, scene)
+    helpers.add_light(scene, "SUN", rotation=(0.4, 0.3, 0.0))
+    scene.frame_set(1)
+    assert_matches_reference(scene, {}, "frame-set-first")
