@@ -1,0 +1,20 @@
+"""Run Shading Lab's batch command in a fresh Blender, the add-on enabled from the checkout:
+
+    batch_run.py -- ARGS...        (the arguments of `blender -c shading_lab ARGS...`)
+
+Exits with the command's exit code.
+"""
+
+import importlib
+import pathlib
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+import extension_loader  # noqa: E402
+
+arguments = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+extension_loader.add_checkout_repository()
+extension_loader.enable()
+api = importlib.import_module(f"{extension_loader.PACKAGE}.api")
+sys.stdout.flush()
+sys.exit(api.batch(arguments))
