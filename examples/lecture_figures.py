@@ -38,6 +38,8 @@ def load_api():
 
 api = load_api()
 PANEL = (256, 256)
+RAMP_SIZE = (352, 64)
+LAYOUT = (8, 18, 22)  # padding, label height, caption height (pixels)
 FONT = ImageFont.load_default()
 
 
@@ -123,12 +125,15 @@ def lecture_sphere(**material):
 
 
 # -- layout ---------------------------------------------------------------------------------------
-def figure(panels, caption, columns=None):
-    """Panels [(label, image)] side by side with their labels, the caption above."""
+def figure(panels, caption, columns=None, sizes=False):
+    """Panels [(label, image)] side by side with their labels, the caption above; every cell as
+    large as the largest panel (sizes=True lets panels differ; otherwise they must not)."""
     columns = columns or len(panels)
     rows = math.ceil(len(panels) / columns)
-    width, height = panels[0][1].shape[1], panels[0][1].shape[0]
-    pad, label_h, caption_h = 8, 18, 22
+    width = max(image.shape[1] for _, image in panels)
+    height = max(image.shape[0] for _, image in panels)
+    assert sizes or all(image.shape[:2] == (height, width) for _, image in panels)
+    pad, label_h, caption_h = LAYOUT
     sheet = Image.new("RGB", (columns * (width + pad) + pad, caption_h + rows * (height + label_h + pad) + pad),
                       (32, 32, 32))
     draw = ImageDraw.Draw(sheet)
@@ -137,7 +142,7 @@ def figure(panels, caption, columns=None):
         x = pad + (index % columns) * (width + pad)
         y = caption_h + (index // columns) * (height + label_h + pad)
         sheet.paste(Image.fromarray(image), (x, y))
-        draw.text((x, y + height + 3), label, fill=(210, 210, 210), font=FONT)
+        draw.text((x, y + image.shape[0] + 3), label, fill=(210, 210, 210), font=FONT)
     sheet.info["caption"] = caption
     return sheet
 
@@ -210,8 +215,9 @@ def fig_local_model():
                   "What a local model does not capture: shadows and light bounced between objects")
 
 
-def ramp_scene(width=352, height=64, values=np.round(np.arange(11) * 0.1, 1)):
+def ramp_scene(values=np.round(np.arange(11) * 0.1, 1)):
     """An orthographic view of emission patches with these linear values."""
+    width, height = RAMP_SIZE
     scene = new_scene(width, height, samples=1)
     camera(scene, location=(0.0, 0.0, 5.0), ortho_scale=2.0 * width / height)
     patch = width / height * 2.0 / len(values)
@@ -244,7 +250,7 @@ def fig_ramp():
 
 
 def fig_banding():
-    scene = ramp_scene(352, 64, values=np.linspace(0.0, 0.25, 32))
+    scene = ramp_scene(values=np.linspace(0.0, 0.25, 32))
     panels = []
     for storage in ("LINEAR", "SRGB"):
         api.color_pass(scene, storage_bits=5, storage_encoding=storage)
@@ -253,7 +259,7 @@ def fig_banding():
 
 
 def fig_difference():
-    scene = ramp_scene(352, 64, values=np.linspace(0.0, 1.0, 32))
+    scene = ramp_scene(values=np.linspace(0.0, 1.0, 32))
     api.color_pass(scene, encoding="DIFFERENCE", gamma=2.2, difference_gain=10.0)
     return figure([("|srgb(x) - x^(1/2.2)| x 10", render(scene))],
                   "sRGB is not a pure gamma 2.2: their difference is largest in the darks", columns=1)
@@ -293,12 +299,77 @@ def fig_severity():
     return figure(panels, "Severity: anomalous trichromacy (Machado 2009) up to dichromacy (Vienot 1999)", columns=5)
 
 
+def spectral_module():
+    return importlib.import_module(api.__name__.rsplit(".", 1)[0] + ".addon.maths.spectral")
+
+
+LIGHT_SOURCES = (("Illuminant A (incandescent)", dict(illuminant="A")), ("Blackbody 4000 K", dict(temperature=4000)),
+                 ("Blackbody 4500 K", dict(temperature=4500)), ("FL2 (fluorescent)", dict(illuminant="FL2")),
+                 ("D65 (daylight)", dict(illuminant="D65")))
+LECTURE_INCANDESCENT = (255, 220, 160)
+
+
+def srgb8(linear):
+    linear = np.clip(np.asarray(linear, dtype=float), 0.0, 1.0)
+    encoded = np.where(linear <= 0.0031308, 12.92 * linear, 1.055 * linear ** (1 / 2.4) - 0.055)
+    return tuple(int(v) for v in np.floor(255 * encoded + 0.5))
+
+
+def fig_spectra():
+    spectral = spectral_module()
+    width, height, pad = 560, 300, 40
+    plot = Image.new("RGB", (width, height), (24, 24, 24))
+    draw = ImageDraw.Draw(plot)
+    draw.rectangle((pad, 10, width - 10, height - pad), outline=(120, 120, 120))
+    low, high = 380.0, 780.0
+    rows = []
+    for label, source in LIGHT_SOURCES:
+        wavelengths, values = (spectral.blackbody_spectrum(source["temperature"]) if "temperature" in source
+                               else spectral.illuminant_spectrum(source["illuminant"]))
+        inside = (wavelengths >= low) & (wavelengths <= high)
+        wavelengths, values = wavelengths[inside], values[inside] / values[inside].max()
+        colour = srgb8(spectral.light_color(**source))
+        xs = pad + (wavelengths - low) / (high - low) * (width - 10 - pad)
+        ys = height - pad - values * (height - pad - 20)
+        draw.line(list(zip(xs, ys)), fill=colour, width=2)
+        rows.append((label, colour))
+    for nm in range(400, 800, 50):
+        x = pad + (nm - low) / (high - low) * (width - 10 - pad)
+        draw.text((x - 10, height - pad + 6), f"{nm} nm", fill=(180, 180, 180), font=FONT)
+    swatches = Image.new("RGB", (width, 28 * (len(rows) + 1) + 8), (24, 24, 24))
+    draw = ImageDraw.Draw(swatches)
+    for index, (label, colour) in enumerate(rows + [("The lecture's incandescent RGB", LECTURE_INCANDESCENT)]):
+        y = 6 + index * 28
+        draw.rectangle((8, y, 60, y + 22), fill=colour)
+        draw.text((70, y + 6), f"{label}: {colour}", fill=(220, 220, 220), font=FONT)
+    return figure([("Spectra, each scaled to its peak (line colour: the light's colour)", np.asarray(plot)),
+                   ("Their colours in 8-bit sRGB (CIE 1931 observer, no adaptation, largest = 255)",
+                    np.asarray(swatches))],
+                  "Light colours from spectra: incandescent light is not (255, 220, 160) but redder", columns=1,
+                  sizes=True)
+
+
+def fig_chromaticity():
+    scene = demo_scene(320, 180)
+    folder = pathlib.Path(tempfile.mkdtemp(prefix="shading-lab-chromaticity-"))
+    scene.render.image_settings.file_format = "PNG"
+    scene.render.filepath = str(folder / "render.png")
+    bpy.ops.render.render(write_still=True, scene=scene.name)
+    diagram = api.chromaticity_diagram(str(folder / "render.png"), str(folder / "diagram.png"))
+    return figure([("The demo render", render(scene)),
+                   ("Its pixels on the CIE 1931 xy diagram, with the sRGB gamut and D65",
+                    np.asarray(Image.open(diagram).convert("RGB")))],
+                  "The chromaticity diagram: (x, y) = (X, Y) / (X + Y + Z), the spectral locus from the CMFs",
+                  sizes=True)
+
+
 FIGURES = [
     ("ambient", fig_ambient), ("terms", fig_terms), ("exponent", fig_exponent),
     ("coloured_lights", fig_coloured_lights), ("phong_vs_blinn_phong", fig_phong),
     ("linear_vs_gamma_shading", fig_gamma_shading), ("local_model", fig_local_model),
     ("grey_ramp", fig_ramp), ("banding", fig_banding), ("srgb_vs_gamma", fig_difference),
     ("split_comparison", fig_split), ("colour_blindness", fig_cvd), ("severity", fig_severity),
+    ("light_spectra", fig_spectra), ("chromaticity", fig_chromaticity),
 ]
 
 

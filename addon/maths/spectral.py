@@ -68,7 +68,7 @@ import re
 import numpy as np
 
 from .colour_science import import_colour
-from .srgb import _check_choice, _check_real, _describe
+from .checks import choice, describe, real
 
 __all__ = [
     "CMFS_NAME",
@@ -169,11 +169,12 @@ def illuminant_spectrum(name: str) -> tuple[np.ndarray, np.ndarray]:
     100.0...
     """
 
+    # colour-science's mapping also accepts other letter cases ("a"); the names are exact here.
     illuminants = import_colour().SDS_ILLUMINANTS
-    if not isinstance(name, str) or name not in illuminants:
+    if not isinstance(name, str) or name not in illuminant_names():
         raise ValueError(
-            f"illuminant must be one of {', '.join(sorted(illuminants))}; "
-            f"got {_describe(name)}"
+            f"illuminant must be one of {', '.join(illuminant_names())}; "
+            f"got {describe(name)}"
         )
     sd = illuminants[name]
     return (np.array(sd.wavelengths, dtype=np.float64),
@@ -215,13 +216,14 @@ def blackbody_spectrum(kelvin: float, wavelengths=None) -> tuple[np.ndarray, np.
     12106.0645...
     """
 
-    kelvin = _check_real(kelvin, "temperature", 0.0, above_minimum=True)
+    kelvin = real(kelvin, "temperature", 0.0, above_minimum=True)
     if wavelengths is None:
         wavelengths = np.arange(CMFS_RANGE[0], CMFS_RANGE[1] + 0.5, 1.0)
-    metres = np.asarray(wavelengths, dtype=np.float64) * 1e-9
+    wavelengths = np.array(wavelengths, dtype=np.float64)
+    metres = wavelengths * 1e-9
     with np.errstate(over="ignore"):
         values = PLANCK_C1 / np.pi * metres**-5 / np.expm1(PLANCK_C2 / (metres * kelvin)) * 1e-9
-    return metres * 1e9, values
+    return wavelengths, values
 
 
 def check_spectrum(wavelengths, values, name: str = "spectrum") -> tuple[np.ndarray, np.ndarray]:
@@ -241,7 +243,7 @@ def check_spectrum(wavelengths, values, name: str = "spectrum") -> tuple[np.ndar
         values = np.asarray(values, dtype=np.float64)
     except (TypeError, ValueError):
         raise ValueError(f"{name}: expected arrays of real numbers; got "
-                         f"{_describe(wavelengths)}, {_describe(values)}") from None
+                         f"{describe(wavelengths)}, {describe(values)}") from None
     if wavelengths.ndim != 1 or wavelengths.shape != values.shape or wavelengths.size < 2:
         raise ValueError(f"{name}: expected two 1-D arrays of the same length >= 2; got shapes "
                          f"{wavelengths.shape} and {values.shape}")
@@ -290,7 +292,7 @@ def read_spectrum_csv(path) -> tuple[np.ndarray, np.ndarray]:
 
     name = f"spd_csv={os.fspath(path)!r}" if isinstance(path, (str, os.PathLike)) else "spd_csv"
     if not isinstance(path, (str, os.PathLike)) or not os.fspath(path):
-        raise ValueError(f"spd_csv must be the path of a CSV file; got {_describe(path)}")
+        raise ValueError(f"spd_csv must be the path of a CSV file; got {describe(path)}")
     try:
         with open(path, encoding="utf-8-sig", newline="") as file:
             lines = file.read().splitlines()
@@ -330,7 +332,7 @@ def _parse_float(field: str):
         return None
 
 
-def emitter_xyz(wavelengths, values) -> np.ndarray:
+def emitter_xyz(wavelengths, values, name: str = "spectrum") -> np.ndarray:
     """
     Return the *CIE 1931* tristimulus values of an emitter, normalised to
     *Y* = 1.
@@ -339,6 +341,8 @@ def emitter_xyz(wavelengths, values) -> np.ndarray:
     ----------
     wavelengths, values
         The spectral distribution (see :func:`check_spectrum`).
+    name
+        What error messages call the spectrum.
 
     Returns
     -------
@@ -365,14 +369,14 @@ def emitter_xyz(wavelengths, values) -> np.ndarray:
     array([0.9505, 1.    , 1.089 ])
     """
 
-    wavelengths, values = check_spectrum(wavelengths, values)
+    wavelengths, values = check_spectrum(wavelengths, values, name)
     inside = (wavelengths >= CMFS_RANGE[0]) & (wavelengths <= CMFS_RANGE[1])
     wavelengths, values = wavelengths[inside], values[inside]
     table_wavelengths, table = cmfs_cie1931()
     xyz_bar = np.stack([np.interp(wavelengths, table_wavelengths, table[:, i]) for i in range(3)], axis=-1)
     xyz = (values * np.gradient(wavelengths)) @ xyz_bar
     if not xyz[1] > 0:
-        raise ValueError("spectrum: emits nothing within 360 - 830 nm (Y = 0)")
+        raise ValueError(f"{name}: emits nothing within 360 - 830 nm (Y = 0)")
     return xyz / xyz[1]
 
 
@@ -408,14 +412,21 @@ def linear_rec709_from_xyz(xyz) -> np.ndarray:
     return xyz @ XYZ_TO_LINEAR_SRGB.T
 
 
-def light_color(wavelengths, values, scale: str = "MAX") -> tuple[float, float, float]:
+def light_color(*, illuminant=None, temperature=None, spd_csv=None, spectrum=None,
+                scale: str = "MAX") -> tuple[float, float, float]:
     """
-    Return the linear *Rec.709* colour of a light with the given spectrum.
+    Return the linear *Rec.709* colour of a light from exactly one source.
 
     Parameters
     ----------
-    wavelengths, values
-        The spectral distribution (see :func:`check_spectrum`).
+    illuminant
+        A name for :func:`illuminant_spectrum` (``"A"``, ``"D65"``, ``"FL2"``...).
+    temperature
+        A blackbody temperature in kelvin, > 0 (:func:`blackbody_spectrum`).
+    spd_csv
+        The path of a two-column CSV file (:func:`read_spectrum_csv`).
+    spectrum
+        A pair ``(wavelengths, values)`` (:func:`check_spectrum`).
     scale
         ``"MAX"``: the largest component is 1. ``"Y"``: the light's luminance
         *Y* is 1 (its *XYZ* is normalised to *Y* = 1 before conversion, so
@@ -431,17 +442,39 @@ def light_color(wavelengths, values, scale: str = "MAX") -> tuple[float, float, 
     Raises
     ------
     ValueError
-        If ``scale`` is unknown or the spectrum malformed.
+        Naming the parameter if not exactly one source is given, a source is
+        bad (see the functions above) or ``scale`` is unknown.
 
     Examples
     --------
-    >>> [round(c, 4) for c in light_color(*illuminant_spectrum("A"))]
+    >>> [round(c, 4) for c in light_color(illuminant="A")]
     [1.0, 0.4478, 0.1265]
+    >>> [round(c, 4) for c in light_color(temperature=4000)]
+    [1.0, 0.6536, 0.3773]
     """
 
-    scale = _check_choice(scale, "scale", SCALES)
-    rgb = np.maximum(linear_rec709_from_xyz(emitter_xyz(wavelengths, values)), 0.0)
+    scale = choice(scale, "scale", SCALES)
+    given = {key: value for key, value in (("illuminant", illuminant), ("temperature", temperature),
+                                            ("spd_csv", spd_csv), ("spectrum", spectrum))
+             if value is not None}
+    if len(given) != 1:
+        got = ", ".join(f"{key}={describe(value)}" for key, value in given.items()) or "none"
+        raise ValueError(f"expected exactly one source of illuminant, temperature or spd_csv; got {got}")
+    name = "spectrum"
+    if illuminant is not None:
+        wavelengths, values = illuminant_spectrum(illuminant)
+        name = f"illuminant={illuminant!r}"
+    elif temperature is not None:
+        wavelengths, values = blackbody_spectrum(temperature)
+        name = f"temperature={temperature!r}"
+    elif spd_csv is not None:
+        wavelengths, values = read_spectrum_csv(spd_csv)
+        name = f"spd_csv={os.fspath(spd_csv)!r}"
+    else:
+        if not isinstance(spectrum, (tuple, list)) or len(spectrum) != 2:
+            raise ValueError(f"spectrum must be a pair (wavelengths, values); got {describe(spectrum)}")
+        wavelengths, values = spectrum
+    rgb = np.maximum(linear_rec709_from_xyz(emitter_xyz(wavelengths, values, name)), 0.0)
     if scale == "MAX":
         rgb = rgb / rgb.max()
     return tuple(float(c) for c in rgb)
-

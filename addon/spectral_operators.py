@@ -1,0 +1,139 @@
+"""Operators for spectral light colours (Light properties) and the chromaticity diagram
+(Image editor). Registration and menus are wired elsewhere: register the classes in CLASSES."""
+
+import bpy
+
+from . import api
+from . import chromaticity as chromaticity_setup
+
+# colour-science 0.4.7's SDS_ILLUMINANTS keys, sorted (the enum cannot import colour-science
+# when the add-on registers; tests check this list against it).
+ILLUMINANTS = (
+    "A", "B", "C", "D50", "D55", "D60", "D65", "D75", "E",
+    "FL1", "FL10", "FL11", "FL12", "FL2", "FL3", "FL3.1", "FL3.10", "FL3.11", "FL3.12", "FL3.13",
+    "FL3.14", "FL3.15", "FL3.2", "FL3.3", "FL3.4", "FL3.5", "FL3.6", "FL3.7", "FL3.8", "FL3.9",
+    "FL4", "FL5", "FL6", "FL7", "FL8", "FL9", "HP1", "HP2", "HP3", "HP4", "HP5", "ID50", "ID65",
+    "ISO 7589 Photoflood", "ISO 7589 Photographic Daylight", "ISO 7589 Sensitometric Daylight",
+    "ISO 7589 Sensitometric Photoflood", "ISO 7589 Sensitometric Printer",
+    "ISO 7589 Sensitometric Studio Tungsten", "ISO 7589 Studio Tungsten",
+    "LED-B1", "LED-B2", "LED-B3", "LED-B4", "LED-B5", "LED-BH1", "LED-RGB1", "LED-V1", "LED-V2",
+)
+_DESCRIPTIONS = {
+    "A": "CIE illuminant A: incandescent (tungsten) light, 2856 K",
+    "B": "CIE illuminant B: noon sunlight (obsolete)",
+    "C": "CIE illuminant C: average daylight (obsolete)",
+    "D50": "CIE illuminant D50: horizon daylight, 5003 K",
+    "D65": "CIE illuminant D65: noon daylight, 6504 K (the sRGB white)",
+    "E": "Equal-energy illuminant",
+    "FL2": "CIE FL2: cool white fluorescent",
+    "FL7": "CIE FL7: broadband daylight fluorescent",
+    "FL11": "CIE FL11: narrow tri-band fluorescent",
+}
+ILLUMINANT_ITEMS = [(name, name, _DESCRIPTIONS.get(name, f"Illuminant {name} (colour-science SDS_ILLUMINANTS)"))
+                    for name in ILLUMINANTS]
+SOURCE_ITEMS = [
+    ("ILLUMINANT", "Illuminant", "A CIE (or other) standard illuminant"),
+    ("TEMPERATURE", "Temperature", "A blackbody at a temperature in kelvin"),
+    ("CSV", "CSV File", "A spectral distribution from a two-column CSV file: wavelength (nm), value"),
+]
+SCALE_ITEMS = [
+    ("MAX", "Max", "Scale the color so that its largest component is 1"),
+    ("Y", "Luminance", "Scale the color so that its luminance Y is 1"),
+]
+
+
+def _editable_light(obj) -> bool:
+    return (obj is not None and obj.type == "LIGHT" and obj.library is None and obj.data is not None
+            and obj.data.library is None)
+
+
+class SHADING_LAB_OT_light_color_from_spectrum(bpy.types.Operator):
+    """Set the active light's color from a spectrum: a standard illuminant, a blackbody
+    temperature or a CSV file, as a D65 sRGB display shows that light"""
+
+    bl_idname = "shading_lab.light_color_from_spectrum"
+    bl_label = "Light Color from Spectrum"
+    bl_options = {"REGISTER", "UNDO"}
+
+    source: bpy.props.EnumProperty(name="Source", items=SOURCE_ITEMS, default="ILLUMINANT")
+    illuminant: bpy.props.EnumProperty(name="Illuminant", items=ILLUMINANT_ITEMS, default="A")
+    temperature: bpy.props.FloatProperty(name="Temperature", description="Blackbody temperature in kelvin",
+                                         default=6500.0, min=1.0, soft_min=1000.0, soft_max=12000.0,
+                                         step=1000, precision=0)
+    filepath: bpy.props.StringProperty(name="CSV File", description="Two columns: wavelength (nm), value",
+                                       subtype="FILE_PATH")
+    scale: bpy.props.EnumProperty(name="Scale", items=SCALE_ITEMS, default="MAX")
+
+    @classmethod
+    def poll(cls, context):
+        if not _editable_light(getattr(context, "active_object", None)):
+            cls.poll_message_set("The active object must be a light that can be edited (not linked)")
+            return False
+        return True
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        layout.prop(self, "source")
+        if self.source == "ILLUMINANT":
+            layout.prop(self, "illuminant")
+        elif self.source == "TEMPERATURE":
+            layout.prop(self, "temperature")
+        else:
+            layout.prop(self, "filepath")
+        layout.prop(self, "scale")
+
+    def execute(self, context):
+        source = {
+            "ILLUMINANT": {"illuminant": self.illuminant},
+            "TEMPERATURE": {"temperature": self.temperature},
+            "CSV": {"spd_csv": bpy.path.abspath(self.filepath) if self.filepath else ""},
+        }[self.source]
+        try:
+            rgb = api.light_color_from_spectrum(context.active_object, scale=self.scale, **source)
+        except ValueError as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        self.report({"INFO"}, "Light color set to ({:.4f}, {:.4f}, {:.4f})".format(*rgb))
+        return {"FINISHED"}
+
+
+class SHADING_LAB_OT_chromaticity_diagram(bpy.types.Operator):
+    """Write the CIE 1931 chromaticity diagram of the image's pixels as a PNG (next to the
+    image, or to the chosen file path) and open it as a new image"""
+
+    bl_idname = "shading_lab.chromaticity_diagram"
+    bl_label = "Chromaticity Diagram"
+    bl_options = {"REGISTER", "UNDO"}
+
+    filepath: bpy.props.StringProperty(
+        name="File Path", subtype="FILE_PATH",
+        description="The PNG to write; empty: next to the image as NAME_chromaticity.png")
+    color_space: bpy.props.EnumProperty(
+        name="Color Space", items=[("sRGB", "sRGB", "sRGB / Rec.709 primaries, D65 white")], default="sRGB")
+
+    @classmethod
+    def poll(cls, context):
+        space = getattr(context, "space_data", None)
+        if space is None or space.type != "IMAGE_EDITOR" or space.image is None:
+            cls.poll_message_set("Needs an Image editor showing an image")
+            return False
+        return True
+
+    def execute(self, context):
+        space = context.space_data
+        image = space.image
+        path = self.filepath or chromaticity_setup.default_path(image)
+        try:
+            written = api.chromaticity_diagram(image, path, color_space=self.color_space)
+        except ValueError as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        result = bpy.data.images.load(written, check_existing=True)
+        result.reload()
+        space.image = result
+        self.report({"INFO"}, f"Chromaticity diagram written to {written}")
+        return {"FINISHED"}
+
+
+CLASSES = (SHADING_LAB_OT_light_color_from_spectrum, SHADING_LAB_OT_chromaticity_diagram)

@@ -1,0 +1,312 @@
+"""Tests for addon/maths/spectral.py (bpy-free): spectral light colours against colour-science."""
+
+import importlib
+import math
+
+import numpy as np
+import pytest
+
+from conftest import PACKAGE
+
+spectral = importlib.import_module(f"{PACKAGE}.addon.maths.spectral")
+srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
+colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+
+TOLERANCE_COLOUR_SCIENCE = 1e-6
+TOLERANCE_PLANCK_RELATIVE = 1e-12
+TOLERANCE_MATRIX_4_DECIMALS = 5e-5
+TOLERANCE_MATRIX_PRODUCT = 1e-12
+# 0.2126 R + 0.7152 G + 0.0722 B of XYZ -> RGB with the 4-decimal matrix, for Y = 1.
+TOLERANCE_LUMINANCE_MATRIX_ROUNDING = 1e-4
+# ASTM E308 (colour-science's default method) vs summation at the data's wavelengths.
+TOLERANCE_ASTM_E308 = 1e-3
+TOLERANCE_EXTRA_SAMPLE = 1e-3
+# Tabulated D65 (CIE 15, 5 nm) vs the white of the 4-decimal sRGB matrix.
+TOLERANCE_D65_TABLE_WHITE = 2e-4
+
+ILLUMINANTS = ("A", "D65", "D50", "FL2", "FL11", "LED-B3", "HP1")
+TEMPERATURES = (1000.0, 1500.0, 2856.0, 4000.0, 4500.0, 6500.0, 10000.0, 25000.0)
+
+# 8-bit sRGB codes of the light colours (scale "MAX"), as the brief quotes them and as
+# computed: illuminant A, and blackbodies at 4000 and 4500 K.
+CODES_A = (255, 178, 100)
+CODES_4000K = (255, 211, 165)
+CODES_4500K = (255, 222, 188)
+# The lecture's "RGB (255, 220, 160)" for incandescent light is not illuminant A (2856 K):
+# its green is between a 4000 K and a 4500 K blackbody's, its blue below both.
+LECTURE_INCANDESCENT = (255, 220, 160)
+
+
+@pytest.fixture(scope="module")
+def colour():
+    return colour_science.import_colour()
+
+
+@pytest.fixture(scope="module")
+def cmfs(colour):
+    return colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
+
+
+def colour_emitter_xyz(colour, cmfs, sd):
+    """colour-science's integration of an emitter at the distribution's own wavelengths
+    within the CMFs' range: the CMFs are aligned to the (trimmed) distribution, which is
+    integrated as a reflectance under the equal-energy illuminant, normalised to Y = 1."""
+    sd = sd.copy()
+    if sd.shape.start < cmfs.shape.start or sd.shape.end > cmfs.shape.end:
+        sd.trim(colour.SpectralShape(max(sd.shape.start, cmfs.shape.start),
+                                     min(sd.shape.end, cmfs.shape.end), sd.shape.interval))
+    aligned = cmfs.copy().align(sd.shape) if sd.shape != cmfs.shape else cmfs
+    xyz = colour.sd_to_XYZ(sd, aligned, illuminant=colour.sd_ones(sd.shape), method="Integration")
+    return xyz / xyz[1]
+
+
+def colour_light_color(colour, xyz, scale="MAX"):
+    rgb = colour.XYZ_to_RGB(xyz, "sRGB", chromatic_adaptation_transform=None, apply_cctf_encoding=False)
+    rgb = np.maximum(rgb, 0.0)
+    return rgb / rgb.max() if scale == "MAX" else rgb
+
+
+def codes8(colour, rgb):
+    return tuple(int(c) for c in np.round(255 * colour.cctf_encoding(np.asarray(rgb), function="sRGB")))
+
+
+def write_csv(path, rows, header=None):
+    lines = ([header] if header else []) + [",".join(map(str, row)) for row in rows]
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+# -- Spectra -----------------------------------------------------------------------------------
+@pytest.mark.parametrize("name", ILLUMINANTS)
+def test_illuminant_spectrum_is_colour_sds_illuminants(colour, name):
+    wavelengths, values = spectral.illuminant_spectrum(name)
+    sd = colour.SDS_ILLUMINANTS[name]
+    np.testing.assert_array_equal(wavelengths, sd.wavelengths)
+    np.testing.assert_array_equal(values, sd.values)
+
+
+def test_illuminant_names_are_colour_sds_illuminants(colour):
+    assert spectral.illuminant_names() == tuple(sorted(colour.SDS_ILLUMINANTS))
+
+
+@pytest.mark.parametrize("kelvin", TEMPERATURES)
+def test_blackbody_spectrum_matches_colour_sd_blackbody(colour, cmfs, kelvin):
+    wavelengths, values = spectral.blackbody_spectrum(kelvin)
+    sd = colour.sd_blackbody(kelvin, cmfs.shape)
+    np.testing.assert_allclose(wavelengths, sd.wavelengths, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(values, sd.values, rtol=TOLERANCE_PLANCK_RELATIVE, atol=0)
+
+
+def test_cmfs_are_colour_cie_1931_2_degree(cmfs):
+    wavelengths, xyz_bar = spectral.cmfs_cie1931()
+    np.testing.assert_array_equal(wavelengths, cmfs.wavelengths)
+    np.testing.assert_array_equal(xyz_bar, cmfs.values)
+    assert (wavelengths[0], wavelengths[-1]) == spectral.CMFS_RANGE
+
+
+# -- Integration and conversion ----------------------------------------------------------------
+@pytest.mark.parametrize("name", ILLUMINANTS)
+def test_illuminant_xyz_matches_colour_science(colour, cmfs, name):
+    ours = spectral.emitter_xyz(*spectral.illuminant_spectrum(name))
+    theirs = colour_emitter_xyz(colour, cmfs, colour.SDS_ILLUMINANTS[name])
+    np.testing.assert_allclose(ours, theirs, rtol=0, atol=TOLERANCE_COLOUR_SCIENCE)
+
+
+@pytest.mark.parametrize("name", ("A", "D65", "FL2"))
+def test_illuminant_xyz_is_close_to_colour_science_default_astm_e308(colour, name):
+    theirs = colour.sd_to_XYZ(colour.SDS_ILLUMINANTS[name])
+    np.testing.assert_allclose(spectral.emitter_xyz(*spectral.illuminant_spectrum(name)), theirs / theirs[1],
+                               rtol=0, atol=TOLERANCE_ASTM_E308)
+
+
+def test_d65_xyz_is_the_d65_white(colour):
+    xyz = spectral.emitter_xyz(*spectral.illuminant_spectrum("D65"))
+    xy = xyz[:2] / xyz.sum()
+    np.testing.assert_allclose(xy, colour.CCS_ILLUMINANTS["CIE 1931 2 Degree Standard Observer"]["D65"],
+                               atol=TOLERANCE_MATRIX_4_DECIMALS)
+
+
+@pytest.mark.parametrize("kelvin", TEMPERATURES)
+def test_blackbody_xyz_matches_colour_science(colour, cmfs, kelvin):
+    ours = spectral.emitter_xyz(*spectral.blackbody_spectrum(kelvin))
+    theirs = colour_emitter_xyz(colour, cmfs, colour.sd_blackbody(kelvin, cmfs.shape))
+    np.testing.assert_allclose(ours, theirs, rtol=0, atol=TOLERANCE_COLOUR_SCIENCE)
+
+
+def test_xyz_to_srgb_matrix_is_the_lectures_and_colour_sciences(colour):
+    matrix = colour.RGB_COLOURSPACES["sRGB"].matrix_XYZ_to_RGB
+    np.testing.assert_allclose(spectral.XYZ_TO_LINEAR_SRGB, matrix, rtol=0, atol=TOLERANCE_MATRIX_4_DECIMALS)
+    xyz = np.random.default_rng(7).random((100, 3))
+    theirs = colour.XYZ_to_RGB(xyz, "sRGB", chromatic_adaptation_transform=None, apply_cctf_encoding=False)
+    np.testing.assert_allclose(spectral.linear_rec709_from_xyz(xyz), theirs, rtol=0, atol=TOLERANCE_MATRIX_PRODUCT)
+
+
+@pytest.mark.parametrize("scale", spectral.SCALES)
+@pytest.mark.parametrize("source", [("illuminant", name) for name in ILLUMINANTS]
+                         + [("temperature", kelvin) for kelvin in TEMPERATURES])
+def test_light_color_matches_colour_science(colour, cmfs, source, scale):
+    key, value = source
+    sd = colour.SDS_ILLUMINANTS[value] if key == "illuminant" else colour.sd_blackbody(value, cmfs.shape)
+    theirs = colour_light_color(colour, colour_emitter_xyz(colour, cmfs, sd), scale)
+    ours = spectral.light_color(**{key: value}, scale=scale)
+    assert isinstance(ours, tuple) and len(ours) == 3 and all(type(c) is float for c in ours)
+    np.testing.assert_allclose(ours, theirs, rtol=0, atol=TOLERANCE_COLOUR_SCIENCE)
+    if scale == "MAX":
+        assert max(ours) == 1.0
+
+
+@pytest.mark.parametrize("source, codes", [({"illuminant": "A"}, CODES_A), ({"temperature": 4000}, CODES_4000K),
+                                           ({"temperature": 4500}, CODES_4500K)])
+def test_8bit_srgb_figures(colour, source, codes):
+    rgb = spectral.light_color(**source)
+    assert codes8(colour, rgb) == codes
+    assert tuple(int(c) for c in srgb.code8(srgb.srgb_encode(np.array(rgb)))) == codes
+
+
+def test_lecture_incandescent_figure_is_cooler_than_illuminant_a(colour):
+    a = codes8(colour, spectral.light_color(illuminant="A"))
+    assert a[1] < LECTURE_INCANDESCENT[1] and a[2] < LECTURE_INCANDESCENT[2]
+    assert CODES_4000K[1] <= LECTURE_INCANDESCENT[1] <= CODES_4500K[1]
+    assert LECTURE_INCANDESCENT[2] < CODES_4000K[2]
+
+
+@pytest.mark.parametrize("source", [{"illuminant": "A"}, {"illuminant": "FL2"}, {"temperature": 4000}])
+def test_scale_y_is_unit_luminance(source):
+    rgb = np.array(spectral.light_color(**source, scale="Y"))
+    assert float(rgb @ spectral.REC709_LUMINANCE_WEIGHTS) == pytest.approx(
+        1.0, abs=TOLERANCE_LUMINANCE_MATRIX_ROUNDING)
+    maximum = np.array(spectral.light_color(**source, scale="MAX"))
+    np.testing.assert_allclose(rgb / rgb.max(), maximum, rtol=0, atol=1e-12)
+
+
+def test_d65_is_white():
+    np.testing.assert_allclose(spectral.light_color(illuminant="D65"), (1, 1, 1), rtol=0,
+                               atol=TOLERANCE_D65_TABLE_WHITE)
+
+
+# -- Out of gamut: negative components are clipped to 0 before scaling -------------------------
+def test_low_temperature_blackbody_is_out_of_gamut_and_clipped():
+    xyz = spectral.emitter_xyz(*spectral.blackbody_spectrum(1000))
+    raw = spectral.linear_rec709_from_xyz(xyz)
+    assert raw[2] < 0, "a 1000 K blackbody lies outside the sRGB gamut (negative blue)"
+    rgb = spectral.light_color(temperature=1000)
+    assert rgb[2] == 0.0
+    np.testing.assert_allclose(rgb[:2], raw[:2] / raw[0], rtol=0, atol=1e-12)
+
+
+def test_monochromatic_light_is_clipped_to_the_gamut():
+    wavelengths = np.arange(360.0, 831.0)
+    values = np.where(wavelengths == 520.0, 1.0, 0.0)
+    raw = spectral.linear_rec709_from_xyz(spectral.emitter_xyz(wavelengths, values))
+    assert raw[0] < 0 and raw[2] < 0
+    rgb = spectral.light_color(spectrum=(wavelengths, values))
+    assert rgb == (0.0, 1.0, 0.0)
+
+
+# -- CSV files ----------------------------------------------------------------------------------
+@pytest.mark.parametrize("name", ("A", "FL2", "LED-B3"))
+def test_csv_of_an_illuminant_gives_its_colour(colour, tmp_path, name):
+    sd = colour.SDS_ILLUMINANTS[name]
+    path = write_csv(tmp_path / f"{name}.csv", zip(sd.wavelengths, sd.values), header="wavelength,power")
+    wavelengths, values = spectral.read_spectrum_csv(path)
+    np.testing.assert_array_equal(wavelengths, sd.wavelengths)
+    np.testing.assert_array_equal(values, sd.values)
+    assert spectral.light_color(spd_csv=str(path)) == spectral.light_color(illuminant=name)
+
+
+def test_csv_formats(tmp_path):
+    rows = [(400, 0.5), (500, 1.0), (600, 0.75), (700, 0.25)]
+    expected = spectral.light_color(spectrum=(np.array([r[0] for r in rows], float), np.array([r[1] for r in rows])))
+    variants = {
+        "semicolon.csv": "\ufeffnm;W\n" + "".join(f"{w};{v}\n" for w, v in rows),
+        "tabs.tsv": "# measured\n\n" + "".join(f"{w}\t{v}\n" for w, v in rows),
+        "spaces.txt": "".join(f"  {w}   {v:e}  \n" for w, v in rows),
+        "comma_crlf.csv": "Wavelength (nm), Value\r\n" + "".join(f"{w}.0, {v}\r\n" for w, v in rows),
+    }
+    for name, text in variants.items():
+        path = tmp_path / name
+        path.write_text(text, encoding="utf-8", newline="")
+        assert spectral.light_color(spd_csv=path) == expected, name
+
+
+def test_csv_with_uneven_wavelengths_uses_midpoint_weights(colour, tmp_path):
+    sd = colour.SDS_ILLUMINANTS["A"]
+    wavelengths = np.concatenate([sd.wavelengths, [362.5, 577.5]])
+    order = np.argsort(wavelengths)
+    wavelengths = wavelengths[order]
+    values = np.concatenate([sd.values, [sd[362.5], sd[577.5]]])[order]
+    path = write_csv(tmp_path / "uneven.csv", zip(wavelengths, values))
+    xyz = spectral.emitter_xyz(*spectral.read_spectrum_csv(path))
+    inside = wavelengths >= 360
+    table_wavelengths, table = spectral.cmfs_cie1931()
+    bars = np.stack([np.interp(wavelengths[inside], table_wavelengths, table[:, i]) for i in range(3)], -1)
+    expected = (values[inside] * np.gradient(wavelengths[inside])) @ bars
+    np.testing.assert_allclose(xyz, expected / expected[1], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(xyz, spectral.emitter_xyz(*spectral.illuminant_spectrum("A")),
+                               atol=TOLERANCE_EXTRA_SAMPLE)
+
+
+BAD_CSVS = {
+    "one column": ("400\n500\n600\n", "1 column"),
+    "three columns": ("400,1,2\n500,1,2\n", "3 column"),
+    "missing value": ("400,1\n500,\n600,1\n", "not numeric"),
+    "non-numeric value": ("400,1\n500,bright\n600,1\n", "line 2 is not numeric"),
+    "non-numeric wavelength": ("400,1\nfive hundred,1\n", "not numeric"),
+    "decreasing": ("400,1\n600,1\n500,1\n", "strictly increasing"),
+    "repeated wavelength": ("400,1\n500,1\n500,2\n600,1\n", "strictly increasing"),
+    "negative value": ("400,1\n500,-0.1\n600,1\n", ">= 0"),
+    "nan": ("400,1\n500,nan\n600,1\n", "finite"),
+    "infinite": ("400,1\n500,inf\n", "finite"),
+    "empty": ("", "at least 2 lines"),
+    "header only": ("wavelength,value\n", "at least 2 lines"),
+    "one row": ("550,1\n", "at least 2 lines"),
+    "micrometres": ("0.4,1\n0.5,1\n0.6,1\n", "in nm"),
+    "all zero": ("400,0\n500,0\n600,0\n", "emits nothing"),
+    "outside the observer": ("200,1\n300,1\n350,1\n", "within 360 - 830 nm"),
+}
+
+
+@pytest.mark.parametrize("case", BAD_CSVS)
+def test_bad_csv_raises_naming_spd_csv(tmp_path, case):
+    text, message = BAD_CSVS[case]
+    path = tmp_path / "bad.csv"
+    path.write_text(text)
+    with pytest.raises(ValueError, match=message) as info:
+        spectral.light_color(spd_csv=str(path))
+    assert f"spd_csv={str(path)!r}" in str(info.value)
+
+
+def test_missing_or_unreadable_csv(tmp_path):
+    with pytest.raises(ValueError, match=r"spd_csv=.*nowhere\.csv.*cannot read"):
+        spectral.read_spectrum_csv(tmp_path / "nowhere.csv")
+    (tmp_path / "binary.csv").write_bytes(b"\xff\xfe\x00\x81\x00")
+    with pytest.raises(ValueError, match="spd_csv.*cannot read"):
+        spectral.read_spectrum_csv(tmp_path / "binary.csv")
+    with pytest.raises(ValueError, match="spd_csv must be the path of a CSV file"):
+        spectral.light_color(spd_csv=42)
+    with pytest.raises(ValueError, match="spd_csv must be the path of a CSV file"):
+        spectral.light_color(spd_csv="")
+
+
+# -- Bad arguments ------------------------------------------------------------------------------
+@pytest.mark.parametrize("keywords, message", [
+    ({}, "exactly one source.*got none"),
+    ({"illuminant": "A", "temperature": 4000}, "exactly one source.*illuminant='A', temperature=4000"),
+    ({"temperature": 4000, "spd_csv": "x.csv"}, "exactly one source.*temperature=4000, spd_csv='x.csv'"),
+    ({"temperature": 0}, "temperature must be a finite real number > 0; got 0"),
+    ({"temperature": -300.0}, "temperature must be .* > 0; got -300.0"),
+    ({"temperature": math.nan}, "temperature must be .* > 0; got nan"),
+    ({"temperature": math.inf}, "temperature must be .* > 0; got inf"),
+    ({"temperature": True}, "temperature must be .* > 0; got True"),
+    ({"temperature": "4000"}, "temperature must be .* > 0; got '4000'"),
+    ({"illuminant": "D66"}, "illuminant must be one of A, B, C, D50.*; got 'D66'"),
+    ({"illuminant": "a"}, "illuminant must be one of .*; got 'a'"),
+    ({"illuminant": 65}, "illuminant must be one of .*; got 65"),
+    ({"illuminant": "A", "scale": "LUMINANCE"}, "scale must be one of MAX, Y; got 'LUMINANCE'"),
+    ({"illuminant": "A", "scale": None}, "scale must be one of MAX, Y; got None"),
+    ({"spectrum": [1, 2, 3]}, "spectrum must be a pair"),
+    ({"spectrum": ([500, 400], [1, 1])}, "spectrum: wavelengths must be strictly increasing"),
+])
+def test_bad_arguments_raise_naming_the_parameter(keywords, message):
+    with pytest.raises(ValueError, match=message):
+        spectral.light_color(**keywords)
