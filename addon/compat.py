@@ -159,3 +159,8 @@ def set_material_uses_nodes(material, value: bool):
 def node_add_menu():
     """The node editor's Add (Shift+A) menu class, to which the add-on appends its submenu."""
     return bpy.types.NODE_MT_add
+
+
+def group_node_type(tree_type: str) -> str:
+    """The group node's bl_idname for a node tree type (the same in 4.5 and 5.x)."""
+    return {"ShaderNodeTree": "ShaderNodeGroup", "CompositorNodeTree": "CompositorNodeGroup"}[tree_type]

@@ -2,12 +2,13 @@
 
 import bpy
 
-from . import cli, handlers, menus, operators, panels, preferences, properties
+from . import cli, handlers, menus, operators, panels, preferences, properties, spectral_operators
 
 CLASSES = (
     *preferences.CLASSES,
     *properties.CLASSES,
     *operators.CLASSES,
+    *spectral_operators.CLASSES,
     *menus.CLASSES,
     *panels.CLASSES,
 )

@@ -1,0 +1,452 @@
+"""Shading Lab's operators: one class per job. Each docstring is the button's tooltip; each
+poll says (with poll_message_set) why a button is greyed out; bad input ends in a report,
+never a traceback. Operators that change data are REGISTER + UNDO, so Ctrl+Z puts back the
+state from before them."""
+
+import os
+
+import bpy
+from bl_operators.presets import AddPresetBase
+from bpy.props import EnumProperty, FloatProperty, StringProperty
+
+from . import color_pass, compat, lights, materials, preferences
+from ..node_groups import blinn_phong as bp_spec
+from ..node_groups import builder
+from ..node_groups import color_pass as pass_spec
+from ..node_groups import srgb as srgb_spec
+from .groups import build_for_scene, scene_tree
+
+PRESET_SUBDIR = os.path.join("shading_lab", "material")
+PRESETS_ROOT = os.path.dirname(os.path.abspath(__file__))
+"""Holds presets/shading_lab/material/*.py (registered with bpy.utils.register_preset_path)."""
+PRESET_DEFINES = [
+    "material = getattr(bpy.context, 'material', None) or bpy.context.object.active_material",
+    "node = next(n for n in material.node_tree.nodes if n.bl_idname == 'ShaderNodeGroup' and n.node_tree"
+    " and n.node_tree.get('shading_lab_group') == 'blinn_phong')",
+]
+PRESET_SOCKETS = ("Ambient", "Ambient Light", "Diffuse", "Specular", "Shininess", "Emission", "Use Ambient",
+                  "Use Diffuse", "Use Specular", "Phong", "Gate Specular", "Normalize", "Gamma Space")
+
+
+# -- what the polls need ------------------------------------------------------------------------
+def active_material(context):
+    """The material the Properties editor shows (pinned or the active object's)."""
+    material = getattr(context, "material", None)
+    if material is None and context.object is not None:
+        material = context.object.active_material
+    return material
+
+
+def _linked(datablock) -> bool:
+    return datablock is not None and datablock.library is not None
+
+
+def _poll_editable_material(cls, context, *, converted=None, blinn_phong=None):
+    material = active_material(context)
+    if material is None:
+        cls.poll_message_set("No active material")
+        return False
+    if _linked(material):
+        cls.poll_message_set(f"Material {material.name!r} is linked from a library: make it local first")
+        return False
+    if blinn_phong is not None and (materials.group_node(material) is not None) != blinn_phong:
+        cls.poll_message_set(f"Material {material.name!r} is already Blinn-Phong" if not blinn_phong
+                             else f"Material {material.name!r} has no Shading Lab Blinn-Phong node")
+        return False
+    if converted is not None and materials.is_converted(material) != converted:
+        cls.poll_message_set(f"Material {material.name!r} was not converted: it has no original to switch back to")
+        return False
+    return True
+
+
+def _report_error(operator, error):
+    operator.report({"ERROR"}, str(error))
+    return {"CANCELLED"}
+
+
+# -- materials ----------------------------------------------------------------------------------
+class SHADING_LAB_OT_material_new(bpy.types.Operator):
+    """Add a new Blinn-Phong material to the active object (in its active slot, or a new slot)"""
+
+    bl_idname = "shading_lab.material_new"
+    bl_label = "New Blinn-Phong Material"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        obj = context.object
+        if obj is None:
+            cls.poll_message_set("No active object")
+            return False
+        if _linked(obj) or _linked(getattr(obj, "data", None)):
+            cls.poll_message_set(f"Object {obj.name!r} or its data is linked from a library")
+            return False
+        if not hasattr(obj.data, "materials"):
+            cls.poll_message_set(f"Object {obj.name!r} ({obj.type.title()}) cannot have materials")
+            return False
+        return True
+
+    def execute(self, context):
+        obj = context.object
+        try:
+            values = materials.socket_values(**preferences.material_keywords(context))
+        except ValueError as error:
+            return _report_error(self, f"The add-on preferences are not valid: {error}")
+        material = materials.new_material("Blinn-Phong", context.scene, values)
+        if obj.material_slots and obj.active_material_index < len(obj.material_slots):
+            obj.material_slots[obj.active_material_index].material = material
+        else:
+            obj.data.materials.append(material)
+            obj.active_material_index = len(obj.material_slots) - 1
+        self.report({"INFO"}, f"Added material {material.name!r}")
+        return {"FINISHED"}
+
+
+class SHADING_LAB_OT_material_convert(bpy.types.Operator):
+    """Make the active material Blinn-Phong. Its own nodes are kept, in a frame labelled "Original (Shading Lab)", and Switch Back restores them"""  # noqa: E501
+
+    bl_idname = "shading_lab.material_convert"
+    bl_label = "Convert to Blinn-Phong"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        return _poll_editable_material(cls, context, blinn_phong=False)
+
+    def execute(self, context):
+        material = active_material(context)
+        try:
+            values = materials.socket_values(**preferences.material_keywords(context))
+            materials.convert(material, context.scene, values)
+        except ValueError as error:
+            return _report_error(self, error)
+        self.report({"INFO"}, f"Converted {material.name!r}; its original nodes are in the frame "
+                              f"{materials.FRAME_LABEL!r}")
+        return {"FINISHED"}
+
+
+class SHADING_LAB_OT_material_restore(bpy.types.Operator):
+    """Switch the active material back to the surface it had before it was converted, exactly (the Blinn-Phong nodes are removed)"""  # noqa: E501
+
+    bl_idname = "shading_lab.material_restore"
+    bl_label = "Switch Back to Original"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        return _poll_editable_material(cls, context, converted=True)
+
+    def execute(self, context):
+        material = active_material(context)
+        try:
+            materials.restore(material)
+        except ValueError as error:
+            return _report_error(self, error)
+        self.report({"INFO"}, f"Restored the original surface of {material.name!r}")
+        return {"FINISHED"}
+
+
+class SHADING_LAB_OT_material_preset_apply(bpy.types.Operator):
+    """Apply a Shading Lab material preset to the active Blinn-Phong material"""
+
+    bl_idname = "shading_lab.material_preset_apply"
+    bl_label = "Apply Material Preset"
+    bl_options = {"REGISTER", "UNDO", "INTERNAL"}
+
+    filepath: StringProperty(subtype="FILE_PATH", options={"SKIP_SAVE"})
+    menu_idname: StringProperty(options={"SKIP_SAVE", "HIDDEN"})
+
+    @classmethod
+    def poll(cls, context):
+        return _poll_editable_material(cls, context, blinn_phong=True)
+
+    def execute(self, context):
+        name = bpy.path.display_name(os.path.basename(self.filepath), title_case=False)
+        if not self.filepath.endswith(".py") or not os.path.isfile(self.filepath):
+            return _report_error(self, f"Preset file {self.filepath!r} does not exist or is not a .py preset")
+        node = materials.group_node(active_material(context))
+        before = {socket.name: _socket_value(socket) for socket in node.inputs if hasattr(socket, "default_value")}
+        try:
+            bpy.utils.execfile(self.filepath)
+        except Exception as error:  # a user's preset file may hold anything: report it, change nothing
+            for socket_name, value in before.items():
+                node.inputs[socket_name].default_value = value
+            return _report_error(self, f"Preset {name!r} could not be applied: {type(error).__name__}: {error}")
+        menu = getattr(bpy.types, self.menu_idname or SHADING_LAB_MT_material_presets.__name__, None)
+        if menu is not None:
+            menu.bl_label = name
+        return {"FINISHED"}
+
+
+def _socket_value(socket):
+    value = socket.default_value
+    return tuple(value) if hasattr(value, "__len__") else value
+
+
+class SHADING_LAB_MT_material_presets(bpy.types.Menu):
+    """Shading Lab material presets: the bundled ones and the user's own"""
+
+    bl_label = "Presets"
+    preset_subdir = PRESET_SUBDIR
+    preset_operator = SHADING_LAB_OT_material_preset_apply.bl_idname
+    preset_operator_defaults = {"menu_idname": "SHADING_LAB_MT_material_presets"}
+    draw = bpy.types.Menu.draw_preset
+
+
+class SHADING_LAB_OT_material_preset_add(AddPresetBase, bpy.types.Operator):
+    """Save the active Blinn-Phong material's coefficients, terms and switches as a preset (or remove the chosen one)"""  # noqa: E501
+
+    bl_idname = "shading_lab.material_preset_add"
+    bl_label = "Add Material Preset"
+    preset_menu = SHADING_LAB_MT_material_presets.__name__
+    preset_subdir = PRESET_SUBDIR
+    preset_defines = PRESET_DEFINES
+    preset_values = [f"node.inputs[{name!r}].default_value" for name in PRESET_SOCKETS]
+
+    @classmethod
+    def poll(cls, context):
+        return _poll_editable_material(cls, context, blinn_phong=True)
+
+
+# -- lights -------------------------------------------------------------------------------------
+def _active_light_object(context):
+    obj = context.object
+    return obj if obj is not None and obj.type == "LIGHT" else None
+
+
+class SHADING_LAB_OT_light_classic_settings(bpy.types.Operator):
+    """Set the classic intensity I and attenuation 1 / (k0 + k1 d + k2 d²) of the active light, as Shading Lab's materials use them"""  # noqa: E501
+
+    bl_idname = "shading_lab.light_classic_settings"
+    bl_label = "Set Classic Light Settings"
+    bl_options = {"REGISTER", "UNDO"}
+
+    intensity: FloatProperty(name="Intensity (I)", description="Classic light intensity I (unitless)", min=0.0,
+                             soft_max=10.0, default=1.0)
+    constant: FloatProperty(name="Constant (k0)", description="Constant attenuation k0", min=0.0, default=1.0)
+    linear: FloatProperty(name="Linear (k1, 1/m)", description="Linear attenuation k1 (per metre)", min=0.0,
+                          default=0.0)
+    quadratic: FloatProperty(name="Quadratic (k2, 1/m²)", description="Quadratic attenuation k2 (per square metre)",
+                             min=0.0, default=0.0)
+
+    @classmethod
+    def poll(cls, context):
+        obj = _active_light_object(context)
+        if obj is None:
+            cls.poll_message_set("The active object is not a light")
+            return False
+        if _linked(obj.data):
+            cls.poll_message_set(f"Light {obj.data.name!r} is linked from a library: make it local first")
+            return False
+        return True
+
+    def invoke(self, context, _event):
+        data = _active_light_object(context).data
+        for key, prop in bp_spec.CLASSIC_KEYS.items():
+            setattr(self, key, data.get(prop, bp_spec.CLASSIC_DEFAULTS[key]))
+        return context.window_manager.invoke_props_dialog(self)
+
+    def execute(self, context):
+        obj = _active_light_object(context)
+        values = {key: getattr(self, key) for key in bp_spec.CLASSIC_KEYS}
+        if values["constant"] == values["linear"] == values["quadratic"] == 0.0:
+            return _report_error(self, "Constant, Linear and Quadratic are all 0: at least one attenuation "
+                                       "constant must be positive (1 / 0 has no value)")
+        lights.ensure_classic_properties(obj.data)
+        for key, value in values.items():
+            obj.data[bp_spec.CLASSIC_KEYS[key]] = value
+        return {"FINISHED"}
+
+
+class SHADING_LAB_OT_light_select(bpy.types.Operator):
+    """Make this light the active, only selected object (to move it and watch the material follow)"""
+
+    bl_idname = "shading_lab.light_select"
+    bl_label = "Select Light"
+    bl_options = {"REGISTER", "UNDO"}
+
+    name: StringProperty(name="Light", description="The light object's name", options={"SKIP_SAVE"})
+
+    @classmethod
+    def poll(cls, context):
+        if context.view_layer is None:
+            cls.poll_message_set("No view layer")
+            return False
+        return True
+
+    def execute(self, context):
+        obj = context.scene.objects.get(self.name)
+        if obj is None or obj.type != "LIGHT":
+            return _report_error(self, f"No light object {self.name!r} in scene {context.scene.name!r}")
+        if obj.name not in context.view_layer.objects:
+            return _report_error(self, f"Light {obj.name!r} is not in the view layer {context.view_layer.name!r}")
+        for other in context.view_layer.objects.selected:
+            other.select_set(False)
+        obj.select_set(True)
+        context.view_layer.objects.active = obj
+        return {"FINISHED"}
+
+
+# -- the colour pass ----------------------------------------------------------------------------
+def _poll_scene(cls, context):
+    if context.scene is None:
+        cls.poll_message_set("No scene")
+        return False
+    if _linked(context.scene):
+        cls.poll_message_set(f"Scene {context.scene.name!r} is linked from a library")
+        return False
+    return True
+
+
+class SHADING_LAB_OT_color_pass_add(bpy.types.Operator):
+    """Add the Shading Lab color pass to the scene's compositor (with the add-on preferences' settings); Remove puts everything back exactly"""  # noqa: E501
+
+    bl_idname = "shading_lab.color_pass_add"
+    bl_label = "Add Color Pass"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        if not _poll_scene(cls, context):
+            return False
+        if color_pass.state(context.scene) is not None:
+            cls.poll_message_set("The scene already has a color pass")
+            return False
+        return True
+
+    def execute(self, context):
+        try:
+            color_pass.apply(context.scene, preferences.pass_settings(context))
+        except ValueError as error:
+            return _report_error(self, error)
+        return {"FINISHED"}
+
+
+class SHADING_LAB_OT_color_pass_remove(bpy.types.Operator):
+    """Remove the color pass and put back the scene's compositor, view and stamp settings exactly"""
+
+    bl_idname = "shading_lab.color_pass_remove"
+    bl_label = "Remove Color Pass"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        if not _poll_scene(cls, context):
+            return False
+        if color_pass.state(context.scene) is None:
+            cls.poll_message_set("The scene has no color pass")
+            return False
+        return True
+
+    def execute(self, context):
+        try:
+            color_pass.remove(context.scene)
+        except ValueError as error:
+            return _report_error(self, error)
+        return {"FINISHED"}
+
+
+# -- the node editors' Add menu -------------------------------------------------------------------
+NODE_GROUPS = {
+    # id: (label, tree type, description)
+    "BLINN_PHONG": ("Blinn-Phong", "ShaderNodeTree", bp_spec.BLINN_PHONG.description),
+    "SRGB_ENCODE": ("sRGB Encode", "ShaderNodeTree", srgb_spec.ENCODE.description),
+    "SRGB_DECODE": ("sRGB Decode", "ShaderNodeTree", srgb_spec.DECODE.description),
+    "COLOR_PASS": ("Color Pass", "CompositorNodeTree", pass_spec.COLOR_PASS.description),
+}
+
+
+def node_group_tree(group_id, scene):
+    """The node group to add for group_id, built (for scene) if it is not there yet."""
+    if group_id == "BLINN_PHONG":
+        return lights.ensure_scene_groups(scene)
+    if group_id in ("SRGB_ENCODE", "SRGB_DECODE"):
+        lights.ensure_static_groups()
+        spec = srgb_spec.ENCODE if group_id == "SRGB_ENCODE" else srgb_spec.DECODE
+        return builder.find(spec.id, spec.tree_type)
+    tree = scene_tree(pass_spec.COLOR_PASS, scene)
+    if tree is None:  # the pass's own graph, for its current (or default) settings
+        settings = color_pass.check_settings(dict(color_pass.DEFAULTS))
+        view = {key: getattr(scene.view_settings, key) for key in color_pass.VIEW_KEYS}
+        tree = build_for_scene(pass_spec.COLOR_PASS, scene, **color_pass._graph_parameters(settings, view))
+    return tree
+
+
+class SHADING_LAB_OT_node_group_add(bpy.types.Operator):
+    """Add a Shading Lab node group to the edited node tree"""
+
+    bl_idname = "shading_lab.node_group_add"
+    bl_label = "Add Shading Lab Node Group"
+    bl_options = {"REGISTER", "UNDO"}
+
+    group: EnumProperty(name="Group", items=[(key, label, description)
+                                             for key, (label, _tree, description) in NODE_GROUPS.items()])
+
+    @classmethod
+    def description(cls, _context, properties):
+        return NODE_GROUPS[properties.group][2]
+
+    @classmethod
+    def poll(cls, context):
+        space = context.space_data
+        if space is None or space.type != "NODE_EDITOR" or space.edit_tree is None:
+            cls.poll_message_set("Needs a node editor with a node tree")
+            return False
+        if not space.edit_tree.is_editable or _linked(space.edit_tree):
+            cls.poll_message_set(f"Node tree {space.edit_tree.name!r} cannot be edited")
+            return False
+        return True
+
+    def invoke(self, context, event):
+        space = context.space_data
+        if context.region is not None and context.region.type == "WINDOW":
+            space.cursor_location_from_region(event.mouse_region_x, event.mouse_region_y)
+        result = self.execute(context)
+        if "FINISHED" in result:
+            bpy.ops.node.translate_attach_remove_on_cancel("INVOKE_DEFAULT")
+        return result
+
+    def execute(self, context):
+        space = context.space_data
+        tree = space.edit_tree
+        label, tree_type, _description = NODE_GROUPS[self.group]
+        if tree.bl_idname != tree_type:
+            return _report_error(self, f"{label} belongs in a {tree_type.removesuffix('NodeTree').lower()} "
+                                       f"node tree, not in {tree.name!r}")
+        try:
+            group = node_group_tree(self.group, context.scene)
+        except ValueError as error:
+            return _report_error(self, error)
+        for node in tree.nodes:
+            node.select = False
+        node = tree.nodes.new(compat.group_node_type(tree_type))
+        node.node_tree = group
+        node.location = space.cursor_location
+        node.select = True
+        if self.group == "BLINN_PHONG":
+            node.width = 240.0
+        tree.nodes.active = node
+        return {"FINISHED"}
+
+
+CLASSES = (
+    SHADING_LAB_OT_material_new,
+    SHADING_LAB_OT_material_convert,
+    SHADING_LAB_OT_material_restore,
+    SHADING_LAB_OT_material_preset_apply,
+    SHADING_LAB_MT_material_presets,
+    SHADING_LAB_OT_material_preset_add,
+    SHADING_LAB_OT_light_classic_settings,
+    SHADING_LAB_OT_light_select,
+    SHADING_LAB_OT_color_pass_add,
+    SHADING_LAB_OT_color_pass_remove,
+    SHADING_LAB_OT_node_group_add,
+)
+
+
+def register():
+    bpy.utils.register_preset_path(PRESETS_ROOT)
+
+
+def unregister():
+    bpy.utils.unregister_preset_path(PRESETS_ROOT)

@@ -1,0 +1,303 @@
+"""Shading Lab's panels: Material tab, Light (Object Data) tab, Render tab and the compositor's
+sidebar. Panels only draw: material settings are the Blinn-Phong group node's own input
+sockets, light settings the light datablock's custom properties, colour pass settings the
+scene's pass record (through addon/properties.py); every change goes through a button."""
+
+import bpy
+
+from . import color_pass, lights, materials, properties
+from .operators import (SHADING_LAB_MT_material_presets, SHADING_LAB_OT_color_pass_add,
+                        SHADING_LAB_OT_color_pass_remove, SHADING_LAB_OT_light_classic_settings,
+                        SHADING_LAB_OT_light_select, SHADING_LAB_OT_material_convert, SHADING_LAB_OT_material_new,
+                        SHADING_LAB_OT_material_preset_add, SHADING_LAB_OT_material_restore, active_material)
+from ..node_groups import blinn_phong as bp_spec
+
+COEFFICIENTS = (  # socket, label
+    ("Ambient", "Ambient (ka)"),
+    ("Ambient Light", "Ambient Light (Ia)"),
+    ("Diffuse", "Diffuse (kd)"),
+    ("Specular", "Specular (ks)"),
+    ("Shininess", "Shininess (p)"),
+    ("Emission", "Emission"),
+)
+TERMS = (("Use Ambient", "Ambient"), ("Use Diffuse", "Diffuse"), ("Use Specular", "Specular"))
+FLAGS = (
+    ("Gate Specular", "Gate Specular (n·l > 0)"),
+    ("Normalize", "Energy Normalization"),
+    ("Gamma Space", "Shade in Gamma Space (Mistake)"),
+    ("Infinite Viewer", "Infinite Viewer"),
+    ("Two-Sided", "Two-Sided"),
+)
+CLASSIC_LABELS = {
+    "intensity": "Intensity (I)",
+    "constant": "Constant (k0)",
+    "linear": "Linear (k1, 1/m)",
+    "quadratic": "Quadratic (k2, 1/m²)",
+}
+LIGHT_ICONS = {"POINT": "LIGHT_POINT", "SUN": "LIGHT_SUN", "SPOT": "LIGHT_SPOT", "AREA": "LIGHT_AREA"}
+
+
+def blinn_phong_node(context):
+    material = active_material(context)
+    return materials.group_node(material) if material is not None else None
+
+
+def _socket(layout, node, name, text, **keywords):
+    layout.prop(node.inputs[name], "default_value", text=text, **keywords)
+
+
+def _either_or(layout, socket, heading, off_text, on_text):
+    """A boolean socket drawn as two exclusive buttons (like an enum)."""
+    row = layout.row(heading=heading, align=True)
+    row.prop(socket, "default_value", text=off_text, toggle=True, invert_checkbox=True)
+    row.prop(socket, "default_value", text=on_text, toggle=True)
+
+
+def draw_classic_light(layout, light_data, *, compact=False):
+    """The classic intensity and attenuation of a light datablock (or the button that adds them)."""
+    keys = bp_spec.CLASSIC_KEYS
+    if any(prop not in light_data for prop in keys.values()):
+        layout.operator(SHADING_LAB_OT_light_classic_settings.bl_idname, text="Add Classic Settings", icon="ADD")
+        return
+    if compact:
+        row = layout.row(align=True)
+        row.prop(light_data, f'["{keys["intensity"]}"]', text="I")
+        if light_data.type != "SUN":
+            for key, text in (("constant", "k0"), ("linear", "k1"), ("quadratic", "k2")):
+                row.prop(light_data, f'["{keys[key]}"]', text=text)
+    else:
+        layout.prop(light_data, f'["{keys["intensity"]}"]', text=CLASSIC_LABELS["intensity"])
+        column = layout.column(align=True)
+        column.active = light_data.type != "SUN"
+        for key in ("constant", "linear", "quadratic"):
+            column.prop(light_data, f'["{keys[key]}"]', text=CLASSIC_LABELS[key])
+    if light_data.type == "SUN":
+        if not compact:
+            layout.label(text="A sun is not attenuated", icon="INFO")
+    elif all(light_data[keys[key]] == 0.0 for key in ("constant", "linear", "quadratic")):
+        layout.label(text="Constant, Linear and Quadratic are all 0: set one above 0", icon="ERROR")
+
+
+# -- Material tab -------------------------------------------------------------------------------
+class SHADING_LAB_PT_material(bpy.types.Panel):
+    """Shading Lab's classic Blinn-Phong material"""
+
+    bl_label = "Shading Lab"
+    bl_space_type = "PROPERTIES"
+    bl_region_type = "WINDOW"
+    bl_context = "material"
+
+    @classmethod
+    def poll(cls, context):
+        return context.object is not None or active_material(context) is not None
+
+    def draw(self, context):
+        layout = self.layout
+        material = active_material(context)
+        node = materials.group_node(material) if material is not None else None
+        if node is None:
+            column = layout.column()
+            column.operator(SHADING_LAB_OT_material_new.bl_idname, icon="ADD")
+            if material is not None:
+                column.operator(SHADING_LAB_OT_material_convert.bl_idname, icon="SHADING_RENDERED")
+                column.label(text="Convert keeps the material's nodes: Switch Back restores them", icon="INFO")
+            return
+        row = layout.row(align=True)
+        row.menu(SHADING_LAB_MT_material_presets.__name__, text=SHADING_LAB_MT_material_presets.bl_label,
+                 icon="PRESET")
+        row.operator(SHADING_LAB_OT_material_preset_add.bl_idname, text="", icon="ADD")
+        row.operator(SHADING_LAB_OT_material_preset_add.bl_idname, text="", icon="REMOVE").remove_active = True
+        if materials.is_converted(material):
+            layout.operator(SHADING_LAB_OT_material_restore.bl_idname, icon="LOOP_BACK")
+        layout.label(text="L = ka Ia + Σ kd I max(0, n·l) + ks I max(0, n·h)^p")
+
+
+class _MaterialSubpanel:
+    bl_space_type = "PROPERTIES"
+    bl_region_type = "WINDOW"
+    bl_context = "material"
+    bl_parent_id = SHADING_LAB_PT_material.__name__
+
+    @classmethod
+    def poll(cls, context):
+        return blinn_phong_node(context) is not None
+
+
+class SHADING_LAB_PT_material_coefficients(_MaterialSubpanel, bpy.types.Panel):
+    """The material's coefficients ka, Ia, kd, ks and exponent p"""
+
+    bl_label = "Coefficients"
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        node = blinn_phong_node(context)
+        for name, text in COEFFICIENTS:
+            _socket(layout, node, name, text, slider=name == "Shininess")
+
+
+class SHADING_LAB_PT_material_terms(_MaterialSubpanel, bpy.types.Panel):
+    """Which terms of the model are shown"""
+
+    bl_label = "Terms"
+
+    def draw(self, context):
+        node = blinn_phong_node(context)
+        row = self.layout.row(align=True)
+        for name, text in TERMS:
+            _socket(row, node, name, text, toggle=True)
+
+
+class SHADING_LAB_PT_material_options(_MaterialSubpanel, bpy.types.Panel):
+    """The model's switches: specular model, light units, gating, normalization and more"""
+
+    bl_label = "Options"
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        node = blinn_phong_node(context)
+        _either_or(layout, node.inputs["Phong"], "Specular Model", "Blinn-Phong", "Phong")
+        _either_or(layout, node.inputs["Physical Units"], "Light Units", "Classic", "Physical (W)")
+        column = layout.column(heading="Options")
+        for name, text in FLAGS:
+            _socket(column, node, name, text)
+
+
+class SHADING_LAB_PT_material_lights(_MaterialSubpanel, bpy.types.Panel):
+    """The lights that shade the material: every light the scene renders"""
+
+    bl_label = "Lights"
+
+    def draw(self, context):
+        layout = self.layout
+        found = lights.rendered_lights(context.scene)
+        if not found:
+            layout.label(text="No lights: the material shows its ambient term only", icon="INFO")
+            return
+        physical = blinn_phong_node(context).inputs["Physical Units"].default_value
+        if physical:
+            layout.label(text="Physical units: the lights' Power (W) is used", icon="INFO")
+        for obj in found:
+            column = layout.column(align=True)
+            row = column.row(align=True)
+            row.operator(SHADING_LAB_OT_light_select.bl_idname, text=obj.name,
+                         icon=LIGHT_ICONS.get(obj.data.type, "LIGHT"), emboss=False).name = obj.name
+            if physical:
+                row.prop(obj.data, "energy", text="Power")
+            else:
+                draw_classic_light(column, obj.data, compact=True)
+
+
+# -- Light tab ----------------------------------------------------------------------------------
+class SHADING_LAB_PT_light(bpy.types.Panel):
+    """The classic intensity and attenuation Shading Lab's materials use for this light"""
+
+    bl_label = "Shading Lab"
+    bl_space_type = "PROPERTIES"
+    bl_region_type = "WINDOW"
+    bl_context = "data"
+
+    @classmethod
+    def poll(cls, context):
+        return getattr(context, "light", None) is not None
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        draw_classic_light(layout, context.light)
+        layout.label(text="Attenuation 1 / (k0 + k1 d + k2 d²), d in m")
+
+
+# -- Render tab and the compositor's sidebar ------------------------------------------------------
+def draw_color_pass(layout, scene):
+    record = color_pass.state(scene)
+    if record is None:
+        layout.operator(SHADING_LAB_OT_color_pass_add.bl_idname, icon="ADD")
+        layout.label(text="Settings from the add-on preferences", icon="INFO")
+        return
+    settings = scene.shading_lab_pass_settings
+    layout.use_property_split = True
+    layout.use_property_decorate = False
+    column = layout.column()
+    column.prop(settings, "encoding")
+    sub = column.column()
+    sub.active = settings.encoding in ("GAMMA", "DIFFERENCE")
+    sub.prop(settings, "gamma")
+    if settings.encoding == "DIFFERENCE":
+        column.prop(settings, "difference_gain")
+    column.separator()
+    column.prop(settings, "storage_bits", text="Storage Bits (0: Off)")
+    sub = column.column()
+    sub.active = settings.storage_bits > 0
+    sub.prop(settings, "storage_encoding")
+    column.separator()
+    column.prop(settings, "deficiency")
+    sub = column.column()
+    sub.active = settings.deficiency != "NONE"
+    sub.prop(settings, "severity", slider=True)
+    sub.prop(settings, "method")
+    column.separator()
+    column.prop(settings, "use_compare")
+    sub = column.column()
+    sub.active = settings.use_compare
+    sub.prop(settings, "compare", slider=True)
+    error = properties.LAST_ERROR.get(scene.name_full)
+    if error:
+        box = layout.box()
+        box.label(text="Not applied:", icon="ERROR")
+        for line in _wrap(error):
+            box.label(text=line)
+    layout.operator(SHADING_LAB_OT_color_pass_remove.bl_idname, icon="X")
+
+
+def _wrap(text, width=48):
+    import textwrap
+
+    return textwrap.wrap(text, width) or [text]
+
+
+class SHADING_LAB_PT_color_pass(bpy.types.Panel):
+    """Shading Lab's colour pass: encodings, storage, colour-vision deficiencies, comparison"""
+
+    bl_label = "Color Pass"
+    bl_space_type = "PROPERTIES"
+    bl_region_type = "WINDOW"
+    bl_context = "render"
+
+    @classmethod
+    def poll(cls, context):
+        return context.scene is not None
+
+    def draw(self, context):
+        draw_color_pass(self.layout, context.scene)
+
+
+class SHADING_LAB_PT_color_pass_compositor(bpy.types.Panel):
+    """Shading Lab's colour pass, in the compositor's sidebar"""
+
+    bl_label = "Color Pass"
+    bl_space_type = "NODE_EDITOR"
+    bl_region_type = "UI"
+    bl_category = "Shading Lab"
+
+    @classmethod
+    def poll(cls, context):
+        space = context.space_data
+        return space is not None and space.type == "NODE_EDITOR" and space.tree_type == "CompositorNodeTree" \
+            and context.scene is not None
+
+    def draw(self, context):
+        draw_color_pass(self.layout, context.scene)
+
+
+CLASSES = (
+    SHADING_LAB_PT_material,
+    SHADING_LAB_PT_material_coefficients,
+    SHADING_LAB_PT_material_terms,
+    SHADING_LAB_PT_material_options,
+    SHADING_LAB_PT_material_lights,
+    SHADING_LAB_PT_light,
+    SHADING_LAB_PT_color_pass,
+    SHADING_LAB_PT_color_pass_compositor,
+)

@@ -1,0 +1,126 @@
+"""The colour pass's settings as UI properties (``scene.shading_lab_pass_settings``; not named
+``shading_lab_color_pass``, the record's own key: in 4.5 both would be one ID property).
+
+The pass's one source of truth is the JSON record addon/color_pass.py keeps on the scene;
+these properties store nothing of their own: each getter reads the active pass's settings,
+each setter calls :func:`color_pass.apply` with one setting changed. A setting the pass
+refuses (say Viénot's method with tritanopia) is not applied: the setter keeps the old
+value, and the panel shows why (setters must not raise). Without an active pass the getters
+show the preferences' defaults and the setters do nothing (the panel hides them then).
+"""
+
+import bpy
+from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, PointerProperty
+
+from . import color_pass, preferences
+from .maths import srgb
+
+LAST_ERROR = {}
+"""Scene name -> why the last change from the UI was refused (shown in the panel)."""
+
+
+def settings(scene) -> dict:
+    """The active pass's settings, or the preferences' defaults when there is none."""
+    record = color_pass.state(scene)
+    if record is not None:
+        return dict(color_pass.DEFAULTS, **record["settings"])
+    return preferences.pass_settings(bpy.context)
+
+
+def change(scene, **changes):
+    """Apply changed settings to the scene's active pass; False (and the reason kept) if refused."""
+    if color_pass.state(scene) is None:
+        return False
+    new = dict(settings(scene), **changes)
+    try:
+        color_pass.apply(scene, new)
+    except ValueError as error:
+        LAST_ERROR[scene.name_full] = str(error)
+        print("Shading Lab:", error)
+        return False
+    LAST_ERROR.pop(scene.name_full, None)
+    return True
+
+
+def _items_index(items, value):
+    return next(index for index, item in enumerate(items) if item[0] == value)
+
+
+def _enum(key, items, *, none_value=None, **keywords):
+    def get(self):
+        value = settings(self.id_data)[key]
+        return _items_index(items, none_value if value is None else value)
+
+    def set_(self, index):
+        value = items[index][0]
+        change(self.id_data, **{key: None if value == none_value else value})
+
+    return EnumProperty(items=items, get=get, set=set_, **keywords)
+
+
+def _plain(kind, key, **keywords):
+    def get(self):
+        return settings(self.id_data)[key]
+
+    def set_(self, value):
+        change(self.id_data, **{key: value})
+
+    return kind(get=get, set=set_, **keywords)
+
+
+def _get_use_compare(self):
+    return settings(self.id_data)["compare"] is not None
+
+
+def _set_use_compare(self, value):
+    change(self.id_data, compare=0.5 if value else None)
+
+
+def _get_compare(self):
+    compare = settings(self.id_data)["compare"]
+    return 0.5 if compare is None else compare
+
+
+def _set_compare(self, value):
+    if settings(self.id_data)["compare"] is not None:
+        change(self.id_data, compare=value)
+
+
+class SHADING_LAB_PG_color_pass(bpy.types.PropertyGroup):
+    """The scene's colour pass settings, read from and written to its pass record."""
+
+    encoding: _enum("encoding", preferences.ENCODING_ITEMS, name="Encoding",
+                    description="How the display codes are made from display-linear values")
+    gamma: _plain(FloatProperty, "gamma", name="Gamma", description="The exponent of the Gamma encoding",
+                  min=0.1, max=10.0, soft_max=4.0, step=10, precision=2)
+    difference_gain: _plain(FloatProperty, "difference_gain", name="Difference Gain",
+                            description="How much the difference view magnifies |sRGB(x) - x^(1/gamma)|",
+                            min=0.0, soft_max=50.0, precision=1)
+    storage_bits: _plain(IntProperty, "storage_bits", name="Storage Bits",
+                         description="Quantize the stored values to this many bits (0: off)",
+                         min=0, max=srgb.MAX_STORAGE_BITS)
+    storage_encoding: _enum("storage_encoding", preferences.STORAGE_ENCODING_ITEMS, name="Storage Encoding",
+                            description="How the quantized values are stored")
+    deficiency: _enum("deficiency", preferences.DEFICIENCY_ITEMS, none_value="NONE", name="Deficiency",
+                      description="The colour-vision deficiency to simulate")
+    severity: _plain(FloatProperty, "severity", name="Severity", description="0: normal vision, 1: dichromacy",
+                     min=0.0, max=1.0, subtype="FACTOR")
+    method: _enum("method", preferences.METHOD_ITEMS, name="Method",
+                  description="The simulation model (see the README)")
+    use_compare: BoolProperty(name="Comparison Split", get=_get_use_compare, set=_set_use_compare,
+                              description="Show the image without the pass on the left of a split")
+    compare: FloatProperty(name="Split Position", get=_get_compare, set=_set_compare, min=0.01, max=0.99,
+                           subtype="FACTOR", description="Where the split is, as a fraction of the width")
+
+
+CLASSES = (SHADING_LAB_PG_color_pass,)
+
+
+def register():
+    bpy.types.Scene.shading_lab_pass_settings = PointerProperty(type=SHADING_LAB_PG_color_pass,
+                                                             name="Shading Lab Color Pass")
+
+
+def unregister():
+    del bpy.types.Scene.shading_lab_pass_settings
+    LAST_ERROR.clear()

@@ -1,0 +1,457 @@
+"""Drive Shading Lab's UI in the real Blender GUI (5.2, under Xvfb) and take screenshots:
+
+    DISPLAY=:N blender --factory-startup --enable-event-simulate --python-use-system-env \
+        --python tests/gui/drive_ui.py -- OUT_DIR
+
+It enables the extension from the checkout, builds a demo scene (a sphere, two lights, a
+camera) and then, one step per timer tick so that Blender redraws in between: shows each
+panel (Material, Light, Render, the compositor's sidebar) and the Add menu, runs every
+operator through the UI's context (window, area, region of the editor its button is in),
+checks what it changed, undoes it with Ctrl+Z's operator (ed.undo) and checks that the
+material's nodes and the compositor are exactly as before, redoes it and goes on. Screenshots
+(ImageMagick `import`, cropped to the area shown) go to OUT_DIR; OUT_DIR/report.json says what
+ran, what was checked and every failure. Blender quits when done (or after a failure).
+"""
+
+import json
+import pathlib
+import subprocess
+import sys
+import time
+import traceback
+
+import bpy
+
+TESTS = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(TESTS))
+import extension_loader  # noqa: E402
+import helpers  # noqa: E402
+
+OUT = pathlib.Path(sys.argv[sys.argv.index("--") + 1] if "--" in sys.argv else "out/ui").resolve()
+OUT.mkdir(parents=True, exist_ok=True)
+REPORT = {"blender": bpy.app.version_string, "steps": [], "checks": [], "failures": [], "screenshots": {},
+          "undo": {}, "done": False}
+
+
+# -- the window and its areas -----------------------------------------------------------------------
+def window():
+    return bpy.context.window_manager.windows[0]
+
+
+def area(kind):
+    return next(a for a in window().screen.areas if a.type == kind)
+
+
+def region(a, kind="WINDOW"):
+    return next(r for r in a.regions if r.type == kind)
+
+
+def override(kind, region_kind="WINDOW"):
+    a = area(kind)
+    return bpy.context.temp_override(window=window(), screen=window().screen, area=a, region=region(a, region_kind))
+
+
+def redraw():
+    with bpy.context.temp_override(window=window()):
+        bpy.ops.wm.redraw_timer(type="DRAW_WIN_SWAP", iterations=2)
+
+
+def screenshot(name, kind=None, *, rect=None):
+    """Capture the screen (as a person sees it), cropped to an area of the given type."""
+    redraw()
+    path = OUT / f"{name}.png"
+    full = OUT / f"{name}-full.png"
+    subprocess.run(["import", "-window", "root", str(full)], check=True)
+    height = window().height
+    if kind is not None:
+        a = area(kind)
+        rect = (a.x, a.y, a.width, a.height)
+    if rect is not None:
+        x, y, width, h = rect  # Blender's y is from the bottom
+        subprocess.run(["convert", str(full), "-crop", f"{width}x{h}+{x}+{height - y - h}", "+repage", str(path)],
+                       check=True)
+        full.unlink()
+    else:
+        full.rename(path)
+    REPORT["screenshots"][name] = {"path": str(path), "rect": rect}
+    return path
+
+
+def check(name, condition, detail=""):
+    REPORT["checks"].append({"name": name, "ok": bool(condition), "detail": str(detail)[:500]})
+    if not condition:
+        REPORT["failures"].append(f"{name}: {detail}")
+
+
+# -- dumps for undo --------------------------------------------------------------------------------
+def state():
+    """The material's nodes, the compositor and what else the operators touch, comparable with ==."""
+    scene = bpy.data.scenes["Scene"]
+    sphere = bpy.data.objects["Sphere"]
+    material = sphere.active_material
+    return {
+        "material": material.name if material else None,
+        "material_tree": helpers.dump_tree(material.node_tree) if material else None,
+        "material_custom": sorted(material.keys()) if material else None,
+        "slots": [slot.material.name if slot.material else None for slot in sphere.material_slots],
+        "compositing": helpers.dump_compositing(scene),
+        "lights": {obj.name: sorted((k, obj.data[k]) for k in obj.data.keys() if k.startswith("shading_lab"))
+                   for obj in scene.objects if obj.type == "LIGHT"},
+        "active": bpy.context.view_layer.objects.active.name if bpy.context.view_layer.objects.active else None,
+        "nodes_in_material": len(material.node_tree.nodes) if material else 0,
+    }
+
+
+def run_with_undo(label, kind, operator, expect, *, region_kind="WINDOW", **properties):
+    """Run an operator in an editor's context, check it, undo (exact state back), redo."""
+    before = state()
+    with override(kind, region_kind):
+        poll = operator.poll()
+        # 'EXEC_DEFAULT', True: as a button does, with an undo step (Python calls push none)
+        result = operator("EXEC_DEFAULT", True, **properties) if poll else {"POLL_FAILED"}
+    after = state()
+    check(f"{label}: ran", result == {"FINISHED"}, result)
+    check(f"{label}: changed the data as expected", expect(before, after), "")
+    with bpy.context.temp_override(window=window()):
+        bpy.ops.ed.undo()
+    undone = state()
+    exact = undone == before
+    REPORT["undo"][label] = exact
+    check(f"{label}: undo restores the exact prior state", exact, _first_difference(before, undone))
+    with bpy.context.temp_override(window=window()):
+        bpy.ops.ed.redo()
+    check(f"{label}: redo gives the state after it again", state() == after, _first_difference(after, state()))
+
+
+def undo_push(message):
+    with bpy.context.temp_override(window=window()):
+        bpy.ops.ed.undo_push(message=message)
+
+
+def _first_difference(a, b, path=""):
+    if type(a) is not type(b):
+        return f"{path}: {a!r} != {b!r}"
+    if isinstance(a, dict):
+        for key in sorted(set(a) | set(b), key=str):
+            if a.get(key) != b.get(key):
+                return _first_difference(a.get(key), b.get(key), f"{path}/{key}")
+    elif a != b:
+        return f"{path}: {str(a)[:200]} != {str(b)[:200]}"
+    return ""
+
+
+# -- the scene ---------------------------------------------------------------------------------------
+def build_scene():
+    bpy.context.preferences.view.show_splash = False
+    scene = bpy.context.scene
+    for obj in list(scene.objects):
+        bpy.data.objects.remove(obj)
+    scene.render.engine = "CYCLES"
+    scene.cycles.device = "CPU"
+    scene.cycles.preview_samples = 2
+    scene.cycles.use_preview_denoising = False
+    scene.render.preview_pixel_size = "1"
+    helpers.standard_view(scene)
+    scene.view_settings.view_transform = "AgX"
+    scene.world = None
+    bpy.ops.mesh.primitive_uv_sphere_add(segments=48, ring_count=24, radius=1.0)
+    sphere = bpy.context.object
+    sphere.name = "Sphere"
+    bpy.ops.object.shade_smooth()
+    material = bpy.data.materials.new("My Material")  # the user's own material, to convert
+    material.diffuse_color = (0.2, 0.4, 0.8, 1.0)
+    principled = material.node_tree.nodes.get("Principled BSDF")
+    principled.inputs["Base Color"].default_value = (0.2, 0.4, 0.8, 1.0)
+    sphere.data.materials.append(material)
+    helpers.add_light(scene, "POINT", name="Key Light", location=(3.0, -3.0, 3.0), energy=800.0)
+    helpers.add_light(scene, "SUN", name="Fill Sun", rotation=(0.9, 0.0, -2.4), color=(0.6, 0.7, 1.0), energy=1.0)
+    camera = helpers.add_camera(scene, (0.0, -6.0, 1.0), (1.45, 0.0, 0.0))
+    camera.data.lens = 45
+    bpy.context.view_layer.objects.active = sphere
+    sphere.select_set(True)
+
+
+def layout_screen():
+    """Wider, taller Properties editor; the viewport shows the camera view, rendered."""
+    win = window()
+    props = area("PROPERTIES")
+    outliner = area("OUTLINER")
+    with bpy.context.temp_override(window=win, screen=win.screen):
+        bpy.ops.screen.area_move(x=props.x - 1, y=props.y + props.height // 2, delta=-170)
+        bpy.ops.screen.area_move(x=outliner.x + outliner.width // 2, y=outliner.y - 1, delta=outliner.height - 90)
+    view = area("VIEW_3D")
+    space = view.spaces[0]
+    space.shading.type = "RENDERED"
+    space.overlay.show_overlays = False
+    space.show_gizmo = False
+    space.region_3d.view_perspective = "CAMERA"
+    with override("VIEW_3D"):
+        bpy.ops.view3d.view_center_camera()
+
+
+def properties_tab(context_name):
+    space = area("PROPERTIES").spaces[0]
+    space.context = context_name
+    redraw()  # lay the tab out, so that it can scroll
+    with override("PROPERTIES"):
+        for _ in range(25):
+            bpy.ops.view2d.scroll_down(page=True)  # Shading Lab's panels are at the bottom
+    redraw()
+
+
+def image_differs(a, b):
+    result = subprocess.run(["compare", "-metric", "AE", str(a), str(b), "null:"], capture_output=True, text=True)
+    changed = float(result.stderr.split()[0]) if result.stderr.split() else 0.0
+    return changed
+
+
+# -- the steps ----------------------------------------------------------------------------------------
+def step_start():
+    win = window()
+    win.event_simulate(type="ESC", value="PRESS")  # close the splash
+    win.event_simulate(type="ESC", value="RELEASE")
+    extension_loader.add_checkout_repository()
+    extension_loader.enable()
+    build_scene()
+    layout_screen()
+    undo_push("Demo scene")
+    properties_tab("MATERIAL")
+
+
+def step_material_before():
+    REPORT["empty_panel"] = str(screenshot("00-material-before", "PROPERTIES"))
+
+
+def step_convert():
+    ops = bpy.ops.shading_lab
+    run_with_undo("Convert to Blinn-Phong", "PROPERTIES", ops.material_convert,
+                  lambda b, a: a["nodes_in_material"] == b["nodes_in_material"] + 3
+                  and "shading_lab_original" in a["material_custom"])
+    properties_tab("MATERIAL")
+
+
+def step_material_after():
+    path = screenshot("01-material-panel", "PROPERTIES")
+    check("Material panel drawn and differs from the panel before", image_differs(path, REPORT["empty_panel"]) > 1000)
+
+
+def step_preset():
+    import os
+
+    operators = sys.modules[f"{extension_loader.PACKAGE}.addon.operators"]
+    preset = os.path.join(operators.PRESETS_ROOT, "presets", operators.PRESET_SUBDIR, "Plastic.py")
+    run_with_undo("Preset Plastic", "PROPERTIES", bpy.ops.shading_lab.material_preset_apply,
+                  lambda b, a: a["material_tree"] != b["material_tree"], filepath=preset,
+                  menu_idname="SHADING_LAB_MT_material_presets")
+
+
+def step_viewport_before_move():
+    REPORT["viewport_before"] = str(screenshot("02-viewport", "VIEW_3D"))
+
+
+def step_move_light():
+    light = bpy.data.objects["Key Light"]
+    light.location = (-3.0, -3.0, 2.0)
+    undo_push("Move light")
+
+
+def step_viewport_after_move():
+    path = screenshot("03-viewport-light-moved", "VIEW_3D")
+    check("The material follows the moved light (the viewport changed)",
+          image_differs(path, REPORT["viewport_before"]) > 500)
+
+
+def step_light_panel():
+    run_with_undo("Select Light", "PROPERTIES", bpy.ops.shading_lab.light_select,
+                  lambda b, a: a["active"] == "Key Light", name="Key Light")
+    run_with_undo("Set Classic Light Settings", "PROPERTIES", bpy.ops.shading_lab.light_classic_settings,
+                  lambda b, a: dict(a["lights"]["Key Light"])["shading_lab_linear"] == 0.25,
+                  intensity=1.5, constant=1.0, linear=0.25, quadratic=0.0)
+    properties_tab("DATA")
+
+
+def step_light_screenshot():
+    screenshot("04-light-panel", "PROPERTIES")
+    bpy.context.view_layer.objects.active = bpy.data.objects["Sphere"]
+    undo_push("Select sphere")
+
+
+def step_color_pass():
+    properties_tab("RENDER")
+    REPORT["render_before"] = str(screenshot("05-render-before", "PROPERTIES"))
+    run_with_undo("Add Color Pass", "PROPERTIES", bpy.ops.shading_lab.color_pass_add,
+                  lambda b, a: a["compositing"]["compositor"] is not None
+                  and "shading_lab_color_pass" in a["compositing"]["custom"])
+
+
+def step_deficiency():
+    scene = bpy.context.scene
+    before = state()
+    scene.shading_lab_pass_settings.deficiency = "DEUTAN"  # what the panel's drop-down does
+    undo_push("Deficiency")
+    check("Deficiency set through the panel's property",
+          "DEUTAN" in json.loads(scene["shading_lab_color_pass"])["settings"]["deficiency"])
+    with bpy.context.temp_override(window=window()):
+        bpy.ops.ed.undo()
+    REPORT["undo"]["Deficiency"] = state() == before
+    check("Deficiency: undo restores the exact prior state", state() == before, _first_difference(before, state()))
+    with bpy.context.temp_override(window=window()):
+        bpy.ops.ed.redo()
+    scene = bpy.context.scene
+    scene.shading_lab_pass_settings.use_compare = True
+    undo_push("Compare")
+    properties_tab("RENDER")
+
+
+def step_render_screenshot():
+    path = screenshot("06-color-pass-panel", "PROPERTIES")
+    check("Render panel drawn and differs from the panel before", image_differs(path, REPORT["render_before"]) > 1000)
+
+
+def step_compositor():
+    view = area("VIEW_3D")
+    view.ui_type = "CompositorNodeTree"
+    space = view.spaces[0]
+    space.show_region_ui = True
+
+
+_TAB_SCAN = [0]
+
+
+def step_sidebar_tab():
+    """Click down the sidebar's tab strip, as a person would, until Shading Lab's tab is shown
+    (Region.active_panel_category is read-only); one click per tick."""
+    sidebar = region(area("NODE_EDITOR"), "UI")
+    if sidebar.active_panel_category == "Shading Lab":
+        return
+    win = window()
+    x = sidebar.x + sidebar.width - 10
+    y = sidebar.y + sidebar.height - 30 - 25 * _TAB_SCAN[0]
+    _TAB_SCAN[0] += 1
+    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=x, y=y)
+    win.event_simulate(type="LEFTMOUSE", value="PRESS", x=x, y=y)
+    win.event_simulate(type="LEFTMOUSE", value="RELEASE", x=x, y=y)
+
+
+def step_sidebar_check():
+    sidebar = region(area("NODE_EDITOR"), "UI")
+    check("Compositor sidebar shows the Shading Lab tab", sidebar.active_panel_category == "Shading Lab",
+          sidebar.active_panel_category)
+
+
+def step_compositor_screenshot():
+    screenshot("07-compositor-sidebar", "NODE_EDITOR")
+
+
+def step_compositor_add():
+    run_with_undo("Add menu: Color Pass", "NODE_EDITOR", bpy.ops.shading_lab.node_group_add,
+                  lambda b, a: len(a["compositing"]["compositor"]["nodes"]) ==
+                  len(b["compositing"]["compositor"]["nodes"]) + 1, group="COLOR_PASS")
+
+
+def step_shader_editor():
+    view = area("NODE_EDITOR")
+    view.ui_type = "ShaderNodeTree"
+    view.spaces[0].show_region_ui = False
+
+
+def step_view_all():
+    with override("NODE_EDITOR"):
+        bpy.ops.node.view_all()
+
+
+def step_add_menu_open():
+    a = area("NODE_EDITOR")
+    win = window()
+    x, y = a.x + a.width // 3, a.y + a.height * 2 // 3
+    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=x, y=y)
+
+
+def step_add_menu_call():
+    with override("NODE_EDITOR"):  # what Shift+A runs
+        bpy.ops.wm.call_menu(name="NODE_MT_add")
+
+
+def step_add_menu_search():
+    screenshot("08-add-menu", "NODE_EDITOR")
+    win = window()
+    for char in "shading lab":
+        kind = "SPACE" if char == " " else char.upper()
+        win.event_simulate(type=kind, value="PRESS", unicode=char)
+        win.event_simulate(type=kind, value="RELEASE")
+
+
+def step_add_menu_screenshot():
+    screenshot("09-add-menu-search", "NODE_EDITOR")
+    win = window()
+    win.event_simulate(type="ESC", value="PRESS")
+    win.event_simulate(type="ESC", value="RELEASE")
+
+
+def step_shader_add():
+    undo_push("Menu closed")
+    for group in ("SRGB_ENCODE", "BLINN_PHONG"):
+        run_with_undo(f"Add menu: {group}", "NODE_EDITOR", bpy.ops.shading_lab.node_group_add,
+                      lambda b, a: a["nodes_in_material"] == b["nodes_in_material"] + 1, group=group)
+
+
+def step_switch_back():
+    area("NODE_EDITOR").ui_type = "VIEW_3D"
+    properties_tab("MATERIAL")
+    # the Add-menu nodes above are part of the user's edit; take them out before switching back
+    with bpy.context.temp_override(window=window()):
+        bpy.ops.ed.undo()
+        bpy.ops.ed.undo()
+    run_with_undo("Switch Back to Original", "PROPERTIES", bpy.ops.shading_lab.material_restore,
+                  lambda b, a: "shading_lab_original" not in a["material_custom"])
+    run_with_undo("Remove Color Pass", "PROPERTIES", bpy.ops.shading_lab.color_pass_remove,
+                  lambda b, a: "shading_lab_color_pass" not in a["compositing"]["custom"])
+    run_with_undo("New Blinn-Phong Material", "PROPERTIES", bpy.ops.shading_lab.material_new,
+                  lambda b, a: a["material"] != b["material"])
+    properties_tab("MATERIAL")
+
+
+def step_new_material_screenshot():
+    screenshot("10-new-material-panel", "PROPERTIES")
+    screenshot("11-window")
+
+
+STEPS = [
+    (step_start, 1.0), (step_material_before, 8.0), (step_convert, 0.5), (step_material_after, 0.5),
+    (step_preset, 0.5), (step_viewport_before_move, 8.0), (step_move_light, 0.5),
+    (step_viewport_after_move, 6.0), (step_light_panel, 0.5), (step_light_screenshot, 0.5),
+    (step_color_pass, 0.5), (step_deficiency, 0.5), (step_render_screenshot, 0.5), (step_compositor, 0.5), (step_view_all, 0.5), *[(step_sidebar_tab, 0.3)] * 24, (step_sidebar_check, 0.5),
+    (step_compositor_screenshot, 0.5), (step_compositor_add, 0.5), (step_shader_editor, 0.5),
+    (step_view_all, 0.5), (step_add_menu_open, 0.5), (step_add_menu_call, 0.5), (step_add_menu_search, 0.5), (step_add_menu_screenshot, 0.5),
+    (step_shader_add, 0.5), (step_switch_back, 0.5), (step_new_material_screenshot, 0.5),
+]
+_next = [0]
+
+
+def write_report():
+    (OUT / "report.json").write_text(json.dumps(REPORT, indent=1))
+
+
+def tick():
+    """Run the next step; the wait after it lets Blender redraw (and the viewport render)."""
+    if _next[0] >= len(STEPS):
+        REPORT["done"] = True
+        write_report()
+        bpy.ops.wm.quit_blender()
+        return None
+    function, wait = STEPS[_next[0]]
+    _next[0] += 1
+    start = time.perf_counter()
+    try:
+        function()
+        REPORT["steps"].append({"step": function.__name__, "seconds": round(time.perf_counter() - start, 2)})
+    except Exception:
+        REPORT["failures"].append(f"{function.__name__} raised:\n{traceback.format_exc()}")
+        write_report()
+        bpy.ops.wm.quit_blender()
+        return None
+    write_report()
+    return wait
+
+
+bpy.app.timers.register(tick, first_interval=2.0)

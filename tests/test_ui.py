@@ -1,0 +1,381 @@
+"""The UI in bpy (4.5, 5.0; also run on 5.2): every panel's draw on scenes with and without
+the add-on's materials (through a layout that checks each property, operator and menu it is
+given exists), every operator's poll and execute, the presets, convert and switch back."""
+
+import importlib
+import os
+import types
+
+import bpy
+import pytest
+
+import helpers
+from conftest import PACKAGE
+
+panels = importlib.import_module(f"{PACKAGE}.addon.panels")
+operators = importlib.import_module(f"{PACKAGE}.addon.operators")
+menus = importlib.import_module(f"{PACKAGE}.addon.menus")
+materials = importlib.import_module(f"{PACKAGE}.addon.materials")
+properties = importlib.import_module(f"{PACKAGE}.addon.properties")
+preferences = importlib.import_module(f"{PACKAGE}.addon.preferences")
+
+
+class CheckingLayout:
+    """Stands in for UILayout: records what is drawn and fails on anything that does not exist."""
+
+    def __init__(self, log=None):
+        self.log = [] if log is None else log
+        self.use_property_split = self.use_property_decorate = self.active = self.enabled = True
+        self.operator_context = "INVOKE_DEFAULT"
+
+    def _child(self, *_args, **_keywords):
+        return CheckingLayout(self.log)
+
+    row = column = split = box = column_flow = grid_flow = _child
+
+    def prop(self, data, path, **keywords):
+        if path.startswith("["):
+            data.path_resolve(path)  # raises ValueError for a missing custom property
+        else:
+            assert path in data.bl_rna.properties, f"{data!r} has no property {path!r}"
+            getattr(data, path)
+        self.log.append(("prop", path, keywords.get("text")))
+
+    def operator(self, idname, **keywords):
+        module, name = idname.split(".")
+        rna = getattr(getattr(bpy.ops, module), name).get_rna_type()
+        self.log.append(("operator", idname, keywords.get("text")))
+        return _Properties(rna)
+
+    def menu(self, name, **keywords):
+        assert hasattr(bpy.types, name), name
+        self.log.append(("menu", name, keywords.get("text")))
+
+    def label(self, text="", **_keywords):
+        self.log.append(("label", text))
+
+    def separator(self, **_keywords):
+        pass
+
+
+class _Properties:
+    def __init__(self, rna):
+        object.__setattr__(self, "_names", set(rna.properties.keys()))
+
+    def __setattr__(self, name, value):
+        assert name in self._names, f"the operator has no property {name!r}"
+
+
+def context_for(scene, *, obj=None, material=None, light=None, space=None):
+    return types.SimpleNamespace(scene=scene, object=obj, material=material, light=light, space_data=space,
+                                 preferences=bpy.context.preferences, view_layer=bpy.context.view_layer)
+
+
+def draw(panel_class, context):
+    if not panel_class.poll(context):
+        return None
+    panel = types.SimpleNamespace(layout=CheckingLayout())
+    panel_class.draw(panel, context)
+    return panel.layout.log
+
+
+def demo(api, scene):
+    """A Blinn-Phong sphere, a user's own material on a cube, a point light and a sun."""
+    material = api.blinn_phong_material("BP", scene=scene)
+    sphere = helpers.add_sphere(scene, material)
+    user = bpy.data.materials.new("User")
+    cube = helpers.add_plane(scene, user, name="Cube")
+    point = helpers.add_light(scene, "POINT", name="Point", location=(2, -2, 2))
+    sun = helpers.add_light(scene, "SUN", name="Sun")
+    bpy.context.view_layer.update()
+    return material, sphere, user, cube, point, sun
+
+
+ALL_PANELS = panels.CLASSES
+
+
+def test_every_panel_draws_on_an_empty_scene(scene):
+    context = context_for(scene)
+    for panel_class in ALL_PANELS:
+        draw(panel_class, context)
+    log = draw(panels.SHADING_LAB_PT_color_pass, context)
+    assert ("operator", "shading_lab.color_pass_add", None) in log
+
+
+def test_every_panel_draws_with_and_without_blinn_phong_materials(api, scene):
+    material, sphere, user, cube, point, sun = demo(api, scene)
+    drawn = set()
+    for obj, mat in ((sphere, material), (cube, user), (cube, None)):
+        context = context_for(scene, obj=obj, material=mat)
+        for panel_class in ALL_PANELS:
+            if draw(panel_class, context) is not None:
+                drawn.add(panel_class.__name__)
+    assert {"SHADING_LAB_PT_material", "SHADING_LAB_PT_material_coefficients", "SHADING_LAB_PT_material_lights",
+            "SHADING_LAB_PT_material_options", "SHADING_LAB_PT_material_terms"} <= drawn
+    log = draw(panels.SHADING_LAB_PT_material_coefficients, context_for(scene, obj=sphere, material=material))
+    assert [entry[2] for entry in log] == ["Ambient (ka)", "Ambient Light (Ia)", "Diffuse (kd)", "Specular (ks)",
+                                           "Shininess (p)", "Emission"]
+    lights_log = draw(panels.SHADING_LAB_PT_material_lights, context_for(scene, obj=sphere, material=material))
+    assert ("operator", "shading_lab.light_select", "Point") in lights_log
+    assert ("prop", '["shading_lab_linear"]', "k1") in lights_log
+    user_log = draw(panels.SHADING_LAB_PT_material, context_for(scene, obj=cube, material=user))
+    assert ("operator", "shading_lab.material_convert", None) in user_log
+    for light in (point, sun):
+        log = draw(panels.SHADING_LAB_PT_light, context_for(scene, obj=light, light=light.data))
+        assert ("prop", '["shading_lab_intensity"]', "Intensity (I)") in log
+    bare = bpy.data.lights.new("Bare", "SPOT")
+    log = draw(panels.SHADING_LAB_PT_light, context_for(scene, light=bare))
+    assert ("operator", "shading_lab.light_classic_settings", "Add Classic Settings") in log
+
+
+def test_color_pass_panels_draw_every_setting_and_the_compositor_sidebar(api, scene):
+    helpers.standard_view(scene)
+    api.color_pass(scene, encoding="DIFFERENCE", deficiency="DEUTAN", compare=0.3)
+    space = types.SimpleNamespace(type="NODE_EDITOR", tree_type="CompositorNodeTree")
+    for panel_class in (panels.SHADING_LAB_PT_color_pass, panels.SHADING_LAB_PT_color_pass_compositor):
+        log = draw(panel_class, context_for(scene, space=space))
+        drawn = {entry[1] for entry in log if entry[0] == "prop"}
+        assert drawn == {"encoding", "gamma", "difference_gain", "storage_bits", "storage_encoding", "deficiency",
+                         "severity", "method", "use_compare", "compare"}
+    shader_space = types.SimpleNamespace(type="NODE_EDITOR", tree_type="ShaderNodeTree")
+    assert not panels.SHADING_LAB_PT_color_pass_compositor.poll(context_for(scene, space=shader_space))
+
+
+def test_color_pass_properties_read_and_write_the_pass_record(api, scene):
+    helpers.standard_view(scene)
+    settings = scene.shading_lab_pass_settings
+    assert settings.encoding == "SRGB"
+    settings.storage_bits = 3  # no pass: nothing happens
+    assert scene.get("shading_lab_color_pass") is None
+    api.color_pass(scene)
+    settings.storage_bits = 5
+    settings.deficiency = "PROTAN"
+    settings.severity = 0.5
+    settings.use_compare = True
+    settings.compare = 0.25
+    record = importlib.import_module(f"{PACKAGE}.addon.color_pass").state(scene)["settings"]
+    assert (record["storage_bits"], record["deficiency"], record["severity"], record["compare"]) == (5, "PROTAN", 0.5,
+                                                                                                      0.25)
+    settings.deficiency = "TRITAN"
+    settings.method = "VIENOT1999"  # refused: kept as it was, and the panel says why
+    assert settings.method == "AUTO"
+    assert "VIENOT1999" in properties.LAST_ERROR[scene.name_full]
+    log = draw(panels.SHADING_LAB_PT_color_pass, context_for(scene))
+    assert ("label", "Not applied:") in log
+    settings.method = "BRETTEL1997"
+    assert scene.name_full not in properties.LAST_ERROR
+
+
+# -- operators ---------------------------------------------------------------------------------
+def run(operator, **context_members):
+    with bpy.context.temp_override(**context_members):
+        return operator.poll(), (operator() if operator.poll() else None)
+
+
+def test_material_operators_poll_and_execute(api, scene):
+    material, sphere, user, cube, point, sun = demo(api, scene)
+    ops = bpy.ops.shading_lab
+    assert run(ops.material_new, object=None, active_object=None) == (False, None)
+    assert run(ops.material_new, object=point, active_object=point) == (False, None)
+    before = len(bpy.data.materials)
+    assert run(ops.material_new, object=cube, active_object=cube)[1] == {"FINISHED"}
+    assert len(bpy.data.materials) == before + 1 and materials.group_node(cube.active_material) is not None
+    cube.material_slots[0].material = user
+    assert run(ops.material_restore, object=cube, active_object=cube)[0] is False
+    assert run(ops.material_convert, object=sphere, active_object=sphere)[0] is False  # already Blinn-Phong
+    assert run(ops.material_convert, object=cube, active_object=cube)[1] == {"FINISHED"}
+    assert materials.is_converted(user)
+    assert run(ops.material_restore, object=cube, active_object=cube)[1] == {"FINISHED"}
+    assert not materials.is_converted(user) and materials.group_node(user) is None
+
+
+def test_presets_apply_add_and_remove(api, scene, tmp_path):
+    material, sphere, *_ = demo(api, scene)
+    node = materials.group_node(material)
+    folder = os.path.join(operators.PRESETS_ROOT, "presets", operators.PRESET_SUBDIR)
+    names = sorted(name for name in os.listdir(folder) if name.endswith(".py"))
+    assert {"Plastic.py", "Metal.py", "Matte.py", "Lecture_Without_Ambient.py"} <= set(names)
+    assert folder in bpy.utils.preset_paths(operators.PRESET_SUBDIR)
+    for name in names:
+        with bpy.context.temp_override(object=sphere, active_object=sphere):
+            result = bpy.ops.shading_lab.material_preset_apply(filepath=os.path.join(folder, name))
+        assert result == {"FINISHED"}, name
+    with bpy.context.temp_override(object=sphere, active_object=sphere):
+        bpy.ops.shading_lab.material_preset_apply(filepath=os.path.join(folder, "Matte.py"))
+    assert tuple(node.inputs["Specular"].default_value)[:3] == (0.0, 0.0, 0.0)
+    broken = tmp_path / "Broken.py"
+    broken.write_text("raise RuntimeError('broken preset')\n")
+    with bpy.context.temp_override(object=sphere, active_object=sphere):
+        with pytest.raises(RuntimeError, match="broken preset"):
+            bpy.ops.shading_lab.material_preset_apply(filepath=str(broken))
+        with pytest.raises(RuntimeError, match="does not exist"):
+            bpy.ops.shading_lab.material_preset_apply(filepath=str(tmp_path / "missing.py"))
+        node.inputs["Shininess"].default_value = 7.0
+        assert bpy.ops.shading_lab.material_preset_add(name="My Test Preset") == {"FINISHED"}
+    saved = bpy.utils.preset_find("My_Test_Preset", operators.PRESET_SUBDIR)
+    assert saved and "Shininess'].default_value = 7.0" in open(saved).read()
+    node.inputs["Shininess"].default_value = 1.0
+    with bpy.context.temp_override(object=sphere, active_object=sphere):
+        bpy.ops.shading_lab.material_preset_apply(filepath=saved)
+        assert node.inputs["Shininess"].default_value == 7.0
+        operators.SHADING_LAB_MT_material_presets.bl_label = "My Test Preset"
+        assert bpy.ops.shading_lab.material_preset_add(remove_active=True) == {"FINISHED"}
+    assert not os.path.exists(saved)
+
+
+def test_light_operators_poll_execute_and_refuse_bad_input(api, scene):
+    material, sphere, user, cube, point, sun = demo(api, scene)
+    ops = bpy.ops.shading_lab
+    assert run(ops.light_classic_settings, object=cube, active_object=cube) == (False, None)
+    with bpy.context.temp_override(object=point, active_object=point):
+        assert ops.light_classic_settings(intensity=2.0, constant=0.5, linear=0.25, quadratic=0.125) == {"FINISHED"}
+        with pytest.raises(RuntimeError, match="at least one attenuation"):
+            ops.light_classic_settings(constant=0.0, linear=0.0, quadratic=0.0)
+    assert (point.data["shading_lab_intensity"], point.data["shading_lab_quadratic"]) == (2.0, 0.125)
+    assert ops.light_select(name="Point") == {"FINISHED"}
+    assert bpy.context.view_layer.objects.active == point and point.select_get()
+    with pytest.raises(RuntimeError, match="No light object"):
+        ops.light_select(name="Sphere")
+
+
+def without_empty_compositor(dump):
+    """4.5 cannot delete a scene's compositor tree once made: an empty one counts as none."""
+    if dump["compositor"] is not None and not dump["compositor"]["nodes"]:
+        dump = dict(dump, compositor=None)
+    return dump
+
+
+def test_color_pass_operators_poll_execute_and_report(api, scene):
+    helpers.standard_view(scene)
+    ops = bpy.ops.shading_lab
+    assert ops.color_pass_remove.poll() is False
+    before = helpers.dump_compositing(scene)
+    assert ops.color_pass_add() == {"FINISHED"}
+    assert ops.color_pass_add.poll() is False
+    assert ops.color_pass_remove() == {"FINISHED"}
+    assert without_empty_compositor(helpers.dump_compositing(scene)) == without_empty_compositor(before)
+    scene.display_settings.display_device = "Display P3"
+    with pytest.raises(RuntimeError, match="sRGB display"):
+        ops.color_pass_add()
+    assert scene.get("shading_lab_color_pass") is None
+
+
+def test_node_group_add_operator_in_shader_and_compositor_trees(api, scene):
+    material, sphere, *_ = demo(api, scene)
+    tree = material.node_tree
+    count = len(tree.nodes)
+    space = types.SimpleNamespace(type="NODE_EDITOR", edit_tree=tree, tree_type="ShaderNodeTree",
+                                  cursor_location=(10.0, 20.0))
+    op = types.SimpleNamespace(report=lambda *_: None)
+    for group in ("BLINN_PHONG", "SRGB_ENCODE", "SRGB_DECODE"):
+        op.group = group
+        result = operators.SHADING_LAB_OT_node_group_add.execute(op, context_for(scene, space=space))
+        assert result == {"FINISHED"}
+    assert len(tree.nodes) == count + 3 and tuple(tree.nodes.active.location) == (10.0, 20.0)
+    op.group = "COLOR_PASS"
+    assert operators.SHADING_LAB_OT_node_group_add.execute(op, context_for(scene, space=space)) == {"CANCELLED"}
+    compositor = bpy.data.node_groups.new("Comp", "CompositorNodeTree")
+    space = types.SimpleNamespace(type="NODE_EDITOR", edit_tree=compositor, tree_type="CompositorNodeTree",
+                                  cursor_location=(0.0, 0.0))
+    assert operators.SHADING_LAB_OT_node_group_add.execute(op, context_for(scene, space=space)) == {"FINISHED"}
+    assert compositor.nodes.active.node_tree.get("shading_lab_group") == "color_pass"
+    menu = types.SimpleNamespace(layout=CheckingLayout())
+    menus.SHADING_LAB_MT_node_add.draw(menu, context_for(scene, space=space))
+    assert [entry[2] for entry in menu.layout.log] == ["Color Pass"]
+    assert menus.draw_add_menu in compat_add_menu()._dyn_ui_initialize()
+
+
+def compat_add_menu():
+    return importlib.import_module(f"{PACKAGE}.addon.compat").node_add_menu()
+
+
+def test_every_operator_has_a_tooltip_and_undo_where_it_changes_data():
+    for cls in operators.CLASSES:
+        if issubclass(cls, bpy.types.Operator):
+            assert cls.__doc__ and cls.__doc__.strip(), cls
+            assert cls.bl_idname.startswith("shading_lab."), cls
+            if cls is not operators.SHADING_LAB_OT_material_preset_add:  # writes a file, not the .blend
+                assert {"REGISTER", "UNDO"} <= cls.bl_options, cls
+    for cls in (*panels.CLASSES, *menus.CLASSES):
+        assert cls.__name__.startswith(("SHADING_LAB_PT_", "SHADING_LAB_MT_")), cls
+
+
+def test_preferences_seed_the_ui_defaults(scene):
+    prefs = preferences.get(bpy.context)
+    assert prefs is not None
+    prefs.shininess = 12.0
+    prefs.deficiency = "TRITAN"
+    try:
+        bpy.ops.mesh.primitive_plane_add()
+        assert bpy.ops.shading_lab.material_new() == {"FINISHED"}
+        node = materials.group_node(bpy.context.object.active_material)
+        assert node.inputs["Shininess"].default_value == 12.0
+        helpers.standard_view(scene)
+        bpy.ops.shading_lab.color_pass_add()
+        assert scene.shading_lab_pass_settings.deficiency == "TRITAN"
+    finally:
+        prefs.shininess = 32.0
+        prefs.deficiency = "NONE"
+    wrapper = types.SimpleNamespace(layout=CheckingLayout(), bl_rna=prefs.bl_rna, **{
+        key: getattr(prefs, key) for key in prefs.bl_rna.properties.keys() if key != "rna_type"})
+    preferences.SHADING_LAB_AddonPreferences.draw(wrapper, bpy.context)
+    assert len(wrapper.layout.log) == 17
+
+
+# -- convert and switch back (the API behind the panel's buttons) -------------------------------
+def user_material():
+    """A user's material with a frame, two outputs (the active one for Cycles only) and custom names."""
+    material = bpy.data.materials.new("Mine")
+    material.use_fake_user = True  # saved with the file
+    tree = material.node_tree if material.node_tree is not None else (setattr(material, "use_nodes", True)
+                                                                      or material.node_tree)
+    frame = tree.nodes.new("NodeFrame")
+    frame.name = frame.label = "My Frame"
+    emission = tree.nodes.new("ShaderNodeEmission")
+    emission.location = (-321.5, 45.25)
+    emission.parent = frame
+    cycles_output = tree.nodes.new("ShaderNodeOutputMaterial")
+    cycles_output.target = "CYCLES"
+    cycles_output.name = "Cycles Output"
+    tree.links.new(emission.outputs[0], cycles_output.inputs["Surface"])
+    cycles_output.is_active_output = True
+    tree.nodes.active = emission
+    return material
+
+
+def test_convert_and_restore_material_are_exact(api, scene):
+    material = user_material()
+    before = helpers.dump_tree(material.node_tree)
+    parents = {node.name: node.parent.name if node.parent else None for node in material.node_tree.nodes}
+    api.convert_material(material, scene=scene, diffuse=(0.1, 0.2, 0.3), shininess=8.0)
+    tree = material.node_tree
+    node = materials.group_node(material)
+    assert tuple(node.inputs["Diffuse"].default_value)[:3] == pytest.approx((0.1, 0.2, 0.3))
+    frame = next(n for n in tree.nodes if n.label == materials.FRAME_LABEL)
+    assert {n.name for n in tree.nodes if n.parent == frame} >= {"My Frame", "Cycles Output"}
+    active_outputs = [n for n in tree.nodes if n.bl_idname == "ShaderNodeOutputMaterial" and n.is_active_output]
+    assert active_outputs == [node.outputs["Shader"].links[0].to_node]
+    assert all(n.target == "ALL" for n in tree.nodes if n.bl_idname == "ShaderNodeOutputMaterial")
+    with pytest.raises(ValueError, match="already"):
+        api.convert_material(material)
+    api.restore_material(material)
+    assert helpers.dump_tree(material.node_tree) == before
+    assert {n.name: n.parent.name if n.parent else None for n in material.node_tree.nodes} == parents
+    assert material.node_tree.nodes.active.name == "Emission"
+    with pytest.raises(ValueError, match="not converted"):
+        api.restore_material(material)
+    with pytest.raises(ValueError, match="shininess"):
+        api.convert_material(material, shininess=-1.0)
+    assert materials.group_node(material) is None and not materials.is_converted(material)
+
+
+def test_converted_material_survives_save_and_reload(api, scene, tmp_path):
+    material = user_material()
+    before = helpers.dump_tree(material.node_tree)
+    api.convert_material(material, scene=scene)
+    path = tmp_path / "converted.blend"
+    bpy.ops.wm.save_as_mainfile(filepath=str(path))
+    bpy.ops.wm.open_mainfile(filepath=str(path))
+    material = bpy.data.materials["Mine"]
+    api.restore_material(material)
+    assert helpers.dump_tree(material.node_tree) == before
