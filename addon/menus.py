@@ -1,10 +1,12 @@
-"""The node editors' Add menu (Shift+A): a "Shading Lab" submenu with the add-on's node groups
-(shader editor: Blinn-Phong, sRGB Encode and Decode; compositor: Color Pass)."""
+"""Menu entries: the node editors' Add menu (Shift+A) gets a "Shading Lab" submenu with the
+add-on's node groups (shader editor: Blinn-Phong, sRGB Encode and Decode; compositor: Color
+Pass); the Image editor's Image menu gets the chromaticity diagram."""
 
 import bpy
 
 from . import compat
 from .operators import NODE_GROUPS, SHADING_LAB_OT_node_group_add
+from .spectral_operators import SHADING_LAB_OT_chromaticity_diagram
 
 
 class SHADING_LAB_MT_node_add(bpy.types.Menu):
@@ -37,12 +39,19 @@ def draw_add_menu(self, context):
         self.layout.menu(SHADING_LAB_MT_node_add.__name__, icon="SHADING_RENDERED")
 
 
+def draw_image_menu(self, _context):
+    self.layout.separator()
+    self.layout.operator(SHADING_LAB_OT_chromaticity_diagram.bl_idname, icon="COLOR")
+
+
 CLASSES = (SHADING_LAB_MT_node_add,)
 
 
 def register():
     compat.node_add_menu().append(draw_add_menu)
+    bpy.types.IMAGE_MT_image.append(draw_image_menu)
 
 
 def unregister():
+    bpy.types.IMAGE_MT_image.remove(draw_image_menu)
     compat.node_add_menu().remove(draw_add_menu)

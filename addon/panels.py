@@ -10,6 +10,7 @@ from .operators import (SHADING_LAB_MT_material_presets, SHADING_LAB_OT_color_pa
                         SHADING_LAB_OT_color_pass_remove, SHADING_LAB_OT_light_classic_settings,
                         SHADING_LAB_OT_light_select, SHADING_LAB_OT_material_convert, SHADING_LAB_OT_material_new,
                         SHADING_LAB_OT_material_preset_add, SHADING_LAB_OT_material_restore, active_material)
+from .spectral_operators import SHADING_LAB_OT_light_color_from_spectrum
 from ..node_groups import blinn_phong as bp_spec
 
 COEFFICIENTS = (  # socket, label
@@ -207,6 +208,7 @@ class SHADING_LAB_PT_light(bpy.types.Panel):
         layout.use_property_split = True
         draw_classic_light(layout, context.light)
         layout.label(text="Attenuation 1 / (k0 + k1 d + k2 d²), d in m")
+        layout.operator(SHADING_LAB_OT_light_color_from_spectrum.bl_idname, icon="LIGHT")
 
 
 # -- Render tab and the compositor's sidebar ------------------------------------------------------

@@ -71,6 +71,9 @@ class SHADING_LAB_OT_light_color_from_spectrum(bpy.types.Operator):
             return False
         return True
 
+    def invoke(self, context, _event):
+        return context.window_manager.invoke_props_dialog(self)
+
     def draw(self, context):
         layout = self.layout
         layout.use_property_split = True

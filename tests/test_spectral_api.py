@@ -49,13 +49,8 @@ def light(scene):
 
 @pytest.fixture(scope="module")
 def registered():
-    """The operators, registered for these tests unless the add-on already registers them."""
-    ours = [cls for cls in operators.CLASSES if not cls.is_registered]
-    for cls in ours:
-        bpy.utils.register_class(cls)
-    yield
-    for cls in reversed(ours):
-        bpy.utils.unregister_class(cls)
+    """The operators, as the add-on registers them."""
+    assert all(cls.is_registered for cls in operators.CLASSES)
 
 
 def new_image(name, rgb, *, float_buffer=False, alpha=None):

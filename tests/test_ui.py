@@ -290,7 +290,8 @@ def compat_add_menu():
 
 
 def test_every_operator_has_a_tooltip_and_undo_where_it_changes_data():
-    for cls in operators.CLASSES:
+    spectral_operators = importlib.import_module(f"{PACKAGE}.addon.spectral_operators")
+    for cls in (*operators.CLASSES, *spectral_operators.CLASSES):
         if issubclass(cls, bpy.types.Operator):
             assert cls.__doc__ and cls.__doc__.strip(), cls
             assert cls.bl_idname.startswith("shading_lab."), cls
