@@ -11,7 +11,6 @@ PYTEST_ARGS ?= -q -ra
 COLOUR_WHEEL := wheels/colour_science-0.4.7-py3-none-any.whl
 SID_ROOT ?= /opt/sid
 SID_SITE := $(SID_ROOT)/opt/site
-SID_MOUNT := /mnt/shading_lab
 
 .PHONY: figures test test-4.5 test-5.0 test-5.2 setup build clean-out sid system-packages
 

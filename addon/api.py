@@ -9,8 +9,9 @@ from . import spectral as spectral_setup
 from . import lights, materials
 from .maths import checks
 
-__all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light", "color_pass",
-           "remove_color_pass", "cvd_sheet", "convert_material", "restore_material"]
+__all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light", "convert_material",
+           "restore_material", "color_pass", "remove_color_pass", "cvd_sheet", "light_color_from_spectrum",
+           "chromaticity_diagram", "batch"]
 
 
 def blinn_phong_material(name="Blinn-Phong", *, scene=None, ambient=(0.1, 0.1, 0.1),
@@ -129,7 +130,6 @@ def batch(argv) -> int:
     return batch_command.main(argv)
 
 
-__all__ += ["batch"]
 
 
 def light_color_from_spectrum(light_object, *, illuminant=None, temperature=None, spd_csv=None,
@@ -155,5 +155,3 @@ def chromaticity_diagram(image, filepath, *, color_space="sRGB") -> str:
     are left out. Only color_space "sRGB" is supported. Nothing is added to bpy.data."""
     return chromaticity_setup.write_diagram(image, filepath, color_space=color_space)
 
-
-__all__ += ["light_color_from_spectrum", "chromaticity_diagram"]

@@ -93,6 +93,15 @@ def _rows(matrix):
     return tuple(tuple(float(value) for value in row) for row in matrix)
 
 
+def pass_group(scene):
+    """The scene's colour pass group, built for the active pass's settings (or the defaults)."""
+    record = state(scene)
+    settings = record["settings"] if record else check_settings(dict(DEFAULTS))
+    view = record["view"] if record else _user_view(scene)
+    return scene_tree(pass_spec.COLOR_PASS, scene) or build_for_scene(
+        pass_spec.COLOR_PASS, scene, **_graph_parameters(settings, view))
+
+
 def state(scene):
     """The active pass's record (settings and what it changed), or None."""
     text = scene.get(STATE_KEY)

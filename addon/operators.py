@@ -14,7 +14,6 @@ from ..node_groups import blinn_phong as bp_spec
 from ..node_groups import builder
 from ..node_groups import color_pass as pass_spec
 from ..node_groups import srgb as srgb_spec
-from .groups import build_for_scene, scene_tree
 
 PRESET_SUBDIR = os.path.join("shading_lab", "material")
 PRESETS_ROOT = os.path.dirname(os.path.abspath(__file__))
@@ -364,12 +363,7 @@ def node_group_tree(group_id, scene):
         lights.ensure_static_groups()
         spec = srgb_spec.ENCODE if group_id == "SRGB_ENCODE" else srgb_spec.DECODE
         return builder.find(spec.id, spec.tree_type)
-    tree = scene_tree(pass_spec.COLOR_PASS, scene)
-    if tree is None:  # the pass's own graph, for its current (or default) settings
-        settings = color_pass.check_settings(dict(color_pass.DEFAULTS))
-        view = {key: getattr(scene.view_settings, key) for key in color_pass.VIEW_KEYS}
-        tree = build_for_scene(pass_spec.COLOR_PASS, scene, **color_pass._graph_parameters(settings, view))
-    return tree
+    return color_pass.pass_group(scene)
 
 
 class SHADING_LAB_OT_node_group_add(bpy.types.Operator):

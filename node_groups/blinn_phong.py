@@ -26,6 +26,9 @@ PHYSICAL_SCALE_LOCAL = 1.0 / (4.0 * math.pi**2)
 # An area light of power P as a point source with a Lambertian (cosine) emission lobe.
 PHYSICAL_SCALE_AREA = 1.0 / math.pi**2
 
+SHININESS_UI_MAX = 1024.0
+"""The UI's range for p (Blender Internal's hardness went to 511); scripts may set any p >= 0."""
+
 # The shared surface inputs every light needs, passed down from the material group.
 SURFACE_INPUTS = (
     Socket("Position", "VECTOR", hide_value=True, description="Shaded point, world space", panel="Surface"),
@@ -34,7 +37,7 @@ SURFACE_INPUTS = (
            description="n for Blinn-Phong; the view vector mirrored about n for Phong"),
     Socket("Specular Offset", "VECTOR", hide_value=True, panel="Surface",
            description="v for Blinn-Phong (h = normalize(l + v)); zero for Phong"),
-    Socket("Shininess", "FLOAT", 32.0, 0.0, 100000.0, "Specular exponent p", panel="Surface"),
+    Socket("Shininess", "FLOAT", 32.0, 0.0, SHININESS_UI_MAX, "Specular exponent p", panel="Surface"),
     Socket("Physical Units", "BOOL", False, description="Use Blender's Watts instead of the classic intensity",
            panel="Surface"),
     Socket("Gamma Space", "BOOL", False, description="Replace light colours c by srgb(c)", panel="Surface"),
@@ -125,7 +128,7 @@ def _light_graph(g):
 LIGHT = GroupSpec(
     id="light",
     name=LIGHT_NAME,
-    version=1,
+    version=2,
     tree_type="ShaderNodeTree",
     inputs=SURFACE_INPUTS + LIGHT_INPUTS,
     outputs=(
@@ -146,7 +149,7 @@ MATERIAL_INPUTS = (
            panel="Material"),
     Socket("Specular", "COLOR", (0.5, 0.5, 0.5, 1.0), description="ks: specular coefficient",
            panel="Material"),
-    Socket("Shininess", "FLOAT", 32.0, 0.0, 100000.0, "p: Phong exponent (0 gives a constant highlight)",
+    Socket("Shininess", "FLOAT", 32.0, 0.0, SHININESS_UI_MAX, "p: Phong exponent (0 gives a constant highlight)",
            panel="Material"),
     Socket("Emission", "COLOR", (0.0, 0.0, 0.0, 1.0), description="Emitted colour added to L",
            panel="Material"),
@@ -231,7 +234,7 @@ def _blinn_phong_graph(g, lights_tree_name: str):
 BLINN_PHONG = GroupSpec(
     id="blinn_phong",
     name=BLINN_PHONG_NAME,
-    version=1,
+    version=2,
     tree_type="ShaderNodeTree",
     inputs=MATERIAL_INPUTS,
     outputs=(
@@ -319,7 +322,7 @@ def _lights_graph(g, light_objects):
 LIGHTS = GroupSpec(
     id="scene_lights",
     name=LIGHTS_NAME,
-    version=1,
+    version=2,
     tree_type="ShaderNodeTree",
     inputs=SURFACE_INPUTS,
     outputs=(
