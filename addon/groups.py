@@ -22,7 +22,7 @@ def build_for_scene(spec, scene, **params):
         name = spec.name if taken is None else f"{spec.name} ({scene.name})"
     else:
         name = tree.name
-    tree = builder.build(spec, tree, name=name, **params)
+    tree = builder.build(spec, tree, name=name, new=tree is None, **params)
     tree[SCENE_KEY] = scene
     return tree
 

@@ -186,13 +186,14 @@ def find(spec_id: str, tree_type: str | None = None, predicate: Callable | None 
     return None
 
 
-def build(spec: GroupSpec, tree=None, *, name: str | None = None, **params):
+def build(spec: GroupSpec, tree=None, *, name: str | None = None, new: bool = False, **params):
     """Create or update the group for spec in place and return it.
 
-    tree: an existing tree to update (default: the one tagged spec.id, else a new one).
+    tree: an existing tree to update (default: the one tagged spec.id, else a new one; with
+    new=True always a new one, for groups made once per scene).
     params: passed to spec.graph (for groups generated from the scene, such as its lights).
     """
-    if tree is None:
+    if tree is None and not new:
         tree = find(spec.id, spec.tree_type)
     if tree is None:
         tree = bpy.data.node_groups.new(name or spec.name, spec.tree_type)

@@ -227,6 +227,7 @@ def reference_options(scene, keywords):
 def assert_matches_reference(scene, keywords, name, *, tolerance=TOLERANCE_FLOAT32, lights=None):
     pixels, _ = render(scene, name)
     probes = probe(scene, name)
+    scene.view_layers[0].update()  # world matrices of a scene that is not the window's are stale
     light_objects = lights if lights is not None else [o for o in scene.objects if o.type == "LIGHT"]
     material, options = reference_options(scene, keywords)
     reference = reference_model().shade(probes["Position"], probes["Normal"], probes["Incoming"], probes["Backfacing"],

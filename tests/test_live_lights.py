@@ -86,3 +86,17 @@ def test_frame_change_before_the_first_evaluation(api, scene):
     helpers.add_light(scene, "SUN", rotation=(0.4, 0.3, 0.0))
     scene.frame_set(1)
     assert_matches_reference(scene, {}, "frame-set-first")
+
+
+def test_each_scene_has_its_own_lights(api, scene):
+    stage(scene)
+    make(api, scene)
+    helpers.add_light(scene, "SUN", name="First Sun", rotation=(0.4, 0.3, 0.0))
+    other = bpy.data.scenes.new("Other")
+    stage(other)
+    make(api, other, diffuse=(0.2, 0.7, 0.3))
+    helpers.add_light(other, "POINT", name="Other Point", location=(-1.5, 1.0, 3.0), color=(1.0, 0.3, 0.2))
+    assert_matches_reference(other, dict(diffuse=(0.2, 0.7, 0.3)), "other-scene")
+    assert_matches_reference(scene, {}, "first-scene")
+    groups = sorted(group.name for group in bpy.data.node_groups if "Lights" in group.name)
+    assert groups == ["Shading Lab Lights", "Shading Lab Lights (Other)"]
