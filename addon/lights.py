@@ -25,18 +25,24 @@ def rendered_lights(scene) -> list:
     found = {}
     for view_layer in scene.view_layers:
         if view_layer.use:
-            _collect_lights(view_layer.layer_collection, found)
+            _collect_lights(view_layer.layer_collection, scene.collection, found)
     return sorted(found.values(), key=lambda obj: obj.name)
 
 
-def _collect_lights(layer_collection, found):
-    if layer_collection.exclude or layer_collection.collection.hide_render:
+def _collect_lights(layer_collection, collection, found):
+    """Walk the layer collections; a view layer Blender has not synced yet (5.2: a new scene's
+    layer_collection is None) has no exclusions, so walk the collections themselves."""
+    if layer_collection is not None and layer_collection.exclude or collection.hide_render:
         return
-    for obj in layer_collection.collection.objects:
+    for obj in collection.objects:
         if obj.type == "LIGHT":
             found[obj.as_pointer()] = obj
-    for child in layer_collection.children:
-        _collect_lights(child, found)
+    if layer_collection is None:
+        for child in collection.children:
+            _collect_lights(None, child, found)
+    else:
+        for child in layer_collection.children:
+            _collect_lights(child, child.collection, found)
 
 
 def ensure_static_groups():

@@ -28,12 +28,12 @@ GOALS = {"r_squared_min": 0.98, "max_relative_deviation": 0.15}
 def build(counts):
     """One scene per light count, each with its own Blinn-Phong material and groups.
 
-    Workaround for an add-on bug (addon/lights.py via node_groups/builder.py): making the
-    Blinn-Phong material of a second scene takes over the first scene's lights and
-    Blinn-Phong groups (builder.build(spec, None) falls back to *any* tree tagged with the
-    spec, ignoring the scene), so every scene would end up with the last scene's lights. The
-    finished scenes' groups are untagged while the next scene is built, and tagged again at
-    the end (then each scene's render-time sync finds its own, up-to-date groups).
+    Before d3a8fb9 the add-on had a bug: the Blinn-Phong material of a second scene took over
+    the first scene's lights and Blinn-Phong groups (builder.build(spec, None) fell back to
+    *any* tree tagged with the spec), so every scene ended up with the last scene's lights.
+    So that older checkouts measure the right thing too, the finished scenes' groups are
+    untagged while the next scene is built and tagged again at the end (each scene's
+    render-time sync then finds its own, up-to-date groups); the assertion below checks it.
     """
     api = common.load_extension()
     base = common.empty_scene()
@@ -72,22 +72,33 @@ def run(quick=False):
     def repeats(warm):
         per_repeat = sum(warm.values())
         left = BUDGET_SECONDS * (0.6 if quick else 1.0) - (time.perf_counter() - started)
-        return max(1, min(wanted, int(left // per_repeat)))
+        return max(0, min(wanted, int(left // per_repeat)))
 
     names = {f"{count}": scenes[count] for count in COUNTS}
     times, errors, warm = common.side_by_side(None, names, repeats, lambda scene: scene)
     medians = [common.median(times[f"{count}"]) for count in COUNTS]
+    cpu_medians = [common.median(times.cpu[f"{count}"]) for count in COUNTS]
     checks = {f"{count}": common.check_render(scenes[count], f"bench-lights-{count}") for count in COUNTS}
     works = {key: not errors[key] and not checks[key]["errors"] and max(checks[key]["mean_rgb"]) > 0.05
              for key in names}
-    fit = common.linear_fit(list(COUNTS), medians)
+    # The fit is over the counts that render: a shader that fails to compile renders black, fast.
+    fitted = [(count, t, c) for count, t, c in zip(COUNTS, medians, cpu_medians) if works[f"{count}"]]
+    if len(fitted) >= 3:
+        fit = common.linear_fit([f[0] for f in fitted], [f[1] for f in fitted])
+        fit["cpu"] = common.linear_fit([f[0] for f in fitted], [f[2] for f in fitted])
+    else:
+        fit = {"intercept_s": float("nan"), "slope_s_per_light": float("nan"), "r_squared": float("nan"),
+               "max_relative_deviation": float("nan"), "fitted": []}
+    fit["counts"] = [f[0] for f in fitted]
     nodes = common.light_group_node_count()
     return {
         "settings": {"resolution": [common.WIDTH, common.HEIGHT], "samples": common.SAMPLES, "device": "CPU",
                      "light_counts": list(COUNTS), "repeats": len(times["1"]),
                      "order": "rotating over the counts after one warm-up each"},
         "seconds": {key: common.summary(values) for key, values in times.items()},
+        "cpu_seconds": {key: common.summary(values) for key, values in times.cpu.items()},
         "median_seconds": dict(zip(names, medians)),
+        "median_cpu_seconds": dict(zip(names, cpu_medians)),
         "seconds_per_added_light": fit["slope_s_per_light"],
         "linear_fit": fit,
         "goals": GOALS,
@@ -95,8 +106,8 @@ def run(quick=False):
         "renders": works,
         "meets_goals": {
             "every_count_renders": all(works.values()),
-            "r_squared_min": fit["r_squared"] >= GOALS["r_squared_min"],
-            "max_relative_deviation": fit["max_relative_deviation"] <= GOALS["max_relative_deviation"],
+            "r_squared_min": bool(fit["r_squared"] >= GOALS["r_squared_min"]),
+            "max_relative_deviation": bool(fit["max_relative_deviation"] <= GOALS["max_relative_deviation"]),
         },
         "light_group_nodes": nodes,
         "light_group_nodes_per_scene": {key: nodes["functional"] * int(key) for key in names},

@@ -51,6 +51,7 @@ def run(quick=False):
                      "adaptive_sampling": False, "denoising": False, "lights": ["SUN", "POINT", "SPOT"],
                      "repeats": repeats, "order": "rotating (ABC, BCA, CAB, ...) after one warm-up each"},
         "seconds": {name: common.summary(values) for name, values in times.items()},
+        "cpu_seconds": {name: common.summary(values) for name, values in times.cpu.items()},
         "warmup_seconds": warm,
         "ratios": ratios,
         "goals": GOALS,

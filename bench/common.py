@@ -188,11 +188,18 @@ def light_group_node_count():
 
 
 # -- timing --------------------------------------------------------------------------------------
+LAST_CPU_SECONDS = [0.0]
+
+
 def time_render(scene) -> float:
-    """Wall time of one F12 render (Cycles' scene sync, shader compile and sampling)."""
+    """Wall time of one F12 render (Cycles' scene sync, shader compile and sampling). The
+    process CPU time of the render (all threads) is left in LAST_CPU_SECONDS[0]: on a machine
+    shared with other work it is much less noisy than wall time."""
+    cpu = time.process_time()
     start = time.perf_counter()
     result = bpy.ops.render.render(write_still=False, scene=scene.name)
     elapsed = time.perf_counter() - start
+    LAST_CPU_SECONDS[0] = time.process_time() - cpu
     if result != {"FINISHED"}:
         raise RuntimeError(f"render failed: {result}")
     return elapsed
@@ -255,27 +262,42 @@ def side_by_side(scene, variants: dict, repeats: int, prepare, warmup: int = 1) 
     variants: name -> value passed to prepare(value) before each render (untimed); prepare may
     return the scene to render (default: scene).
     repeats: a number, or a callable taking the warm-up times (name -> seconds) and returning one.
-    Returns (name -> list of seconds, name -> Cycles error lines, name -> warm-up seconds).
+    Returns (name -> list of seconds, name -> Cycles error lines, name -> warm-up seconds); the
+    CPU seconds of the same renders are in times.cpu (name -> list).
     """
     names = list(variants)
-    times = {name: [] for name in names}
+    times = Times({name: [] for name in names})
+    times.cpu = {name: [] for name in names}
     errors = {name: [] for name in names}
     warm = {}
+    warm_cpu = {}
     for name in names:
         for _ in range(warmup):
             target = prepare(variants[name]) or scene
             warm[name], found = time_render_checked(target)
+            warm_cpu[name] = LAST_CPU_SECONDS[0]
             errors[name] += [e for e in found if e not in errors[name]]
     if callable(repeats):
         repeats = repeats(warm)
+    if repeats == 0:  # no time for timed repeats: the warm-ups are the samples
+        for name in names:
+            times[name].append(warm[name])
+            times.cpu[name].append(warm_cpu[name])
     for repeat in range(repeats):
         shift = repeat % len(names)
         for name in names[shift:] + names[:shift]:
             target = prepare(variants[name]) or scene
             seconds, found = time_render_checked(target)
             times[name].append(seconds)
+            times.cpu[name].append(LAST_CPU_SECONDS[0])
             errors[name] += [e for e in found if e not in errors[name]]
     return times, errors, warm
+
+
+class Times(dict):
+    """name -> list of wall seconds, with .cpu: name -> list of CPU seconds."""
+
+    cpu: dict
 
 
 def median(values):
@@ -283,10 +305,15 @@ def median(values):
 
 
 def ratio(times: dict, a: str, b: str) -> dict:
-    """a over b: ratio of medians, and the median and range of the per-repeat ratios."""
+    """a over b: ratio of median wall times, the median and range of the per-repeat ratios,
+    and the ratio of median CPU times."""
     pairs = [x / y for x, y in zip(times[a], times[b])]
-    return {"ratio_of_medians": median(times[a]) / median(times[b]), "median_pair_ratio": median(pairs),
-            "min_pair_ratio": min(pairs), "max_pair_ratio": max(pairs)}
+    result = {"ratio_of_medians": median(times[a]) / median(times[b]), "median_pair_ratio": median(pairs),
+              "min_pair_ratio": min(pairs), "max_pair_ratio": max(pairs)}
+    cpu = getattr(times, "cpu", None)
+    if cpu:
+        result["cpu_ratio_of_medians"] = median(cpu[a]) / median(cpu[b])
+    return result
 
 
 def summary(values):
@@ -313,8 +340,19 @@ def linear_fit(xs, ys) -> dict:
 
 
 # -- result files --------------------------------------------------------------------------------
+def _git(*args):
+    import subprocess
+    try:
+        return subprocess.run(["git", "-C", str(ROOT), *args], capture_output=True, text=True, timeout=10).stdout.rstrip("\n")
+    except (OSError, subprocess.SubprocessError):
+        return ""
+
+
 def environment() -> dict:
     return {
+        "git_commit": _git("rev-parse", "--short", "HEAD"),
+        "git_dirty_paths": [line[3:] for line in _git("status", "--porcelain").splitlines()
+                            if not line[3:].startswith("bench/")],
         "load_average_at_start": list(os.getloadavg()),
         "date": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
         "blender": bpy.app.version_string,

@@ -20,15 +20,19 @@ BENCHMARKS = (
     ("material_cost", "bench_material_cost.py"),
     ("light_scaling", "bench_light_scaling.py"),
     ("enable_time", "bench_enable_time.py"),
+    ("color_pass", "bench_color_pass.py"),
 )
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="fewer repeats (a smoke run)")
-    parser.add_argument("--only", nargs="*", choices=[name for name, _ in BENCHMARKS])
+    parser.add_argument("--only", nargs="*", choices=[name for name, _ in BENCHMARKS], help="run only these")
     parser.add_argument("--results", type=pathlib.Path, default=BENCH / "results")
+    parser.add_argument("--readme-only", action="store_true", help="rewrite README.md from the JSON files")
     args = parser.parse_args()
+    if args.readme_only:
+        args.only = ["none"]
     args.results.mkdir(parents=True, exist_ok=True)
     failed = []
     for name, module in BENCHMARKS:
@@ -77,12 +81,16 @@ def readme(results: dict) -> str:
         f"| Load average at start | "
         + ", ".join(f"{name}: {r['load_average_at_start'][0]:.2f}" for name, r in results.items()
                     if "load_average_at_start" in r) + " |",
+        f"| Checkout | {first.get('git_commit', '?')}"
+        + (f" + uncommitted changes in {', '.join(first['git_dirty_paths'])}" if first.get("git_dirty_paths") else "")
+        + " |",
         f"| Mode | {'quick' if any(r.get('quick') for r in results.values()) else 'full'} |",
         "",
         "Render times: Cycles CPU, 512x512, 16 samples, adaptive sampling and denoising off, F12 render "
         "(scene sync and shader compile included, scene building not); variants rendered in rotating "
         "order in one process; ratio = median(A) / median(B) (the median of per-repeat ratios and its "
-        "range in brackets).",
+        "range in brackets, then the ratio of median process CPU times, which is far less noisy when "
+        "the machine is shared with other work).",
         "",
         "| Benchmark | Measure | Measured | Goal | Status |",
         "|---|---|---|---|---|",
@@ -94,11 +102,15 @@ def readme(results: dict) -> str:
                            ("blinn_phong_over_emission", "Blinn-Phong / flat Emission")):
             r = material["ratios"][key]
             lines.append(f"| 1. material cost | {label} render time | {r['ratio_of_medians']:.2f} "
-                         f"({r['median_pair_ratio']:.2f}, {r['min_pair_ratio']:.2f}-{r['max_pair_ratio']:.2f}) "
+                         f"({r['median_pair_ratio']:.2f}, {r['min_pair_ratio']:.2f}-{r['max_pair_ratio']:.2f}; "
+                         f"CPU time {r.get('cpu_ratio_of_medians', float('nan')):.2f}) "
                          f"| <= {material['goals'][key]} | {_status(material['meets_goals'][key])} |")
+        c = material.get("cpu_seconds", s)
         lines.append(f"| 1. material cost | median seconds: Blinn-Phong / Principled / Emission "
-                     f"(n = {s['blinn_phong']['n']}) | {s['blinn_phong']['median']:.3f} / "
-                     f"{s['principled']['median']:.3f} / {s['emission']['median']:.3f} | | |")
+                     f"(n = {s['blinn_phong']['n']}) | wall {s['blinn_phong']['median']:.3f} / "
+                     f"{s['principled']['median']:.3f} / {s['emission']['median']:.3f}; CPU "
+                     f"{c['blinn_phong']['median']:.3f} / {c['principled']['median']:.3f} / "
+                     f"{c['emission']['median']:.3f} | | |")
         nodes = material["light_group_nodes"]
         lines.append(f"| 1. material cost | nodes per light (\"Shading Lab Light\") | {nodes['functional']} "
                      f"functional ({nodes['total']} with frames and group in/out; +{nodes['nested_group_nodes']} "
@@ -108,16 +120,26 @@ def readme(results: dict) -> str:
             lines.append(f"| 1. material cost | Cycles errors | {'; '.join(errors)} | none | **fails** |")
     scaling = results.get("light_scaling")
     if scaling:
-        per = ", ".join(f"{k}: {v:.3f} s" for k, v in scaling["median_seconds"].items())
+        cpu = scaling.get("median_cpu_seconds", {})
+        per = ", ".join(f"{k}: {v:.3f} s" + (f" (CPU {cpu[k]:.2f} s)" if k in cpu else "")
+                        for k, v in scaling["median_seconds"].items())
         lines.append(f"| 2. light scaling | median render time per light count (n = {scaling['settings']['repeats']}) "
                      f"| {per} | near-linear | |")
         fit = scaling["linear_fit"]
-        lines.append(f"| 2. light scaling | linear fit t = a + b N | a = {fit['intercept_s']:.3f} s, "
+        lines.append(f"| 2. light scaling | linear fit t = a + b N over N = {fit.get('counts')} (the counts "
+                     f"that render) | a = {fit['intercept_s']:.3f} s, "
                      f"b = {fit['slope_s_per_light'] * 1000:.1f} ms/light, R^2 = {fit['r_squared']:.4f}, "
                      f"max deviation {fit['max_relative_deviation'] * 100:.1f} % | R^2 >= "
                      f"{scaling['goals']['r_squared_min']}, deviation <= "
                      f"{scaling['goals']['max_relative_deviation'] * 100:.0f} % | "
-                     f"{_status(scaling['meets_goals']['r_squared_min'] and scaling['meets_goals']['max_relative_deviation'])} |")
+                     f"{_status(fit['r_squared'] >= scaling['goals']['r_squared_min'] and fit['max_relative_deviation'] <= scaling['goals']['max_relative_deviation'])}"
+                     f"{'' if len(fit.get('counts', [])) == len(scaling['median_seconds']) else ' (over the counts that render only)'} |")
+        if "cpu" in fit:
+            c = fit["cpu"]
+            lines.append(f"| 2. light scaling | the same fit of CPU times | a = {c['intercept_s']:.3f} s, "
+                         f"b = {c['slope_s_per_light'] * 1000:.1f} ms/light, R^2 = {c['r_squared']:.4f}, "
+                         f"max deviation {c['max_relative_deviation'] * 100:.1f} % | (as above) | "
+                         f"{_status(c['r_squared'] >= scaling['goals']['r_squared_min'] and c['max_relative_deviation'] <= scaling['goals']['max_relative_deviation'])} |")
         renders = ", ".join(f"{k}: {'ok' if ok else 'FAILS'}" for k, ok in scaling["renders"].items())
         lines.append(f"| 2. light scaling | every count renders correctly | {renders} | all ok | "
                      f"{_status(scaling['every_count_renders'])} |")
@@ -135,6 +157,22 @@ def readme(results: dict) -> str:
         e = enable["first_enable_ms"]
         lines.append(f"| 3. enable time | first addon_enable, import included (n = {e['n']} processes) "
                      f"| {e['median']:.0f} ms (min {e['min']:.0f}, max {e['max']:.0f}) | | |")
+    colour = results.get("color_pass")
+    if colour:
+        for name, mode in colour["modes"].items():
+            lines.append(f"| 4-5. colour pass | {name}: added compositing time over numpy (1920x1080) | "
+                         f"{mode['pass_over_numpy']:.2f} (pass {mode['added_s'] * 1000:.0f} ms, numpy "
+                         f"{mode['numpy_s'] * 1000:.0f} ms) | <= {colour['goals']['pass_over_numpy_max']:.0f} | "
+                         f"{_status(mode['pass_over_numpy'] <= colour['goals']['pass_over_numpy_max'])} |")
+        lines.append(f"| 5. colour pass | Brettel / Vienot added time | {colour['brettel_over_vienot']:.2f} | <= "
+                     f"{colour['goals']['brettel_over_vienot_max']:.0f} | "
+                     f"{_status(colour['meets_goals']['brettel_over_vienot'])} |")
+        fit = colour["scaling_fit"]
+        per = ", ".join(f"{s['megapixels']:.1f} MP: {s['added_s'] * 1000:.0f} ms" for s in colour["scaling"].values())
+        lines.append(f"| 4. colour pass | added time against pixel count (GAMMA, 5-bit sRGB storage) | {per}; "
+                     f"{fit['seconds_per_megapixel'] * 1000:.0f} ms/MP, R^2 = {fit['r_squared']:.3f} | linear "
+                     f"(R^2 >= {colour['goals']['scaling_r_squared_min']}) | "
+                     f"{_status(colour['meets_goals']['scaling_linear'])} |")
     lines += ["", "Benchmark wall times: " + ", ".join(
         f"{name} {r.get('benchmark_seconds', 0):.0f} s" for name, r in results.items()), ""]
     return "\n".join(lines)

@@ -44,6 +44,25 @@ SURFACE_INPUTS = (
     Socket("Gate Specular", "BOOL", False, description="No highlight where n.l <= 0", panel="Surface"),
 )
 
+# What the lights add up, passed from light to light (the material's own colours scale Total).
+SUM_INPUTS = (
+    Socket("Diffuse Color", "COLOR", (0.0, 0.0, 0.0, 1.0), hide_value=True, panel="Sums",
+           description="kd of the Total sum (the material's, with its term switch)"),
+    Socket("Specular Color", "COLOR", (0.0, 0.0, 0.0, 1.0), hide_value=True, panel="Sums",
+           description="ks of the Total sum (the material's, with its term switch and normalisation)"),
+    Socket("Total In", "COLOR", (0.0, 0.0, 0.0, 1.0), hide_value=True, panel="Sums",
+           description="The total of the lights before this one"),
+    Socket("Diffuse In", "COLOR", (0.0, 0.0, 0.0, 1.0), hide_value=True, panel="Sums",
+           description="The diffuse sum of the lights before this one"),
+    Socket("Specular In", "COLOR", (0.0, 0.0, 0.0, 1.0), hide_value=True, panel="Sums",
+           description="The specular sum of the lights before this one"),
+)
+SUM_OUTPUTS = (
+    Socket("Total", "COLOR", description="Total In + I (kd max(0, n.l) + ks max(0, n.h)^p)"),
+    Socket("Diffuse", "COLOR", description="Diffuse In + I max(0, n.l) (with the light's diffuse factor)"),
+    Socket("Specular", "COLOR", description="Specular In + I max(0, n.h)^p (with the light's specular factor)"),
+)
+
 LIGHT_INPUTS = (
     Socket("Type", "FLOAT", 0.0, 0.0, 3.0, "0 point, 1 sun, 2 spot, 3 area (Blender's Light.type order)",
            panel="Light"),
@@ -68,6 +87,12 @@ LIGHT_INPUTS = (
 
 
 def _light_graph(g):
+    """Written so that Cycles folds what a light's type and settings make constant: a sun's
+    direction, default attenuation (1, 0, 0), a cone that is not a spot's, the specular gate
+    when it is off. The running sums pass through every light node in turn (light k adds to
+    what light k - 1 gave). The material's surface uses only the Total sum, one chain, so
+    Cycles' SVM stack stays small however many lights there are; the Diffuse and Specular sums
+    (the group's term outputs) are compiled only where they are linked."""
     i = g.input
     g.frame("Light type")
     is_sun = g.math("COMPARE", i("Type"), LIGHT_TYPE_CODES["SUN"], 0.5)
@@ -76,17 +101,16 @@ def _light_graph(g):
 
     g.frame("Direction l and distance d")
     axis = g.vmath("NORMALIZE", i("Axis"))
-    anchor = g.mix("VECTOR", is_sun, i("Location"), axis)
-    position_weight = g.math("SUBTRACT", is_sun, 1.0)  # -1 for local lights, 0 for a sun
-    to_light = g.vmath("MULTIPLY_ADD", i("Position"), position_weight, anchor)
+    to_light = g.mix("VECTOR", is_sun, g.vmath("SUBTRACT", i("Location"), i("Position")), axis)
     l = g.vmath("NORMALIZE", to_light)
     d_squared = g.vmath("DOT_PRODUCT", to_light, to_light)
     d = g.math("SQRT", d_squared)
 
     g.frame("Attenuation 1 / (k0 + k1 d + k2 d^2)")
     k = g.mix("VECTOR", i("Physical Units"), i("Attenuation"), (0.0, 0.0, 1.0))
-    k = g.mix("VECTOR", is_sun, k, (1.0, 0.0, 0.0))
-    denominator = g.vmath("DOT_PRODUCT", k, g.combine_xyz(1.0, d, d_squared).out)
+    k = g.add("ShaderNodeSeparateXYZ", {"Vector": g.mix("VECTOR", is_sun, k, (1.0, 0.0, 0.0))})
+    denominator = g.math("ADD", g.math("ADD", k["X"], g.math("MULTIPLY", k["Y"], d)),
+                         g.math("MULTIPLY", k["Z"], d_squared))
 
     g.frame("Spot cone and area lobe")
     cos_to_axis = g.vmath("DOT_PRODUCT", l, axis)
@@ -108,33 +132,36 @@ def _light_graph(g):
     encoded = g.group(ENCODE_NAME, {"Color": i("Color")}).out
     color = g.mix("RGBA", i("Gamma Space"), i("Color"), encoded)
 
-    g.frame("Diffuse kd I max(0, n.l)")
+    g.frame("Diffuse kd I max(0, n.l), added to the sum")
     n_dot_l = g.vmath("DOT_PRODUCT", i("Normal"), l)
     lit = g.math("MAXIMUM", n_dot_l, 0.0)
-    diffuse = g.vmath("SCALE", color, scale=g.math("MULTIPLY", g.math("MULTIPLY", lit, falloff),
-                                                      i("Diffuse Factor")))
+    diffuse_weight = g.math("MULTIPLY", lit, g.math("MULTIPLY", falloff, i("Diffuse Factor")))
+    diffuse = g.vmath("MULTIPLY_ADD", color, diffuse_weight, i("Diffuse In"))
 
-    g.frame("Specular ks I max(0, n.h)^p")
+    g.frame("Specular ks I max(0, n.h)^p, added to the sum")
     h = g.vmath("NORMALIZE", g.vmath("ADD", l, i("Specular Offset")))
     cosine = g.math("MAXIMUM", g.vmath("DOT_PRODUCT", i("Specular Axis"), h), 0.0)
     lobe = g.math("POWER", cosine, i("Shininess"))
-    gate = g.math("GREATER_THAN", n_dot_l, g.mix("FLOAT", i("Gate Specular"), -2.0, 0.0))
-    weight = g.math("MULTIPLY", g.math("MULTIPLY", lobe, gate), g.math("MULTIPLY", falloff, i("Specular Factor")))
-    specular = g.vmath("SCALE", color, scale=weight)
+    gate = g.mix("FLOAT", i("Gate Specular"), 1.0, g.math("GREATER_THAN", n_dot_l, 0.0))
+    specular_weight = g.math("MULTIPLY", g.math("MULTIPLY", lobe, gate),
+                             g.math("MULTIPLY", falloff, i("Specular Factor")))
+    specular = g.vmath("MULTIPLY_ADD", color, specular_weight, i("Specular In"))
+
+    g.frame("Total: I (kd max(0, n.l) + ks max(0, n.h)^p), added to the sum")
+    reflected = g.vmath("MULTIPLY_ADD", i("Specular Color"), specular_weight,
+                        g.vmath("SCALE", i("Diffuse Color"), scale=diffuse_weight))
+    total = g.vmath("MULTIPLY_ADD", color, reflected, i("Total In"))
     g.frame(None)
-    g.output(Diffuse=diffuse, Specular=specular)
+    g.output(Total=total, Diffuse=diffuse, Specular=specular)
 
 
 LIGHT = GroupSpec(
     id="light",
     name=LIGHT_NAME,
-    version=2,
+    version=4,
     tree_type="ShaderNodeTree",
-    inputs=SURFACE_INPUTS + LIGHT_INPUTS,
-    outputs=(
-        Socket("Diffuse", "COLOR", description="I max(0, n.l) times the light's diffuse factor"),
-        Socket("Specular", "COLOR", description="I max(0, n.h)^p times the light's specular factor"),
-    ),
+    inputs=SURFACE_INPUTS + LIGHT_INPUTS + SUM_INPUTS,
+    outputs=SUM_OUTPUTS,
     graph=_light_graph,
     description="One light's diffuse and specular contribution (used inside a Shading Lab Lights group)",
 )
@@ -192,14 +219,6 @@ def _blinn_phong_graph(g, lights_tree_name: str):
     specular_axis = g.mix("VECTOR", i("Phong"), n, mirrored_view)
     specular_offset = g.vmath("SCALE", v, scale=g.math("SUBTRACT", 1.0, i("Phong")))
 
-    g.frame("Lights")
-    lights = g.group(lights_tree_name, {
-        "Position": geometry["Position"], "Normal": n, "Specular Axis": specular_axis,
-        "Specular Offset": specular_offset, "Shininess": i("Shininess"),
-        "Physical Units": i("Physical Units"), "Gamma Space": i("Gamma Space"),
-        "Gate Specular": i("Gate Specular"),
-    }, label="Scene lights")
-
     g.frame("Material colours (encoded in Gamma Space)")
 
     def colour(name):
@@ -209,19 +228,27 @@ def _blinn_phong_graph(g, lights_tree_name: str):
     g.frame("Ambient ka Ia")
     ambient = g.vmath("SCALE", g.vmath("MULTIPLY", colour("Ambient"), colour("Ambient Light")),
                       scale=i("Use Ambient"))
-    g.frame("Diffuse kd sum I max(0, n.l)")
-    diffuse = g.vmath("SCALE", g.vmath("MULTIPLY", colour("Diffuse"), lights["Diffuse"]),
-                      scale=i("Use Diffuse"))
-    g.frame("Specular ks sum I max(0, n.h)^p")
+    g.frame("kd and ks as the lights use them (term switches, normalisation)")
     p = i("Shininess")
     blinn_norm = g.math("MULTIPLY_ADD", p, 1.0 / (8.0 * math.pi), 1.0 / math.pi)
     phong_norm = g.math("MULTIPLY_ADD", p, 1.0 / (2.0 * math.pi), 1.0 / math.pi)
     norm = g.mix("FLOAT", i("Normalize"), 1.0, g.mix("FLOAT", i("Phong"), blinn_norm, phong_norm))
-    specular = g.vmath("SCALE", g.vmath("MULTIPLY", colour("Specular"), lights["Specular"]),
-                       scale=g.math("MULTIPLY", norm, i("Use Specular")))
+    kd = g.vmath("SCALE", colour("Diffuse"), scale=i("Use Diffuse"))
+    ks = g.vmath("SCALE", colour("Specular"), scale=g.math("MULTIPLY", norm, i("Use Specular")))
+
+    g.frame("Lights: sum of kd I max(0, n.l) + ks I max(0, n.h)^p")
+    lights = g.group(lights_tree_name, {
+        "Position": geometry["Position"], "Normal": n, "Specular Axis": specular_axis,
+        "Specular Offset": specular_offset, "Shininess": p,
+        "Physical Units": i("Physical Units"), "Gamma Space": i("Gamma Space"),
+        "Gate Specular": i("Gate Specular"), "Diffuse Color": kd, "Specular Color": ks,
+    }, label="Scene lights")
+    g.frame("Term outputs (computed only where linked)")
+    diffuse = g.vmath("MULTIPLY", kd, lights["Diffuse"])
+    specular = g.vmath("MULTIPLY", ks, lights["Specular"])
 
     g.frame("L = ambient + diffuse + specular + emission")
-    total = g.vmath("ADD", g.vmath("ADD", ambient, diffuse), g.vmath("ADD", specular, colour("Emission")))
+    total = g.vmath("ADD", g.vmath("ADD", ambient, lights["Total"]), colour("Emission"))
     clipped = g.vmath("MINIMUM", g.vmath("MAXIMUM", total, (0.0, 0.0, 0.0)), (1.0, 1.0, 1.0))
     shown_as_encoded = g.group(DECODE_NAME, {"Color": clipped}).out
     shown = g.mix("RGBA", i("Gamma Space"), total, shown_as_encoded)
@@ -234,7 +261,7 @@ def _blinn_phong_graph(g, lights_tree_name: str):
 BLINN_PHONG = GroupSpec(
     id="blinn_phong",
     name=BLINN_PHONG_NAME,
-    version=2,
+    version=3,
     tree_type="ShaderNodeTree",
     inputs=MATERIAL_INPUTS,
     outputs=(
@@ -305,30 +332,39 @@ def _light_drivers(light_object):
     return drivers
 
 
+UNSEQUENCED_LIGHTS = 16
+"""Cycles' SVM compiler evaluates every node whose inputs are ready, so without a dependency
+all lights' intermediate values are live at once and more than about 40 lights overflow its
+stack ("out of SVM stack space"). Lights after the first UNSEQUENCED_LIGHTS therefore take
+the position through a zero computed from the previous light's total (two cheap nodes), which
+makes Cycles finish each light before starting the next."""
+
+
 def _lights_graph(g, light_objects):
-    """One LIGHT node per light object, every input driven by it, and the sums of their outputs."""
-    shared = {socket.name: g.input(socket.name) for socket in SURFACE_INPUTS}
+    """One LIGHT node per light object, every input driven by it, each adding to the sums the
+    one before it passes on."""
+    shared = {socket.name: g.input(socket.name) for socket in SURFACE_INPUTS + SUM_INPUTS[:2]}
     sums = {}
-    for light_object in light_objects:
-        node = g.group(LIGHT_NAME, shared, label=light_object.name)
+    for index, light_object in enumerate(light_objects):
+        inputs = {**shared, **{f"{term} In": value for term, value in sums.items()}}
+        if index >= UNSEQUENCED_LIGHTS:
+            zero = g.vmath("SUBTRACT", sums["Total"], sums["Total"], label="Sequence after the light before")
+            inputs["Position"] = g.vmath("ADD", shared["Position"], zero)
+        node = g.group(LIGHT_NAME, inputs, label=light_object.name)
         node.custom.update(zip(LIGHT_NODE_KEYS, light_signature(light_object)))
         for socket, index, driver in _light_drivers(light_object):
             node.drive(socket, driver, index)
-        for term in ("Diffuse", "Specular"):
-            sums[term] = node[term] if term not in sums else g.vmath("ADD", sums[term], node[term])
+        sums = {socket.name: node[socket.name] for socket in SUM_OUTPUTS}
     g.output(**sums)
 
 
 LIGHTS = GroupSpec(
     id="scene_lights",
     name=LIGHTS_NAME,
-    version=2,
+    version=4,
     tree_type="ShaderNodeTree",
-    inputs=SURFACE_INPUTS,
-    outputs=(
-        Socket("Diffuse", "COLOR", description="sum_i I_i max(0, n.l_i)"),
-        Socket("Specular", "COLOR", description="sum_i I_i max(0, n.h_i)^p"),
-    ),
+    inputs=SURFACE_INPUTS + SUM_INPUTS[:2],
+    outputs=SUM_OUTPUTS,
     graph=_lights_graph,
     description="The lights of one scene, each driven by its light datablock (kept in sync by Shading Lab)",
 )

@@ -299,7 +299,8 @@ def add_uv_plane(scene, material, *, size=(2.0, 2.0), name="Screen"):
 
 
 # -- Dumps, to check that the add-on puts things back exactly -----------------------------------
-_SKIPPED_PROPERTIES = {"rna_type", "select", "is_active_output", "dimensions", "internal_links", "bl_static_type"}
+_SKIPPED_PROPERTIES = {"rna_type", "select", "is_active_output", "dimensions", "internal_links", "bl_static_type",
+                       "use_nodes"}  # use_nodes: deprecated on lights and materials in 5.x (scenes: dumped apart)
 
 
 def dump_rna(struct, depth=0):

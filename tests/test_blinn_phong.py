@@ -8,6 +8,7 @@ addon/maths/blinn_phong.py on them and compares.
 import math
 
 import bpy
+import numpy as np
 import pytest
 
 import helpers
@@ -123,3 +124,38 @@ def test_shininess(api, scene, shininess):
     helpers.add_light(scene, "POINT", location=(1.5, 1.0, 3.0))
     tolerance = TOLERANCE_FLOAT32 if shininess <= 32 else TOLERANCE_HIGH_EXPONENT
     assert_matches_reference(scene, keywords, f"shininess-{shininess:g}", tolerance=tolerance)
+
+
+@pytest.mark.parametrize("output", ["Ambient", "Diffuse", "Specular", "Color"])
+def test_term_outputs(api, scene, output):
+    stage(scene)
+    material = make(api, scene, **THREE_LIGHTS_MATERIAL)
+    three_lights(scene)
+    tree = material.node_tree
+    group_node = next(node for node in tree.nodes if node.bl_idname == "ShaderNodeGroup")
+    emission = tree.nodes.new("ShaderNodeEmission")
+    tree.links.new(group_node.outputs[output], emission.inputs["Color"])
+    surface = next(node for node in tree.nodes if node.bl_idname == "ShaderNodeOutputMaterial").inputs["Surface"]
+    tree.links.new(emission.outputs[0], surface)
+    pixels, _ = helpers.render(scene, f"term-output-{output}")
+    probes = helpers.probe(scene, f"term-output-{output}")
+    bp = helpers.reference_model()
+    reference_material, options = helpers.reference_options(scene, THREE_LIGHTS_MATERIAL)
+    reference = bp.shade(probes["Position"], probes["Normal"], probes["Incoming"], probes["Backfacing"],
+                         [helpers.reference_light(o) for o in scene.objects if o.type == "LIGHT"],
+                         reference_material, options)[output.lower()]
+    hit = probes["hit"]
+    error = np.abs(pixels[..., :3] - reference)[hit]
+    assert np.all(error <= TOLERANCE_FLOAT32 * np.maximum(1.0, np.abs(reference[hit])))
+    assert reference[hit].max() > 0.01
+
+
+def test_sixty_four_lights(api, scene):
+    stage(scene)
+    make(api, scene, diffuse=(0.3, 0.3, 0.3), specular=(0.2, 0.2, 0.2))
+    for index in range(64):
+        angle = 2 * math.pi * index / 64
+        light = helpers.add_light(scene, "POINT", location=(3 * math.cos(angle), 3 * math.sin(angle), 2.5),
+                                  color=(0.5 + 0.5 * math.cos(angle), 0.5, 0.5 + 0.5 * math.sin(angle)))
+        api.set_classic_light(light, intensity=0.05)
+    assert_matches_reference(scene, dict(diffuse=(0.3, 0.3, 0.3), specular=(0.2, 0.2, 0.2)), "sixty-four")

@@ -39,7 +39,7 @@ def test_every_socket_has_a_description_and_panels_group_the_inputs(api, scene):
     panels = {item.name for item in tree.interface.items_tree if item.item_type == "PANEL"}
     assert panels == {"Material", "Terms", "Options"}
     frames = {node.label for node in tree.nodes if node.bl_idname == "NodeFrame"}
-    assert {"Ambient ka Ia", "Lights"} <= frames
+    assert "Ambient ka Ia" in frames and any(label.startswith("Lights") for label in frames)
 
 
 def test_older_group_in_a_saved_file_is_upgraded_keeping_values_and_links(api, scene, tmp_path):
