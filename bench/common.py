@@ -141,9 +141,7 @@ def add_many_lights(scene, count):
 
 def principled_material(name="Principled"):
     """A new material with Blender's default Principled BSDF node tree."""
-    material = bpy.data.materials.new(name)
-    if material.node_tree is None:  # 4.5 makes the tree on request
-        material.use_nodes = True
+    material, _tree = helpers.new_material(name, empty=False)
     assert any(n.bl_idname == "ShaderNodeBsdfPrincipled" for n in material.node_tree.nodes)
     return material
 
@@ -151,11 +149,7 @@ def principled_material(name="Principled"):
 def emission_material(name="Emission", color=(0.8, 0.8, 0.8)):
     """An Emission shader node of constant colour; like the Blinn-Phong material it is not
     sampled as a light (emission_sampling NONE), so both are pure shader evaluation."""
-    material = bpy.data.materials.new(name)
-    if material.node_tree is None:
-        material.use_nodes = True
-    tree = material.node_tree
-    tree.nodes.clear()
+    material, tree = helpers.new_material(name)
     emission = tree.nodes.new("ShaderNodeEmission")
     emission.inputs["Color"].default_value = (*color, 1.0)
     emission.inputs["Strength"].default_value = 1.0

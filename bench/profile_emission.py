@@ -368,11 +368,7 @@ CHAINS = ("float_multiply_add", "vector_multiply_add", "vector_add", "vector_sca
 def emission_chain(kind, count=CHAIN_LENGTH):
     """Calibration: an Emission whose colour is a chain of count nodes fed by the position
     (nothing folds): what one node of a kind costs in this scene (minus emission, over count)."""
-    material = bpy.data.materials.new(f"Emission + {count} {kind}")
-    if material.node_tree is None:
-        material.use_nodes = True
-    tree = material.node_tree
-    tree.nodes.clear()
+    material, tree = common.helpers.new_material(f"Emission + {count} {kind}")
     geometry = tree.nodes.new("ShaderNodeNewGeometry")
     value = geometry.outputs["Position"]
 

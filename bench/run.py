@@ -21,6 +21,7 @@ BENCHMARKS = (
     ("light_scaling", "bench_light_scaling.py"),
     ("enable_time", "bench_enable_time.py"),
     ("color_pass", "bench_color_pass.py"),
+    ("eevee_first_render", "bench_eevee.py"),
 )
 
 
@@ -173,6 +174,15 @@ def readme(results: dict) -> str:
                      f"{fit['seconds_per_megapixel'] * 1000:.0f} ms/MP, R^2 = {fit['r_squared']:.3f} | linear "
                      f"(R^2 >= {colour['goals']['scaling_r_squared_min']}) | "
                      f"{_status(colour['meets_goals']['scaling_linear'])} |")
+    eevee = results.get("eevee_first_render")
+    if eevee:
+        first, second = eevee["first_render_seconds"], eevee["second_render_seconds"]
+        lines.append(f"| 6. EEVEE | first render (shader compile included) Blinn-Phong / Principled | "
+                     f"{eevee['first_render_ratio']:.2f} ({first['blinn_phong']:.1f} s / {first['principled']:.1f} s, "
+                     f"fresh process, Mesa cache off) | <= {eevee['goals']['first_render_ratio']:.1f} | "
+                     f"{_status(eevee['meets_goals']['first_render_ratio'])} |")
+        lines.append(f"| 6. EEVEE | second render Blinn-Phong / Principled | {eevee['second_render_ratio']:.2f} "
+                     f"({second['blinn_phong']:.2f} s / {second['principled']:.2f} s) | | |")
     lines += ["", "Benchmark wall times: " + ", ".join(
         f"{name} {r.get('benchmark_seconds', 0):.0f} s" for name, r in results.items()), ""]
     return "\n".join(lines)

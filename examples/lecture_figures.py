@@ -22,7 +22,9 @@ import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests"))  # the suite's loader: the extension from this checkout
+sys.path.insert(0, str(ROOT / "tests"))  # the suite's loader and scene helpers
+
+import helpers  # noqa: E402
 
 
 def load_api():
@@ -201,9 +203,7 @@ def fig_local_model():
     point = light(scene, "POINT", location=(2.5, -1.5, 3.0), shadow_soft_size=0.1, energy=800.0)
     api.set_classic_light(point, intensity=12.0, quadratic=1.0)
     ours = render(scene)
-    principled = bpy.data.materials.new("Principled")
-    if principled.node_tree is None:
-        principled.use_nodes = True
+    principled, _tree = helpers.new_material("Principled", empty=False)
     bsdf = next(n for n in principled.node_tree.nodes if n.bl_idname == "ShaderNodeBsdfPrincipled")
     bsdf.inputs["Base Color"].default_value = (0.7, 0.35, 0.2, 1.0)
     bsdf.inputs["Roughness"].default_value = 0.4
@@ -225,11 +225,7 @@ def ramp_scene(values=np.round(np.arange(11) * 0.1, 1)):
         bpy.ops.mesh.primitive_plane_add(size=1.0, location=(-width / height + patch * (index + 0.5), 0.0, 0.0))
         plane = bpy.context.active_object
         plane.scale = (patch, 2.0, 1.0)
-        material = bpy.data.materials.new(f"Value {value}")
-        if material.node_tree is None:
-            material.use_nodes = True
-        tree = material.node_tree
-        tree.nodes.clear()
+        material, tree = helpers.new_material(f"Value {value}")
         emission = tree.nodes.new("ShaderNodeEmission")
         emission.inputs["Color"].default_value = (value, value, value, 1.0)
         output = tree.nodes.new("ShaderNodeOutputMaterial")
@@ -282,11 +278,10 @@ def fig_split():
 
 def fig_cvd():
     scene = demo_scene(320, 180)
-    panels = [("Normal vision", render(scene))]
-    for label, deficiency in (("Deuteranopia", "DEUTAN"), ("Tritanopia", "TRITAN")):
-        api.color_pass(scene, deficiency=deficiency)
-        panels.append((label, render(scene)))
-    return figure(panels, "Colour blindness: normal vision, deuteranopia (Vienot 1999), tritanopia (Brettel 1997)")
+    path = pathlib.Path(tempfile.mkdtemp(prefix="shading-lab-cvd-")) / "sheet.png"
+    api.cvd_sheet(scene, str(path), deficiencies=(None, "DEUTAN", "TRITAN"))
+    return figure([("api.cvd_sheet: the add-on's own labelled comparison", np.asarray(Image.open(path).convert("RGB")))],
+                  "Colour blindness: normal vision, deuteranopia (Vienot 1999), tritanopia (Brettel 1997)")
 
 
 def fig_severity():

@@ -133,13 +133,20 @@ def load_pixels(path):
     return pixels.reshape(height, width, 4)[::-1].copy()
 
 
+def new_material(name, *, empty=True):
+    """A new material and its node tree (4.5 makes the tree only on request); empty: no nodes
+    (else Blender's default Principled BSDF -> Material Output)."""
+    material = bpy.data.materials.new(name)
+    if material.node_tree is None:
+        material.use_nodes = True
+    if empty:
+        material.node_tree.nodes.clear()
+    return material, material.node_tree
+
+
 def probe_material(output):
     """An emission material showing one Geometry output (or 'Backfacing' as grey)."""
-    material = bpy.data.materials.new(f"Probe {output}")
-    if material.node_tree is None:  # 4.5 makes the tree on request
-        material.use_nodes = True
-    tree = material.node_tree
-    tree.nodes.clear()
+    material, tree = new_material(f"Probe {output}")
     geometry = tree.nodes.new("ShaderNodeNewGeometry")
     emission = tree.nodes.new("ShaderNodeEmission")
     out = tree.nodes.new("ShaderNodeOutputMaterial")
@@ -358,11 +365,7 @@ def known_colors_scene(scene, rgb):
     image = bpy.data.images.new("Known colours", width, height, float_buffer=True, alpha=True)
     pixels = np.concatenate([rgb, np.ones((height, width, 1))], axis=-1)[::-1]
     image.pixels.foreach_set(pixels.astype(np.float32).ravel())
-    material = bpy.data.materials.new("Known colours")
-    if material.node_tree is None:
-        material.use_nodes = True
-    tree = material.node_tree
-    tree.nodes.clear()
+    material, tree = new_material("Known colours")
     texture = tree.nodes.new("ShaderNodeTexImage")
     texture.image = image
     texture.interpolation = "Closest"

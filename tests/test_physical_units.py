@@ -8,7 +8,6 @@ Cycles' render, and the test also checks that Cycles really ignores f.
 
 import math
 
-import bpy
 import numpy as np
 import pytest
 
@@ -20,11 +19,7 @@ DIFFUSE_FACTOR = 0.7
 
 
 def diffuse_bsdf_material():
-    material = bpy.data.materials.new("Diffuse BSDF")
-    if material.node_tree is None:
-        material.use_nodes = True
-    tree = material.node_tree
-    tree.nodes.clear()
+    material, tree = helpers.new_material("Diffuse BSDF")
     bsdf = tree.nodes.new("ShaderNodeBsdfDiffuse")
     bsdf.inputs["Color"].default_value = (*COLOR, 1.0)
     output = tree.nodes.new("ShaderNodeOutputMaterial")

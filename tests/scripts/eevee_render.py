@@ -129,11 +129,7 @@ PROBE_SPLIT = 128.0
 
 
 def split_probe_material(output, part):
-    material = bpy.data.materials.new(f"Probe {output} {part}")
-    if material.node_tree is None:
-        material.use_nodes = True
-    tree = material.node_tree
-    tree.nodes.clear()
+    material, tree = helpers.new_material(f"Probe {output} {part}")
     geometry = tree.nodes.new("ShaderNodeNewGeometry")
     shifted = tree.nodes.new("ShaderNodeVectorMath")
     shifted.operation = "MULTIPLY_ADD"
@@ -189,16 +185,10 @@ def bench(api, engine, out_dir, which):
     scene = fresh_scene()
     material = None
     if which == "principled":
-        material = bpy.data.materials.new("Principled")
-        if material.node_tree is None:
-            material.use_nodes = True  # a new material's tree: Principled BSDF -> Material Output
+        material, _tree = helpers.new_material("Principled", empty=False)
         assert any(n.bl_idname == "ShaderNodeBsdfPrincipled" for n in material.node_tree.nodes)
     elif which == "emission":
-        material = bpy.data.materials.new("Emission")
-        if material.node_tree is None:
-            material.use_nodes = True
-        tree = material.node_tree
-        tree.nodes.clear()
+        material, tree = helpers.new_material("Emission")
         emission = tree.nodes.new("ShaderNodeEmission")
         tree.links.new(emission.outputs[0], tree.nodes.new("ShaderNodeOutputMaterial").inputs["Surface"])
     else:
