@@ -14,7 +14,6 @@ from tools import build_extension
 
 PLATFORMS = ("linux_x64", "windows_x64", "macos_arm64", "macos_x64")
 PYTHONS = ("cp311", "cp313", "cp314")  # 4.5/5.0, official 5.1+ builds, Debian's 5.2
-ENABLE_BUDGET_SECONDS = 0.1
 
 
 @pytest.fixture(scope="module")
@@ -75,7 +74,7 @@ def test_enable_disable_cycle_leaves_nothing_behind():
     assert report["enabled"]["handlers"], "the handlers should be registered while enabled"
     assert report["enabled_all_same"]
     assert not report["colour_imported_by_enabling"], "enabling must not import colour-science"
+    # Printed for the log only: the enable-time figure and its 100 ms goal are in bench/ (enable_time).
     register = sorted(report["register_seconds"])
     print(f"Blender {report['blender']}: register() median {register[len(register) // 2] * 1000:.2f} ms; "
           f"the enable operator (with Blender's wheel extraction) first {report['enable_seconds'][0] * 1000:.0f} ms")
-    assert register[-1] < ENABLE_BUDGET_SECONDS
