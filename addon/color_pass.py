@@ -10,10 +10,9 @@ it survives saving) and :func:`remove` puts it back.
 
 import json
 
-import bpy
 
 from . import compat
-from .groups import build_for_scene, scene_tree
+from .groups import build_for_scene, forget, scene_tree
 from .maths import checks, cvd, srgb
 from ..node_groups import color_pass as pass_spec
 
@@ -193,9 +192,7 @@ def remove(scene):
         setattr(view, key, record["view"][key])
     for key in STAMP_KEYS:
         setattr(scene.render, key, record["stamp"][key])
-    group = scene_tree(pass_spec.COLOR_PASS, scene)
-    if group is not None and group.users == 0:
-        bpy.data.node_groups.remove(group)
+    forget(pass_spec.COLOR_PASS, scene)
     del scene[STATE_KEY]
 
 

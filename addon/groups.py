@@ -1,16 +1,25 @@
 """Finding the add-on's node groups that belong to one scene (its lights, its Blinn-Phong
-group, its colour pass): tagged with the spec's id and pointing at the scene."""
+group, its colour pass): the scene holds a pointer to each, under the spec's id. (The scene
+points at its groups, as it points at its compositor; a group pointing back at its scene
+upset Blender's user counts on undo.)"""
 
 import bpy
 
 from ..node_groups import builder
 
-SCENE_KEY = "shading_lab_scene"
+SCENE_KEY_PREFIX = "shading_lab_group_"
+
+
+def _key(spec) -> str:
+    return SCENE_KEY_PREFIX + spec.id
 
 
 def scene_tree(spec, scene):
     """The scene's group built from spec, or None."""
-    return builder.find(spec.id, spec.tree_type, lambda tree: tree.get(SCENE_KEY) == scene)
+    tree = scene.get(_key(spec))
+    if isinstance(tree, bpy.types.NodeTree) and tree.get(builder.TAG) == spec.id:
+        return tree
+    return None
 
 
 def build_for_scene(spec, scene, **params):
@@ -18,14 +27,21 @@ def build_for_scene(spec, scene, **params):
     own name, others '<name> (<scene>)'."""
     tree = scene_tree(spec, scene)
     if tree is None:
-        taken = bpy.data.node_groups.get(spec.name)
-        name = spec.name if taken is None else f"{spec.name} ({scene.name})"
+        name = spec.name if spec.name not in bpy.data.node_groups else f"{spec.name} ({scene.name})"
     else:
         name = tree.name
     tree = builder.build(spec, tree, name=name, new=tree is None, **params)
-    tree[SCENE_KEY] = scene
+    scene[_key(spec)] = tree
     return tree
 
 
 def is_current(tree, spec) -> bool:
     return tree is not None and tree.get(builder.VERSION_KEY) == spec.version
+
+
+def forget(spec, scene):
+    """Drop the scene's pointer to its group from spec; remove the group if nothing else uses it."""
+    tree = scene_tree(spec, scene)
+    scene.pop(_key(spec), None)
+    if tree is not None and tree.users == 0:
+        bpy.data.node_groups.remove(tree)

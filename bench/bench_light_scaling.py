@@ -21,24 +21,15 @@ COUNTS = (1, 4, 16, 64)
 BUDGET_SECONDS = 150.0
 """Timed repeats stop being added when they would take the run past this (warm-ups included)."""
 TAG = "shading_lab_group"
-SCENE_KEY = "shading_lab_scene"
 GOALS = {"r_squared_min": 0.98, "max_relative_deviation": 0.15}
 
 
 def build(counts):
-    """One scene per light count, each with its own Blinn-Phong material and groups.
-
-    Before d3a8fb9 the add-on had a bug: the Blinn-Phong material of a second scene took over
-    the first scene's lights and Blinn-Phong groups (builder.build(spec, None) fell back to
-    *any* tree tagged with the spec), so every scene ended up with the last scene's lights.
-    So that older checkouts measure the right thing too, the finished scenes' groups are
-    untagged while the next scene is built and tagged again at the end (each scene's
-    render-time sync then finds its own, up-to-date groups); the assertion below checks it.
-    """
+    """One scene per light count, each with its own Blinn-Phong material and groups (the
+    assertion below checks that each scene's lights group has its own lights)."""
     api = common.load_extension()
     base = common.empty_scene()
     scenes = {}
-    hidden = []
     for count in counts:
         scene = common.bpy.data.scenes.new(f"{count} lights")
         common.render_settings(scene)
@@ -47,12 +38,6 @@ def build(counts):
         material = api.blinn_phong_material(f"Blinn-Phong {count}", scene=scene)
         common.assign(objects, material)
         scenes[count] = scene
-        for tree in common.bpy.data.node_groups:
-            if tree.get(SCENE_KEY) == scene and TAG in tree:
-                hidden.append((tree, tree[TAG]))
-                del tree[TAG]
-    for tree, tag in hidden:
-        tree[TAG] = tag
     common.bpy.data.scenes.remove(base)
     for count, scene in scenes.items():
         lights_groups = [n.node_tree for m in common.bpy.data.materials if m.name == f"Blinn-Phong {count}"

@@ -22,14 +22,13 @@ import common  # noqa: E402
 
 bpy = common.bpy
 TAG = "shading_lab_group"
-SCENE_KEY = "shading_lab_scene"
 
 
 # -- copies of the groups ------------------------------------------------------------------------
 def copy_tree(tree, name):
     copy = tree.copy()
     copy.name = name
-    for key in (TAG, SCENE_KEY, "shading_lab_version"):
+    for key in (TAG, "shading_lab_version"):
         if key in copy:
             del copy[key]
     return copy

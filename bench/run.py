@@ -79,7 +79,7 @@ def readme(results: dict) -> str:
         f"| Date | {first.get('date', datetime.datetime.now().isoformat(timespec='seconds'))} |",
         f"| Blender | {first.get('blender', '?')} (Python {first.get('python', '?')}) |",
         f"| CPU | {first.get('cpu', '?')}, {first.get('cpu_count', os.cpu_count())} logical CPUs |",
-        f"| Load average at start | "
+        "| Load average at start | "
         + ", ".join(f"{name}: {r['load_average_at_start'][0]:.2f}" for name, r in results.items()
                     if "load_average_at_start" in r) + " |",
         f"| Checkout | {first.get('git_commit', '?')}"
