@@ -245,19 +245,28 @@ def fig_ramp():
                   "A grey ramp in 0.1 steps: linear encoding against gamma (sRGB) encoding", columns=1)
 
 
+def smooth_ramp_scene(top):
+    """A horizontal ramp of linear values 0 ... top, one value per pixel column."""
+    scene = new_scene(*RAMP_SIZE, samples=1)
+    width, height = RAMP_SIZE
+    values = np.linspace(0.0, top, width)
+    helpers.known_colors_scene(scene, np.repeat(np.repeat(values[None, :, None], height, axis=0), 3, axis=2))
+    return scene
+
+
 def fig_banding():
-    scene = ramp_scene(values=np.linspace(0.0, 0.25, 32))
+    scene = smooth_ramp_scene(0.25)
     panels = []
     for storage in ("LINEAR", "SRGB"):
         api.color_pass(scene, storage_bits=5, storage_encoding=storage)
-        panels.append((f"5-bit {storage.lower()} storage", render(scene)))
+        panels.append((f"Linear values 0 ... 0.25 stored with 5 bits, {storage.lower()} storage", render(scene)))
     return figure(panels, "Why gamma encoding: 5-bit storage bands the darks when stored linearly", columns=1)
 
 
 def fig_difference():
-    scene = ramp_scene(values=np.linspace(0.0, 1.0, 32))
+    scene = smooth_ramp_scene(1.0)
     api.color_pass(scene, encoding="DIFFERENCE", gamma=2.2, difference_gain=10.0)
-    return figure([("|srgb(x) - x^(1/2.2)| x 10", render(scene))],
+    return figure([("|srgb(x) - x^(1/2.2)| x 10 for x = 0 ... 1", render(scene))],
                   "sRGB is not a pure gamma 2.2: their difference is largest in the darks", columns=1)
 
 
