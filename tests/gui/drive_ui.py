@@ -406,6 +406,14 @@ def step_switch_back():
                   lambda b, a: "shading_lab_original" not in a["material_custom"])
     run_with_undo("Remove Color Pass", "PROPERTIES", bpy.ops.shading_lab.color_pass_remove,
                   lambda b, a: "shading_lab_color_pass" not in a["compositing"]["custom"])
+    properties_tab("MATERIAL")
+
+
+def step_put_back_screenshot():
+    screenshot("12-put-back", "PROPERTIES")
+
+
+def step_new_material():
     run_with_undo("New Blinn-Phong Material", "PROPERTIES", bpy.ops.shading_lab.material_new,
                   lambda b, a: a["material"] != b["material"])
     properties_tab("MATERIAL")
@@ -423,7 +431,8 @@ STEPS = [
     (step_color_pass, 0.5), (step_deficiency, 0.5), (step_render_screenshot, 0.5), (step_compositor, 0.5), (step_view_all, 0.5), *[(step_sidebar_tab, 0.3)] * 24, (step_sidebar_check, 0.5),
     (step_compositor_screenshot, 0.5), (step_compositor_add, 0.5), (step_shader_editor, 0.5),
     (step_view_all, 0.5), (step_add_menu_open, 0.5), (step_add_menu_call, 0.5), (step_add_menu_search, 0.5), (step_add_menu_screenshot, 0.5),
-    (step_shader_add, 0.5), (step_switch_back, 0.5), (step_new_material_screenshot, 0.5),
+    (step_shader_add, 0.5), (step_switch_back, 0.5), (step_put_back_screenshot, 0.5), (step_new_material, 0.5),
+    (step_new_material_screenshot, 0.5),
 ]
 _next = [0]
 
