@@ -11,12 +11,6 @@ from . import lights
 _LOG_PREFIX = "Shading Lab:"
 
 
-def _sync_all(scenes):
-    for scene in scenes:
-        if scene.library is None:
-            lights.sync_scene(scene)
-
-
 def _guarded(work):
     try:
         work()
@@ -25,24 +19,21 @@ def _guarded(work):
 
 
 @persistent
-def on_depsgraph_update(scene, _depsgraph=None):
-    _guarded(lambda: _sync_all([scene]))
-
-
-@persistent
-def on_render_init(scene, _depsgraph=None):
-    _guarded(lambda: _sync_all([scene]))
+def on_scene_change(scene, _depsgraph=None):
+    """After an edit and before a render: the scene's lights group follows its set of lights."""
+    if scene.library is None:
+        _guarded(lambda: lights.sync_scene(scene))
 
 
 @persistent
 def on_load_post(_filepath=None, _unused=None):
-    _guarded(lambda: lights.upgrade_all())
+    _guarded(lights.upgrade_all)
 
 
 HANDLERS = (
-    (bpy.app.handlers.depsgraph_update_post, on_depsgraph_update),
-    (bpy.app.handlers.render_init, on_render_init),
-    (bpy.app.handlers.render_pre, on_render_init),
+    (bpy.app.handlers.depsgraph_update_post, on_scene_change),
+    (bpy.app.handlers.render_init, on_scene_change),
+    (bpy.app.handlers.render_pre, on_scene_change),
     (bpy.app.handlers.load_post, on_load_post),
 )
 
