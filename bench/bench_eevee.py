@@ -11,7 +11,6 @@ import os
 import pathlib
 import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import common  # noqa: E402
@@ -22,7 +21,7 @@ GOAL = 1.0
 
 
 def one_render(which):
-    out = pathlib.Path(tempfile.mkdtemp(prefix="shading-lab-bench-eevee-"))
+    out = pathlib.Path(common.scratch_dir("shading-lab-bench-eevee-"))
     env = dict(os.environ, MESA_SHADER_CACHE_DISABLE="true")
     subprocess.run([sys.executable, str(SCRIPT), "--", str(out), "--bench", which], check=True, env=env,
                    capture_output=True, text=True, timeout=600)

@@ -14,7 +14,6 @@ import os
 import pathlib
 import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import common  # noqa: E402
@@ -25,7 +24,7 @@ GOALS = {"register_ms": 100.0}
 
 
 def probe(mode):
-    env = dict(os.environ, BLENDER_USER_RESOURCES=tempfile.mkdtemp(prefix="shading-lab-bench-fresh-"))
+    env = dict(os.environ, BLENDER_USER_RESOURCES=common.scratch_dir("shading-lab-bench-fresh-"))
     if common.bpy.app.binary_path:
         command = [common.bpy.app.binary_path, "-b", "--factory-startup", "--python-use-system-env",
                    "-P", str(PROBE), "--", mode]

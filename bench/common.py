@@ -26,14 +26,14 @@ ROOT = BENCH.parent
 TESTS = ROOT / "tests"
 RESULTS = BENCH / "results"
 
+sys.path.insert(0, str(TESTS))  # the suite's loader, helpers and scratch folders
+from scratch import scratch_dir  # noqa: E402
+
 # Isolate the Blender user profile before bpy starts (as tests/conftest.py does).
-os.environ.setdefault("BLENDER_USER_RESOURCES", tempfile.mkdtemp(prefix="shading-lab-bench-user-"))
+if "BLENDER_USER_RESOURCES" not in os.environ:
+    os.environ["BLENDER_USER_RESOURCES"] = scratch_dir("shading-lab-bench-user-")
 
 import bpy  # noqa: E402
-
-if str(TESTS) not in sys.path:
-    sys.path.insert(0, str(TESTS))
-
 import extension_loader  # noqa: E402
 import helpers  # noqa: E402
 

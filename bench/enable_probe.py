@@ -10,15 +10,17 @@ import json
 import os
 import pathlib
 import sys
-import tempfile
 import time
 
-os.environ.setdefault("BLENDER_USER_RESOURCES", tempfile.mkdtemp(prefix="shading-lab-bench-user-"))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "tests"))
+from scratch import scratch_dir  # noqa: E402
+
+if "BLENDER_USER_RESOURCES" not in os.environ:
+    os.environ["BLENDER_USER_RESOURCES"] = scratch_dir("shading-lab-bench-user-")
 started = time.perf_counter()
 import bpy  # noqa: E402
 
 bpy_import = time.perf_counter() - started
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "tests"))
 import extension_loader  # noqa: E402
 
 mode = sys.argv[sys.argv.index("--") + 1]

@@ -13,11 +13,13 @@ import importlib
 import os
 import pathlib
 import sys
-import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-os.environ.setdefault("BLENDER_USER_RESOURCES", tempfile.mkdtemp(prefix="shading-lab-batch-user-"))
 sys.path.insert(0, str(ROOT / "tests"))  # the suite's loader: the extension from this checkout
+from scratch import scratch_dir  # noqa: E402
+
+if "BLENDER_USER_RESOURCES" not in os.environ:  # a profile of its own, removed at exit
+    os.environ["BLENDER_USER_RESOURCES"] = scratch_dir("shading-lab-batch-user-")
 
 import extension_loader  # noqa: E402
 

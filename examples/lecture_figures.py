@@ -14,7 +14,6 @@ import importlib
 import math
 import pathlib
 import sys
-import tempfile
 import time
 
 import bpy
@@ -25,6 +24,9 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))  # the suite's loader and scene helpers
 
 import helpers  # noqa: E402
+from scratch import scratch_dir  # noqa: E402
+
+SCRATCH = pathlib.Path(scratch_dir("shading-lab-figures-"))
 
 
 def load_api():
@@ -62,7 +64,7 @@ def new_scene(width=PANEL[0], height=PANEL[1], samples=8):
 
 def render(scene):
     """The render as its 8-bit PNG's codes (H, W, 3) uint8."""
-    path = pathlib.Path(tempfile.mkdtemp(prefix="shading-lab-figure-")) / "render.png"
+    path = SCRATCH / "render.png"
     scene.render.image_settings.file_format = "PNG"
     scene.render.image_settings.color_mode = "RGB"
     scene.render.image_settings.color_depth = "8"
@@ -287,7 +289,7 @@ def fig_split():
 
 def fig_cvd():
     scene = demo_scene(320, 180)
-    path = pathlib.Path(tempfile.mkdtemp(prefix="shading-lab-cvd-")) / "sheet.png"
+    path = SCRATCH / "cvd_sheet.png"
     api.cvd_sheet(scene, str(path), deficiencies=(None, "DEUTAN", "TRITAN"))
     return figure([("api.cvd_sheet: the add-on's own labelled comparison", np.asarray(Image.open(path).convert("RGB")))],
                   "Colour blindness: normal vision, deuteranopia (Vienot 1999), tritanopia (Brettel 1997)")
@@ -355,7 +357,7 @@ def fig_spectra():
 
 def fig_chromaticity():
     scene = demo_scene(320, 180)
-    folder = pathlib.Path(tempfile.mkdtemp(prefix="shading-lab-chromaticity-"))
+    folder = SCRATCH
     scene.render.image_settings.file_format = "PNG"
     scene.render.filepath = str(folder / "render.png")
     bpy.ops.render.render(write_still=True, scene=scene.name)

@@ -9,10 +9,12 @@ the add-on is enabled as ``bl_ext.shading_lab_dev.shading_lab``.
 import importlib
 import os
 import sys
-import tempfile
+
+from scratch import scratch_dir
 
 # Isolate the Blender user profile before bpy starts (the binary gets it from the runner).
-os.environ.setdefault("BLENDER_USER_RESOURCES", tempfile.mkdtemp(prefix="shading-lab-user-"))
+if "BLENDER_USER_RESOURCES" not in os.environ:
+    os.environ["BLENDER_USER_RESOURCES"] = scratch_dir("shading-lab-user-")
 
 import bpy  # noqa: E402
 import pytest  # noqa: E402

@@ -3,9 +3,10 @@ extension repository holds a link to the checkout, and the add-on is enabled fro
 
 import pathlib
 import sys
-import tempfile
 
 import bpy
+
+from scratch import scratch_dir
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 REPO_MODULE = "shading_lab_dev"
@@ -13,7 +14,7 @@ PACKAGE = f"bl_ext.{REPO_MODULE}.shading_lab"
 
 
 def add_checkout_repository():
-    repo_dir = pathlib.Path(tempfile.mkdtemp(prefix="shading-lab-repo-"))
+    repo_dir = pathlib.Path(scratch_dir("shading-lab-repo-"))
     (repo_dir / "shading_lab").symlink_to(ROOT, target_is_directory=True)
     bpy.context.preferences.extensions.repos.new(
         name="Shading Lab (checkout)", module=REPO_MODULE, custom_directory=str(repo_dir), source="USER")

@@ -13,7 +13,9 @@ import bmesh
 import bpy
 import numpy as np
 
-OUT = pathlib.Path(tempfile.mkdtemp(prefix="shading-lab-renders-"))
+from scratch import scratch_dir  # noqa: E402
+
+OUT = pathlib.Path(scratch_dir("shading-lab-renders-"))
 
 
 def exact_cycles(scene, width=64, height=64):
@@ -286,9 +288,9 @@ def blender_command(script, *args):
 
 def run_blender(script, *args, timeout=300):
     """Run a script in a fresh Blender process; fail with its output if it fails."""
-    env = dict(os.environ, BLENDER_USER_RESOURCES=tempfile.mkdtemp(prefix="shading-lab-fresh-user-"))
-    result = subprocess.run(blender_command(script, *args), capture_output=True, text=True, timeout=timeout,
-                            env=env)
+    with tempfile.TemporaryDirectory(prefix="shading-lab-fresh-user-") as user:
+        result = subprocess.run(blender_command(script, *args), capture_output=True, text=True, timeout=timeout,
+                                env=dict(os.environ, BLENDER_USER_RESOURCES=user))
     assert result.returncode == 0, f"{script} failed ({result.returncode}):\n{result.stdout[-3000:]}\n{result.stderr[-3000:]}"
     return result
 

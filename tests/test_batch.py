@@ -11,7 +11,6 @@ import pathlib
 import signal
 import subprocess
 import sys
-import tempfile
 import time
 
 import bpy
@@ -19,6 +18,7 @@ import numpy as np
 import pytest
 
 import helpers
+from scratch import scratch_dir
 from conftest import PACKAGE
 
 TINY = ("--resolution", "64x36", "--samples", "4")
@@ -40,7 +40,7 @@ def sheet_module():
 
 
 def fresh_env():
-    return dict(os.environ, BLENDER_USER_RESOURCES=tempfile.mkdtemp(prefix="shading-lab-batch-user-"))
+    return dict(os.environ, BLENDER_USER_RESOURCES=scratch_dir("shading-lab-batch-user-"))
 
 
 def run_batch(*args, timeout=300):

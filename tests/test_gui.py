@@ -13,11 +13,11 @@ import os
 import pathlib
 import shutil
 import subprocess
-import tempfile
 import time
 
 import bpy
 import pytest
+from scratch import scratch_dir
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 OUT = ROOT / "out" / "ui"
@@ -52,7 +52,7 @@ def gui_report():
                 break
             time.sleep(0.1)
         env = dict(os.environ, DISPLAY=f":{display}",
-                   BLENDER_USER_RESOURCES=tempfile.mkdtemp(prefix="shading-lab-gui-user-"))
+                   BLENDER_USER_RESOURCES=scratch_dir("shading-lab-gui-user-"))
         command = [bpy.app.binary_path, "--factory-startup", "--enable-event-simulate", "--python-use-system-env",
                    "--python", str(ROOT / "tests" / "gui" / "drive_ui.py"), "--", str(OUT)]
         result = subprocess.run(command, capture_output=True, text=True, timeout=400, env=env)
