@@ -9,6 +9,11 @@ touches them), each in its own material, saves everything to a scratch .blend an
 variants side by side (rotating order, medians), at 16 samples and at 1 sample (what a
 render costs before sampling: sync, shader compile). The add-on's own groups are not changed.
 Variants whose maths is unchanged are also compared pixel by pixel with the original.
+
+A record of one profiling session, not part of bench/run.py: it edits the groups as they were
+at commit a38ebd2 (two parallel Diffuse/Specular sums, before the per-light graph was made to
+fold and to add into one Total chain). Run it on that checkout to reproduce
+bench/results/profile_emission_round*.json; the current groups have other sockets.
 """
 
 import argparse
