@@ -29,14 +29,20 @@ PHYSICAL_SCALE_AREA = 1.0 / math.pi**2
 SHININESS_UI_MAX = 1024.0
 """The UI's range for p (Blender Internal's hardness went to 511); scripts may set any p >= 0."""
 
+CHANNELS = (("R", "X"), ("G", "Y"), ("B", "Z"))
+"""The colour channels, and the Separate/Combine XYZ sockets that carry them."""
+
 # The shared surface inputs every light needs, passed down from the material group.
 SURFACE_INPUTS = (
     Socket("Position", "VECTOR", hide_value=True, description="Shaded point, world space", panel="Surface"),
     Socket("Normal", "VECTOR", hide_value=True, description="Unit normal n, world space", panel="Surface"),
     Socket("Specular Axis", "VECTOR", hide_value=True, panel="Surface",
-           description="n for Blinn-Phong; the view vector mirrored about n for Phong"),
+           description="a: n for Blinn-Phong; the view vector mirrored about n for Phong"),
     Socket("Specular Offset", "VECTOR", hide_value=True, panel="Surface",
-           description="v for Blinn-Phong (h = normalize(l + v)); zero for Phong"),
+           description="o: v for Blinn-Phong (h = normalize(l + v)); zero for Phong"),
+    Socket("Axis Dot Offset", "FLOAT", 0.0, description="a.o (n.v for Blinn-Phong)", panel="Surface"),
+    Socket("Offset Term", "FLOAT", 2.0, description="1 + o.o, so that |l + o|^2 = 2 l.o + 1 + o.o",
+           panel="Surface"),
     Socket("Shininess", "FLOAT", 32.0, 0.0, SHININESS_UI_MAX, "Specular exponent p", panel="Surface"),
     Socket("Physical Units", "BOOL", False, description="Use Blender's Watts instead of the classic intensity",
            panel="Surface"),
@@ -44,24 +50,42 @@ SURFACE_INPUTS = (
     Socket("Gate Specular", "BOOL", False, description="No highlight where n.l <= 0", panel="Surface"),
 )
 
-# What the lights add up, passed from light to light (the material's own colours scale Total).
-SUM_INPUTS = (
+# The material's kd and ks (with its term switches and normalisation), as every light uses them.
+COEFFICIENT_INPUTS = (
     Socket("Diffuse Color", "COLOR", (0.0, 0.0, 0.0, 1.0), hide_value=True, panel="Sums",
-           description="kd of the Total sum (the material's, with its term switch)"),
+           description="kd"),
     Socket("Specular Color", "COLOR", (0.0, 0.0, 0.0, 1.0), hide_value=True, panel="Sums",
-           description="ks of the Total sum (the material's, with its term switch and normalisation)"),
-    Socket("Total In", "COLOR", (0.0, 0.0, 0.0, 1.0), hide_value=True, panel="Sums",
-           description="The total of the lights before this one"),
+           description="ks"),
+)
+
+# What the lights add up, passed from light to light: L as emission closures (what the
+# material renders), L as a value channel by channel (its Color output and Gamma Space), and
+# the term sums. Cycles compiles only the sums that are used.
+SUM_INPUTS = (
+    Socket("Shader In", "SHADER", description="The emission of the lights before this one", panel="Sums"),
+) + tuple(
+    Socket(f"Total {channel} In", "FLOAT", 0.0, hide_value=True, panel="Sums",
+           description=f"L before this light, {channel} channel")
+    for channel, _axis in CHANNELS
+) + (
     Socket("Diffuse In", "COLOR", (0.0, 0.0, 0.0, 1.0), hide_value=True, panel="Sums",
            description="The diffuse sum of the lights before this one"),
     Socket("Specular In", "COLOR", (0.0, 0.0, 0.0, 1.0), hide_value=True, panel="Sums",
            description="The specular sum of the lights before this one"),
 )
 SUM_OUTPUTS = (
-    Socket("Total", "COLOR", description="Total In + I (kd max(0, n.l) + ks max(0, n.h)^p)"),
+    Socket("Shader", "SHADER", description="Shader In + emission of I (kd max(0, n.l) + ks max(0, n.h)^p)"),
+) + tuple(
+    Socket(f"Total {channel}", "FLOAT", description=f"Total In + I (kd max(0, n.l) + ks max(0, n.h)^p), "
+           f"{channel} channel")
+    for channel, _axis in CHANNELS
+) + (
     Socket("Diffuse", "COLOR", description="Diffuse In + I max(0, n.l) (with the light's diffuse factor)"),
     Socket("Specular", "COLOR", description="Specular In + I max(0, n.h)^p (with the light's specular factor)"),
+    Socket("Diffuse Weight", "FLOAT", description="max(0, n.l) times attenuation and cone (for sequencing)"),
 )
+TOTAL_OUTPUTS = tuple(f"Total {channel}" for channel, _axis in CHANNELS)
+LIGHTS_OUTPUTS = SUM_OUTPUTS[:-1]
 
 LIGHT_INPUTS = (
     Socket("Type", "FLOAT", 0.0, 0.0, 3.0, "0 point, 1 sun, 2 spot, 3 area (Blender's Light.type order)",
@@ -87,33 +111,37 @@ LIGHT_INPUTS = (
 
 
 def _light_graph(g):
-    """Written so that Cycles folds what a light's type and settings make constant: a sun's
-    direction, default attenuation (1, 0, 0), a cone that is not a spot's, the specular gate
-    when it is off. The running sums pass through every light node in turn (light k adds to
-    what light k - 1 gave). The material's surface uses only the Total sum, one chain, so
-    Cycles' SVM stack stays small however many lights there are; the Diffuse and Specular sums
-    (the group's term outputs) are compiled only where they are linked."""
+    """Written for Cycles' SVM, where the cost is in the nodes a shading point runs: a vector
+    maths node that makes a vector costs about as much as four scalar ones (bench/
+    profile_nodes.py). So the direction l and the half vector h are never formed: every cosine
+    is a dot product with the unnormalised to-light vector t times 1/|t|, and |l + o| comes
+    from l.o. Max(0, x) of a cosine is the Math node's clamp (a cosine is at most 1). L is
+    summed channel by channel in scalars. And it is written so that Cycles folds what a
+    light's type and settings make constant: a sun's t (its 1/|t| is exactly 1), the default
+    attenuation (1, 0, 0), a cone that is not a spot's, the specular gate when it is off, the
+    light's colour times the material's kd and ks. The Diffuse and Specular sums (the
+    material's term outputs) are compiled only where they are linked."""
     i = g.input
     g.frame("Light type")
     is_sun = g.math("COMPARE", i("Type"), LIGHT_TYPE_CODES["SUN"], 0.5)
     is_spot = g.math("COMPARE", i("Type"), LIGHT_TYPE_CODES["SPOT"], 0.5)
     is_area = g.math("COMPARE", i("Type"), LIGHT_TYPE_CODES["AREA"], 0.5)
 
-    g.frame("Direction l and distance d")
+    g.frame("To the light t (l = t / d) and 1 / d")
     axis = g.vmath("NORMALIZE", i("Axis"))
     to_light = g.mix("VECTOR", is_sun, g.vmath("SUBTRACT", i("Location"), i("Position")), axis)
-    l = g.vmath("NORMALIZE", to_light)
     d_squared = g.vmath("DOT_PRODUCT", to_light, to_light)
-    d = g.math("SQRT", d_squared)
+    inverse_d = g.mix("FLOAT", is_sun, g.math("INVERSE_SQRT", d_squared), 1.0)
 
-    g.frame("Attenuation 1 / (k0 + k1 d + k2 d^2)")
+    g.frame("Attenuation 1 / (k0 + k1 d + k2 d^2) times the cone")
     k = g.mix("VECTOR", i("Physical Units"), i("Attenuation"), (0.0, 0.0, 1.0))
     k = g.add("ShaderNodeSeparateXYZ", {"Vector": g.mix("VECTOR", is_sun, k, (1.0, 0.0, 0.0))})
+    d = g.math("MULTIPLY", d_squared, inverse_d)
     denominator = g.math("ADD", g.math("ADD", k["X"], g.math("MULTIPLY", k["Y"], d)),
                          g.math("MULTIPLY", k["Z"], d_squared))
-
-    g.frame("Spot cone and area lobe")
-    cos_to_axis = g.vmath("DOT_PRODUCT", l, axis)
+    # l itself here (a vector NORMALIZE, compiled for spots and areas only): the cone's
+    # smoothstep multiplies the rounding error of l.axis by up to 1 / (spot blend spread)
+    cos_to_axis = g.vmath("DOT_PRODUCT", g.vmath("NORMALIZE", to_light), axis)
     cos_half = g.math("COSINE", g.math("MULTIPLY", i("Spot Size"), 0.5))
     spread = g.math("MULTIPLY", g.math("SUBTRACT", 1.0, cos_half), i("Spot Blend"))
     spot = g.add("ShaderNodeMapRange", {
@@ -122,45 +150,62 @@ def _light_graph(g):
     }, interpolation_type="SMOOTHSTEP", clamp=True)["Result"]
     cone = g.mix("FLOAT", is_spot, 1.0, spot)
     cone = g.mix("FLOAT", is_area, cone, g.math("MAXIMUM", cos_to_axis, 0.0))
+    shape = g.math("DIVIDE", cone, denominator)
 
-    g.frame("Intensity I")
+    g.frame("Intensity I: colour, strength and the light's factors")
     scale = g.mix("FLOAT", is_sun, PHYSICAL_SCALE_LOCAL, PHYSICAL_SCALE_SUN)
     scale = g.mix("FLOAT", is_area, scale, PHYSICAL_SCALE_AREA)
     watts = g.math("MULTIPLY", i("Power"), g.math("POWER", 2.0, i("Exposure")))
     intensity = g.mix("FLOAT", i("Physical Units"), i("Intensity"), g.math("MULTIPLY", watts, scale))
-    falloff = g.math("DIVIDE", g.math("MULTIPLY", g.math("MULTIPLY", intensity, i("Visible")), cone), denominator)
+    strength = g.math("MULTIPLY", intensity, i("Visible"))
     encoded = g.group(ENCODE_NAME, {"Color": i("Color")}).out
     color = g.mix("RGBA", i("Gamma Space"), i("Color"), encoded)
+    diffuse_light = g.vmath("SCALE", color, scale=g.math("MULTIPLY", strength, i("Diffuse Factor")))
+    specular_light = g.vmath("SCALE", color, scale=g.math("MULTIPLY", strength, i("Specular Factor")))
 
-    g.frame("Diffuse kd I max(0, n.l), added to the sum")
-    n_dot_l = g.vmath("DOT_PRODUCT", i("Normal"), l)
-    lit = g.math("MAXIMUM", n_dot_l, 0.0)
-    diffuse_weight = g.math("MULTIPLY", lit, g.math("MULTIPLY", falloff, i("Diffuse Factor")))
-    diffuse = g.vmath("MULTIPLY_ADD", color, diffuse_weight, i("Diffuse In"))
+    g.frame("Diffuse max(0, n.l)")
+    lit = g.math("MULTIPLY", g.vmath("DOT_PRODUCT", i("Normal"), to_light), inverse_d, clamp=True)
+    diffuse_weight = g.math("MULTIPLY", lit, shape)
 
-    g.frame("Specular ks I max(0, n.h)^p, added to the sum")
-    h = g.vmath("NORMALIZE", g.vmath("ADD", l, i("Specular Offset")))
-    cosine = g.math("MAXIMUM", g.vmath("DOT_PRODUCT", i("Specular Axis"), h), 0.0)
-    lobe = g.math("POWER", cosine, i("Shininess"))
-    gate = g.mix("FLOAT", i("Gate Specular"), 1.0, g.math("GREATER_THAN", n_dot_l, 0.0))
-    specular_weight = g.math("MULTIPLY", g.math("MULTIPLY", lobe, gate),
-                             g.math("MULTIPLY", falloff, i("Specular Factor")))
-    specular = g.vmath("MULTIPLY_ADD", color, specular_weight, i("Specular In"))
+    g.frame("Specular max(0, a.h)^p, h = (l + o) / |l + o|")
+    offset_dot_l = g.math("MULTIPLY", g.vmath("DOT_PRODUCT", i("Specular Offset"), to_light), inverse_d)
+    inverse_h = g.math("INVERSE_SQRT", g.math("MULTIPLY_ADD", offset_dot_l, 2.0, i("Offset Term")))
+    axis_dot_l = g.vmath("DOT_PRODUCT", i("Specular Axis"), to_light)
+    cosine = g.math("MULTIPLY", g.math("MULTIPLY_ADD", axis_dot_l, inverse_d, i("Axis Dot Offset")), inverse_h,
+                    clamp=True)
+    gate = g.mix("FLOAT", i("Gate Specular"), 1.0, g.math("GREATER_THAN", lit, 0.0))
+    specular_weight = g.math("MULTIPLY", g.math("MULTIPLY", g.math("POWER", cosine, i("Shininess")), gate), shape)
 
-    g.frame("Total: I (kd max(0, n.l) + ks max(0, n.h)^p), added to the sum")
-    reflected = g.vmath("MULTIPLY_ADD", i("Specular Color"), specular_weight,
-                        g.vmath("SCALE", i("Diffuse Color"), scale=diffuse_weight))
-    total = g.vmath("MULTIPLY_ADD", color, reflected, i("Total In"))
+    g.frame("L: I (kd max(0, n.l) + ks max(0, n.h)^p) as two emissions added to the sum")
+    diffuse_color = g.vmath("MULTIPLY", i("Diffuse Color"), diffuse_light)
+    specular_color = g.vmath("MULTIPLY", i("Specular Color"), specular_light)
+    emissions = g.add("ShaderNodeAddShader", {
+        0: g.add("ShaderNodeEmission", {"Color": diffuse_color, "Strength": diffuse_weight}).out,
+        1: g.add("ShaderNodeEmission", {"Color": specular_color, "Strength": specular_weight}).out,
+    }).out
+    shader = g.add("ShaderNodeAddShader", {0: i("Shader In"), 1: emissions}).out
+
+    g.frame("L as a value, channel by channel (computed only where linked)")
+    diffuse_parts = g.add("ShaderNodeSeparateXYZ", {"Vector": diffuse_color})
+    specular_parts = g.add("ShaderNodeSeparateXYZ", {"Vector": specular_color})
+    totals = {}
+    for channel, axis_socket in CHANNELS:
+        with_specular = g.math("MULTIPLY_ADD", specular_weight, specular_parts[axis_socket], i(f"Total {channel} In"))
+        totals[f"Total {channel}"] = g.math("MULTIPLY_ADD", diffuse_weight, diffuse_parts[axis_socket], with_specular)
+
+    g.frame("Term sums (computed only where linked)")
+    diffuse = g.vmath("MULTIPLY_ADD", diffuse_light, diffuse_weight, i("Diffuse In"))
+    specular = g.vmath("MULTIPLY_ADD", specular_light, specular_weight, i("Specular In"))
     g.frame(None)
-    g.output(Total=total, Diffuse=diffuse, Specular=specular)
+    g.output(Shader=shader, **totals, Diffuse=diffuse, Specular=specular, **{"Diffuse Weight": diffuse_weight})
 
 
 LIGHT = GroupSpec(
     id="light",
     name=LIGHT_NAME,
-    version=4,
+    version=5,
     tree_type="ShaderNodeTree",
-    inputs=SURFACE_INPUTS + LIGHT_INPUTS + SUM_INPUTS,
+    inputs=SURFACE_INPUTS + LIGHT_INPUTS + COEFFICIENT_INPUTS + SUM_INPUTS,
     outputs=SUM_OUTPUTS,
     graph=_light_graph,
     description="One light's diffuse and specular contribution (used inside a Shading Lab Lights group)",
@@ -217,7 +262,10 @@ def _blinn_phong_graph(g, lights_tree_name: str):
     v = g.mix("VECTOR", i("Infinite Viewer"), geometry["Incoming"], g.vmath("NORMALIZE", camera_axis.out))
     mirrored_view = g.vmath("REFLECT", g.vmath("SCALE", v, scale=-1.0), n)
     specular_axis = g.mix("VECTOR", i("Phong"), n, mirrored_view)
-    specular_offset = g.vmath("SCALE", v, scale=g.math("SUBTRACT", 1.0, i("Phong")))
+    blinn = g.math("SUBTRACT", 1.0, i("Phong"))
+    specular_offset = g.vmath("SCALE", v, scale=blinn)
+    axis_dot_offset = g.vmath("DOT_PRODUCT", specular_axis, specular_offset)
+    offset_term = g.math("MULTIPLY_ADD", blinn, blinn, 1.0, label="1 + o.o (v is a unit vector)")
 
     g.frame("Material colours (encoded in Gamma Space)")
 
@@ -236,32 +284,39 @@ def _blinn_phong_graph(g, lights_tree_name: str):
     kd = g.vmath("SCALE", colour("Diffuse"), scale=i("Use Diffuse"))
     ks = g.vmath("SCALE", colour("Specular"), scale=g.math("MULTIPLY", norm, i("Use Specular")))
 
-    g.frame("Lights: sum of kd I max(0, n.l) + ks I max(0, n.h)^p")
+    g.frame("Lights: ambient + emission + sum of kd I max(0, n.l) + ks I max(0, n.h)^p")
+    unlit = g.vmath("ADD", ambient, colour("Emission"))
+    unlit_channels = g.add("ShaderNodeSeparateXYZ", {"Vector": unlit})
     lights = g.group(lights_tree_name, {
         "Position": geometry["Position"], "Normal": n, "Specular Axis": specular_axis,
-        "Specular Offset": specular_offset, "Shininess": p,
-        "Physical Units": i("Physical Units"), "Gamma Space": i("Gamma Space"),
+        "Specular Offset": specular_offset, "Axis Dot Offset": axis_dot_offset, "Offset Term": offset_term,
+        "Shininess": p, "Physical Units": i("Physical Units"), "Gamma Space": i("Gamma Space"),
         "Gate Specular": i("Gate Specular"), "Diffuse Color": kd, "Specular Color": ks,
+        **{f"Total {channel} In": unlit_channels[axis] for channel, axis in CHANNELS},
     }, label="Scene lights")
     g.frame("Term outputs (computed only where linked)")
     diffuse = g.vmath("MULTIPLY", kd, lights["Diffuse"])
     specular = g.vmath("MULTIPLY", ks, lights["Specular"])
 
     g.frame("L = ambient + diffuse + specular + emission")
-    total = g.vmath("ADD", g.vmath("ADD", ambient, lights["Total"]), colour("Emission"))
+    total = g.combine_xyz(*(lights[name] for name in TOTAL_OUTPUTS)).out
     clipped = g.vmath("MINIMUM", g.vmath("MAXIMUM", total, (0.0, 0.0, 0.0)), (1.0, 1.0, 1.0))
     shown_as_encoded = g.group(DECODE_NAME, {"Color": clipped}).out
     shown = g.mix("RGBA", i("Gamma Space"), total, shown_as_encoded)
-    not_diffuse_ray = g.math("SUBTRACT", 1.0, g.add("ShaderNodeLightPath")["Is Diffuse Ray"])
-    emission = g.add("ShaderNodeEmission", {"Color": shown, "Strength": not_diffuse_ray})
+
+    g.frame("Emitted: L (the lights' own emissions when linear), not seen by diffuse rays")
+    linear = g.add("ShaderNodeAddShader", {0: lights["Shader"], 1: g.add("ShaderNodeEmission", {"Color": unlit}).out})
+    as_encoded = g.add("ShaderNodeMixShader", {0: i("Gamma Space"), 1: linear.out,
+                                               2: g.add("ShaderNodeEmission", {"Color": shown}).out})
+    seen = g.add("ShaderNodeMixShader", {0: g.add("ShaderNodeLightPath")["Is Diffuse Ray"], 1: as_encoded.out})
     g.frame(None)
-    g.output(Shader=emission.out, Color=shown, Ambient=ambient, Diffuse=diffuse, Specular=specular)
+    g.output(Shader=seen.out, Color=shown, Ambient=ambient, Diffuse=diffuse, Specular=specular)
 
 
 BLINN_PHONG = GroupSpec(
     id="blinn_phong",
     name=BLINN_PHONG_NAME,
-    version=3,
+    version=4,
     tree_type="ShaderNodeTree",
     inputs=MATERIAL_INPUTS,
     outputs=(
@@ -336,35 +391,36 @@ UNSEQUENCED_LIGHTS = 16
 """Cycles' SVM compiler evaluates every node whose inputs are ready, so without a dependency
 all lights' intermediate values are live at once and more than about 40 lights overflow its
 stack ("out of SVM stack space"). Lights after the first UNSEQUENCED_LIGHTS therefore take
-the position through a zero computed from the previous light's total (two cheap nodes), which
+the position through a zero computed from the previous light's diffuse weight (two cheap nodes), which
 makes Cycles finish each light before starting the next."""
 
 
 def _lights_graph(g, light_objects):
     """One LIGHT node per light object, every input driven by it, each adding to the sums the
-    one before it passes on."""
-    shared = {socket.name: g.input(socket.name) for socket in SURFACE_INPUTS + SUM_INPUTS[:2]}
-    sums = {}
+    one before it passes on (the Total channels start from the material's ambient + emission)."""
+    shared = {socket.name: g.input(socket.name) for socket in SURFACE_INPUTS + COEFFICIENT_INPUTS}
+    sums = {name: g.input(f"{name} In") for name in TOTAL_OUTPUTS}
+    previous = None
     for index, light_object in enumerate(light_objects):
-        inputs = {**shared, **{f"{term} In": value for term, value in sums.items()}}
+        inputs = {**shared, **{f"{name} In": value for name, value in sums.items()}}
         if index >= UNSEQUENCED_LIGHTS:
-            zero = g.vmath("SUBTRACT", sums["Total"], sums["Total"], label="Sequence after the light before")
+            weight = previous["Diffuse Weight"]
+            zero = g.math("SUBTRACT", weight, weight, label="Sequence after the light before")
             inputs["Position"] = g.vmath("ADD", shared["Position"], zero)
-        node = g.group(LIGHT_NAME, inputs, label=light_object.name)
-        node.custom.update(zip(LIGHT_NODE_KEYS, light_signature(light_object)))
-        for socket, index, driver in _light_drivers(light_object):
-            node.drive(socket, driver, index)
-        sums = {socket.name: node[socket.name] for socket in SUM_OUTPUTS}
+        previous = g.group(LIGHT_NAME, inputs, label=light_object.name)
+        previous.custom.update(zip(LIGHT_NODE_KEYS, light_signature(light_object)))
+        for socket, component, driver in _light_drivers(light_object):
+            previous.drive(socket, driver, component)
+        sums = {socket.name: previous[socket.name] for socket in LIGHTS_OUTPUTS}
     g.output(**sums)
-
 
 LIGHTS = GroupSpec(
     id="scene_lights",
     name=LIGHTS_NAME,
-    version=4,
+    version=5,
     tree_type="ShaderNodeTree",
-    inputs=SURFACE_INPUTS + SUM_INPUTS[:2],
-    outputs=SUM_OUTPUTS,
+    inputs=SURFACE_INPUTS + COEFFICIENT_INPUTS + SUM_INPUTS[1:4],
+    outputs=LIGHTS_OUTPUTS,
     graph=_lights_graph,
     description="The lights of one scene, each driven by its light datablock (kept in sync by Shading Lab)",
 )
