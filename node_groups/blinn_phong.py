@@ -82,7 +82,7 @@ SUM_OUTPUTS = (
 ) + (
     Socket("Diffuse", "COLOR", description="Diffuse In + I max(0, n.l) (with the light's diffuse factor)"),
     Socket("Specular", "COLOR", description="Specular In + I max(0, n.h)^p (with the light's specular factor)"),
-    Socket("Diffuse Weight", "FLOAT", description="max(0, n.l) times attenuation and cone (for sequencing)"),
+    Socket("Cosine", "FLOAT", description="n.l (the next light waits for it; see UNSEQUENCED_LIGHTS)"),
 )
 TOTAL_OUTPUTS = tuple(f"Total {channel}" for channel, _axis in CHANNELS)
 LIGHTS_OUTPUTS = SUM_OUTPUTS[:-1]
@@ -150,7 +150,8 @@ def _light_graph(g):
     }, interpolation_type="SMOOTHSTEP", clamp=True)["Result"]
     cone = g.mix("FLOAT", is_spot, 1.0, spot)
     cone = g.mix("FLOAT", is_area, cone, g.math("MAXIMUM", cos_to_axis, 0.0))
-    shape = g.math("DIVIDE", cone, denominator)
+    attenuation = g.math("DIVIDE", 1.0, denominator)
+    shape = g.math("MULTIPLY", cone, attenuation)
 
     g.frame("Intensity I: colour, strength and the light's factors")
     scale = g.mix("FLOAT", is_sun, PHYSICAL_SCALE_LOCAL, PHYSICAL_SCALE_SUN)
@@ -164,8 +165,8 @@ def _light_graph(g):
     specular_light = g.vmath("SCALE", color, scale=g.math("MULTIPLY", strength, i("Specular Factor")))
 
     g.frame("Diffuse max(0, n.l)")
-    lit = g.math("MULTIPLY", g.vmath("DOT_PRODUCT", i("Normal"), to_light), inverse_d, clamp=True)
-    diffuse_weight = g.math("MULTIPLY", lit, shape)
+    n_dot_l = g.math("MULTIPLY", g.vmath("DOT_PRODUCT", i("Normal"), to_light), inverse_d)
+    diffuse_weight = g.math("MULTIPLY", g.math("MAXIMUM", n_dot_l, 0.0), shape)
 
     g.frame("Specular max(0, a.h)^p, h = (l + o) / |l + o|")
     offset_dot_l = g.math("MULTIPLY", g.vmath("DOT_PRODUCT", i("Specular Offset"), to_light), inverse_d)
@@ -173,17 +174,24 @@ def _light_graph(g):
     axis_dot_l = g.vmath("DOT_PRODUCT", i("Specular Axis"), to_light)
     cosine = g.math("MULTIPLY", g.math("MULTIPLY_ADD", axis_dot_l, inverse_d, i("Axis Dot Offset")), inverse_h,
                     clamp=True)
-    gate = g.mix("FLOAT", i("Gate Specular"), 1.0, g.math("GREATER_THAN", lit, 0.0))
-    specular_weight = g.math("MULTIPLY", g.math("MULTIPLY", g.math("POWER", cosine, i("Shininess")), gate), shape)
+    gate = g.mix("FLOAT", i("Gate Specular"), 1.0, g.math("GREATER_THAN", n_dot_l, 0.0))
+    lobe = g.math("MULTIPLY", g.math("POWER", cosine, i("Shininess")), gate)
+    specular_weight = g.math("MULTIPLY", lobe, shape)
 
-    g.frame("L: I (kd max(0, n.l) + ks max(0, n.h)^p) as two emissions added to the sum")
+    g.frame("L: I (kd max(0, n.l) + ks max(0, n.h)^p) as emissions added to the sum")
+    # Mix Shader factors are clamped to [0, 1]: n.l itself gives max(0, n.l), and the
+    # factors (n.l, the lobe, the cone) cost less there than as multiplies of the strength.
     diffuse_color = g.vmath("MULTIPLY", i("Diffuse Color"), diffuse_light)
     specular_color = g.vmath("MULTIPLY", i("Specular Color"), specular_light)
-    emissions = g.add("ShaderNodeAddShader", {
-        0: g.add("ShaderNodeEmission", {"Color": diffuse_color, "Strength": diffuse_weight}).out,
-        1: g.add("ShaderNodeEmission", {"Color": specular_color, "Strength": specular_weight}).out,
-    }).out
-    shader = g.add("ShaderNodeAddShader", {0: i("Shader In"), 1: emissions}).out
+
+    def emission(color, factor):
+        emitted = g.add("ShaderNodeEmission", {"Color": color, "Strength": attenuation}).out
+        return g.add("ShaderNodeMixShader", {0: factor, 2: emitted}).out
+
+    emissions = g.add("ShaderNodeAddShader", {0: emission(diffuse_color, n_dot_l),
+                                              1: emission(specular_color, lobe)}).out
+    coned = g.add("ShaderNodeMixShader", {0: cone, 2: emissions}).out
+    shader = g.add("ShaderNodeAddShader", {0: i("Shader In"), 1: coned}).out
 
     g.frame("L as a value, channel by channel (computed only where linked)")
     diffuse_parts = g.add("ShaderNodeSeparateXYZ", {"Vector": diffuse_color})
@@ -197,7 +205,7 @@ def _light_graph(g):
     diffuse = g.vmath("MULTIPLY_ADD", diffuse_light, diffuse_weight, i("Diffuse In"))
     specular = g.vmath("MULTIPLY_ADD", specular_light, specular_weight, i("Specular In"))
     g.frame(None)
-    g.output(Shader=shader, **totals, Diffuse=diffuse, Specular=specular, **{"Diffuse Weight": diffuse_weight})
+    g.output(Shader=shader, **totals, Diffuse=diffuse, Specular=specular, Cosine=n_dot_l)
 
 
 LIGHT = GroupSpec(
@@ -391,7 +399,7 @@ UNSEQUENCED_LIGHTS = 16
 """Cycles' SVM compiler evaluates every node whose inputs are ready, so without a dependency
 all lights' intermediate values are live at once and more than about 40 lights overflow its
 stack ("out of SVM stack space"). Lights after the first UNSEQUENCED_LIGHTS therefore take
-the position through a zero computed from the previous light's diffuse weight (two cheap nodes), which
+the position through a zero computed from the previous light's n.l (two cheap nodes), which
 makes Cycles finish each light before starting the next."""
 
 
@@ -404,8 +412,8 @@ def _lights_graph(g, light_objects):
     for index, light_object in enumerate(light_objects):
         inputs = {**shared, **{f"{name} In": value for name, value in sums.items()}}
         if index >= UNSEQUENCED_LIGHTS:
-            weight = previous["Diffuse Weight"]
-            zero = g.math("SUBTRACT", weight, weight, label="Sequence after the light before")
+            cosine = previous["Cosine"]
+            zero = g.math("SUBTRACT", cosine, cosine, label="Sequence after the light before")
             inputs["Position"] = g.vmath("ADD", shared["Position"], zero)
         previous = g.group(LIGHT_NAME, inputs, label=light_object.name)
         previous.custom.update(zip(LIGHT_NODE_KEYS, light_signature(light_object)))
