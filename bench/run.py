@@ -3,7 +3,9 @@
     .venv/bin/python bench/run.py [--quick] [--only NAME ...] [--results DIR]
 
 Each benchmark runs in its own fresh process of the Blender whose Python runs this script
-(.venv: bpy 5.0.1, .venv-4.5: bpy 4.5.17). Ratios are measured side by side within one run.
+(.venv: bpy 5.0.1, .venv-4.5: bpy 4.5.17); benchmark 1 also runs on the other supported
+Blenders that are installed (OTHER_BLENDERS; --results must then be inside the checkout).
+Ratios are measured side by side within one run.
 """
 
 import argparse
@@ -22,13 +24,22 @@ BENCHMARKS = (
     ("enable_time", "bench_enable_time.py"),
     ("color_pass", "bench_color_pass.py"),
     ("eevee_first_render", "bench_eevee.py"),
+    ("node_costs", "bench_node_costs.py"),
 )
+OTHER_BLENDERS = (
+    ("4.5", [str(BENCH.parent / ".venv-4.5" / "bin" / "python")], BENCH.parent / ".venv-4.5" / "bin" / "python"),
+    ("5.2", ["bash", str(BENCH.parent / ".ci" / "blender-5.2.sh")], pathlib.Path("/opt/sid/usr/bin/blender")),
+)
+"""Benchmark 1 also runs on these Blenders where they are installed (make test sets them up):
+(series, command that runs a script, file that must exist)."""
+MATERIAL_COST_ON = tuple(f"material_cost_{series}" for series, _command, _needs in OTHER_BLENDERS)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="fewer repeats (a smoke run)")
-    parser.add_argument("--only", nargs="*", choices=[name for name, _ in BENCHMARKS], help="run only these")
+    parser.add_argument("--only", nargs="*", choices=[name for name, _ in BENCHMARKS] + list(MATERIAL_COST_ON),
+                        help="run only these")
     parser.add_argument("--results", type=pathlib.Path, default=BENCH / "results")
     parser.add_argument("--readme-only", action="store_true", help="rewrite README.md from the JSON files")
     args = parser.parse_args()
@@ -36,21 +47,25 @@ def main():
         args.only = ["none"]
     args.results.mkdir(parents=True, exist_ok=True)
     failed = []
-    for name, module in BENCHMARKS:
+    runs = [(name, [sys.executable, str(BENCH / module)]) for name, module in BENCHMARKS]
+    runs += [(f"material_cost_{series}", command + ["bench/bench_material_cost.py"])
+             for series, command, needs in OTHER_BLENDERS if needs.exists()]
+    for name, command in runs:
         if args.only and name not in args.only:
             continue
         out = args.results / f"{name}.json"
-        command = [sys.executable, str(BENCH / module), "--out", str(out)] + (["--quick"] if args.quick else [])
-        print(f"== {name} ({module}{', quick' if args.quick else ''})", flush=True)
+        # relative to the checkout: the 5.2 Blender sees it at another path inside its chroot
+        command = command + ["--out", os.path.relpath(out.resolve(), BENCH.parent)] + (["--quick"] if args.quick else [])
+        print(f"== {name} ({' '.join(command[-4:])})", flush=True)
         start = time.perf_counter()
-        result = subprocess.run(command, capture_output=True, text=True)
+        result = subprocess.run(command, capture_output=True, text=True, cwd=BENCH.parent)
         print(f"   {time.perf_counter() - start:.0f} s, exit {result.returncode}", flush=True)
         if result.returncode != 0:
             failed.append(name)
             (args.results / f"{name}.log").write_text(result.stdout + "\n--- stderr ---\n" + result.stderr)
             print(result.stderr[-3000:], file=sys.stderr)
     results = {}
-    for name, _module in BENCHMARKS:
+    for name in [name for name, _module in BENCHMARKS] + list(MATERIAL_COST_ON):
         path = args.results / f"{name}.json"
         if path.exists():
             results[name] = json.loads(path.read_text())
@@ -65,6 +80,51 @@ def _fmt(value, digits=3):
 
 def _status(ok):
     return "meets goal" if ok else "**misses goal**"
+
+
+def _material_rows(material: dict, other_blender: str) -> list:
+    label_of = "1. material cost" + (f" (Blender {other_blender})" if other_blender else "")
+    s = material["seconds"]
+    lines = []
+    for key, label in (("blinn_phong_over_principled", "Blinn-Phong / Principled BSDF"),
+                       ("blinn_phong_over_emission", "Blinn-Phong / flat Emission")):
+        r = material["ratios"][key]
+        lines.append(f"| {label_of} | {label} render time | {r['ratio_of_medians']:.2f} "
+                     f"({r['median_pair_ratio']:.2f}, {r['min_pair_ratio']:.2f}-{r['max_pair_ratio']:.2f}; "
+                     f"CPU time {r.get('cpu_ratio_of_medians', float('nan')):.2f}) "
+                     f"| <= {material['goals'][key]} | {_status(material['meets_goals'][key])} |")
+    c = material.get("cpu_seconds", s)
+    lines.append(f"| {label_of} | median seconds: Blinn-Phong / Principled / Emission "
+                 f"(n = {s['blinn_phong']['n']}) | wall {s['blinn_phong']['median']:.3f} / "
+                 f"{s['principled']['median']:.3f} / {s['emission']['median']:.3f}; CPU "
+                 f"{c['blinn_phong']['median']:.3f} / {c['principled']['median']:.3f} / "
+                 f"{c['emission']['median']:.3f} | | |")
+    if not other_blender:
+        nodes = material["light_group_nodes"]
+        lines.append(f"| {label_of} | nodes per light (\"Shading Lab Light\") | {nodes['functional']} "
+                     f"functional ({nodes['total']} with frames and group in/out; +{nodes['nested_group_nodes']} "
+                     f"in its nested sRGB group; Cycles folds what the light's settings make constant) | | |")
+    errors = sorted({e.split('|', 1)[-1].strip() for v in material["cycles_errors"].values() for e in v})
+    if errors:
+        lines.append(f"| {label_of} | Cycles errors | {'; '.join(errors)} | none | **fails** |")
+    return lines
+
+
+def _node_cost_rows(costs: dict) -> list:
+    per = ", ".join(f"{kind.replace('_', ' ')} {c['ns_per_shading_point']:.1f}"
+                    for kind, c in costs["node_cost_ms_per_render"].items())
+    floor, ours, against = (costs["ratios"][key] for key in
+                            ("floor_over_emission", "blinn_phong_over_emission", "blinn_phong_over_floor"))
+    return [
+        f"| 7. node costs | ns per shading point of one node ({costs['settings']['shading_points']:,} shading "
+        f"points per render) | {per} | | |",
+        f"| 7. node costs | hand-written floor (the formula for these three lights, constants baked) / "
+        f"flat Emission | {floor['ratio_of_medians']:.2f} (CPU time {floor['cpu_ratio_of_medians']:.2f}) | | |",
+        f"| 7. node costs | Blinn-Phong / floor (the price of the group's generality) | "
+        f"{against['ratio_of_medians']:.2f} (CPU time {against['cpu_ratio_of_medians']:.2f}; Blinn-Phong / "
+        f"Emission {ours['ratio_of_medians']:.2f}; pixels of the two within "
+        f"{costs['floor_vs_blinn_phong_max_abs_difference']:.1e}) | | |",
+    ]
 
 
 def readme(results: dict) -> str:
@@ -96,29 +156,9 @@ def readme(results: dict) -> str:
         "| Benchmark | Measure | Measured | Goal | Status |",
         "|---|---|---|---|---|",
     ]
-    material = results.get("material_cost")
-    if material:
-        s = material["seconds"]
-        for key, label in (("blinn_phong_over_principled", "Blinn-Phong / Principled BSDF"),
-                           ("blinn_phong_over_emission", "Blinn-Phong / flat Emission")):
-            r = material["ratios"][key]
-            lines.append(f"| 1. material cost | {label} render time | {r['ratio_of_medians']:.2f} "
-                         f"({r['median_pair_ratio']:.2f}, {r['min_pair_ratio']:.2f}-{r['max_pair_ratio']:.2f}; "
-                         f"CPU time {r.get('cpu_ratio_of_medians', float('nan')):.2f}) "
-                         f"| <= {material['goals'][key]} | {_status(material['meets_goals'][key])} |")
-        c = material.get("cpu_seconds", s)
-        lines.append(f"| 1. material cost | median seconds: Blinn-Phong / Principled / Emission "
-                     f"(n = {s['blinn_phong']['n']}) | wall {s['blinn_phong']['median']:.3f} / "
-                     f"{s['principled']['median']:.3f} / {s['emission']['median']:.3f}; CPU "
-                     f"{c['blinn_phong']['median']:.3f} / {c['principled']['median']:.3f} / "
-                     f"{c['emission']['median']:.3f} | | |")
-        nodes = material["light_group_nodes"]
-        lines.append(f"| 1. material cost | nodes per light (\"Shading Lab Light\") | {nodes['functional']} "
-                     f"functional ({nodes['total']} with frames and group in/out; +{nodes['nested_group_nodes']} "
-                     f"in its nested sRGB group) | | |")
-        errors = sorted({e.split('|', 1)[-1].strip() for v in material["cycles_errors"].values() for e in v})
-        if errors:
-            lines.append(f"| 1. material cost | Cycles errors | {'; '.join(errors)} | none | **fails** |")
+    for name in ("material_cost",) + MATERIAL_COST_ON:
+        if name in results:
+            lines += _material_rows(results[name], results[name].get("blender", "?") if name != "material_cost" else "")
     scaling = results.get("light_scaling")
     if scaling:
         cpu = scaling.get("median_cpu_seconds", {})
@@ -183,6 +223,8 @@ def readme(results: dict) -> str:
                      f"{_status(eevee['meets_goals']['first_render_ratio'])} |")
         lines.append(f"| 6. EEVEE | second render Blinn-Phong / Principled | {eevee['second_render_ratio']:.2f} "
                      f"({second['blinn_phong']:.2f} s / {second['principled']:.2f} s) | | |")
+    if "node_costs" in results:
+        lines += _node_cost_rows(results["node_costs"])
     lines += ["", "Benchmark wall times: " + ", ".join(
         f"{name} {r.get('benchmark_seconds', 0):.0f} s" for name, r in results.items()), ""]
     return "\n".join(lines)

@@ -111,16 +111,18 @@ LIGHT_INPUTS = (
 
 
 def _light_graph(g):
-    """Written for Cycles' SVM, where the cost is in the nodes a shading point runs: a vector
-    maths node that makes a vector costs about as much as four scalar ones (bench/
-    profile_nodes.py). So the direction l and the half vector h are never formed: every cosine
-    is a dot product with the unnormalised to-light vector t times 1/|t|, and |l + o| comes
-    from l.o. Max(0, x) of a cosine is the Math node's clamp (a cosine is at most 1). L is
-    summed channel by channel in scalars. And it is written so that Cycles folds what a
-    light's type and settings make constant: a sun's t (its 1/|t| is exactly 1), the default
-    attenuation (1, 0, 0), a cone that is not a spot's, the specular gate when it is off, the
-    light's colour times the material's kd and ks. The Diffuse and Specular sums (the
-    material's term outputs) are compiled only where they are linked."""
+    """Written for what Cycles' SVM charges: a shading point pays for every node it runs
+    (bench/bench_node_costs.py measures them). The direction l and the half vector h are never
+    formed: every cosine is a dot product with the unnormalised to-light vector t times 1/|t|,
+    and |l + o| comes from l.o. L is emitted, each light's diffuse and specular term as an
+    Emission under a Mix Shader whose factor is max(0, n.l), the lobe, the cone (Cycles and
+    EEVEE clamp a Mix Shader factor to [0, 1], which gives max(0, n.l) for free, and Cycles
+    skips the nodes behind a zero factor: a spot costs nothing outside its cone). And Cycles
+    folds what a light's type and settings make constant: a sun's t (its 1/|t| is exactly 1),
+    the default attenuation (1, 0, 0), a cone that is not a spot's, the specular gate when it
+    is off, the light's colour times the material's kd and ks. L as a value (the material's
+    Color output and Gamma Space) and the Diffuse and Specular sums are compiled only where
+    they are linked."""
     i = g.input
     g.frame("Light type")
     is_sun = g.math("COMPARE", i("Type"), LIGHT_TYPE_CODES["SUN"], 0.5)
@@ -179,8 +181,6 @@ def _light_graph(g):
     specular_weight = g.math("MULTIPLY", lobe, shape)
 
     g.frame("L: I (kd max(0, n.l) + ks max(0, n.h)^p) as emissions added to the sum")
-    # Mix Shader factors are clamped to [0, 1]: n.l itself gives max(0, n.l), and the
-    # factors (n.l, the lobe, the cone) cost less there than as multiplies of the strength.
     diffuse_color = g.vmath("MULTIPLY", i("Diffuse Color"), diffuse_light)
     specular_color = g.vmath("MULTIPLY", i("Specular Color"), specular_light)
 
