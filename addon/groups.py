@@ -29,10 +29,18 @@ def build_for_scene(spec, scene, **params):
     if tree is None:
         name = spec.name if spec.name not in bpy.data.node_groups else f"{spec.name} ({scene.name})"
     else:
-        name = tree.name
+        name = kept_name(spec, tree)
     tree = builder.build(spec, tree, name=name, new=tree is None, **params)
     scene[_key(spec)] = tree
     return tree
+
+
+def kept_name(spec, tree) -> str:
+    """The name an existing group keeps when it is rebuilt: its own, with the leading dot of
+    an internal group added if an older release made it without."""
+    if spec.name.startswith(".") and not tree.name.startswith("."):
+        return "." + tree.name
+    return tree.name
 
 
 def is_current(tree, spec) -> bool:

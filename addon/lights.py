@@ -11,7 +11,7 @@ import bpy
 from ..node_groups import builder
 from ..node_groups import blinn_phong as bp_spec
 from ..node_groups import srgb as srgb_spec
-from .groups import build_for_scene, is_current, scene_tree
+from .groups import build_for_scene, is_current, kept_name, scene_tree
 
 STATIC_SPECS = (srgb_spec.ENCODE, srgb_spec.DECODE, bp_spec.LIGHT)
 
@@ -50,7 +50,7 @@ def ensure_static_groups():
     for spec in STATIC_SPECS:
         tree = builder.find(spec.id, spec.tree_type)
         if not is_current(tree, spec):
-            builder.build(spec, tree)
+            builder.build(spec, tree, name=None if tree is None else kept_name(spec, tree))
 
 
 def ensure_scene_groups(scene):

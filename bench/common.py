@@ -166,7 +166,7 @@ def assign(objects, material):
 
 
 def light_group_node_count():
-    """Nodes inside the "Shading Lab Light" group (one per light in the lights group), with a
+    """Nodes inside the ".Shading Lab Light" group (one per light in the lights group), with a
     breakdown by type and the total inside the nested sRGB group it uses."""
     spec = spec_module()
     tree = bpy.data.node_groups[spec.LIGHT_NAME]

@@ -101,7 +101,7 @@ def _material_rows(material: dict, other_blender: str) -> list:
                  f"{c['emission']['median']:.3f} | | |")
     if not other_blender:
         nodes = material["light_group_nodes"]
-        lines.append(f"| {label_of} | nodes per light (\"Shading Lab Light\") | {nodes['functional']} "
+        lines.append(f"| {label_of} | nodes per light (\".Shading Lab Light\") | {nodes['functional']} "
                      f"functional ({nodes['total']} with frames and group in/out; +{nodes['nested_group_nodes']} "
                      f"in its nested sRGB group; Cycles folds what the light's settings make constant) | | |")
     errors = sorted({e.split('|', 1)[-1].strip() for v in material["cycles_errors"].values() for e in v})

@@ -13,7 +13,9 @@ import math
 from .builder import Driver, GroupSpec, Socket, Var
 from .srgb import DECODE_NAME, ENCODE_NAME
 
-LIGHT_NAME = "Shading Lab Light"
+LIGHT_NAME = ".Shading Lab Light"
+"""Internal groups have a leading dot: Blender leaves them out of the Add menu and of
+data-block lists (unless Preferences > File Paths shows hidden data-blocks)."""
 BLINN_PHONG_NAME = "Shading Lab Blinn-Phong"
 
 LIGHT_TYPE_CODES = {"POINT": 0.0, "SUN": 1.0, "SPOT": 2.0, "AREA": 3.0}
@@ -114,15 +116,16 @@ def _light_graph(g):
     """Written for what Cycles' SVM charges: a shading point pays for every node it runs
     (bench/bench_node_costs.py measures them). The direction l and the half vector h are never
     formed: every cosine is a dot product with the unnormalised to-light vector t times 1/|t|,
-    and |l + o| comes from l.o. L is emitted, each light's diffuse and specular term as an
-    Emission under a Mix Shader whose factor is max(0, n.l), the lobe, the cone (Cycles and
-    EEVEE clamp a Mix Shader factor to [0, 1], which gives max(0, n.l) for free, and Cycles
-    skips the nodes behind a zero factor: a spot costs nothing outside its cone). And Cycles
-    folds what a light's type and settings make constant: a sun's t (its 1/|t| is exactly 1),
-    the default attenuation (1, 0, 0), a cone that is not a spot's, the specular gate when it
-    is off, the light's colour times the material's kd and ks. L as a value (the material's
-    Color output and Gamma Space) and the Diffuse and Specular sums are compiled only where
-    they are linked."""
+    and |l + o| comes from l.o; max(0, x) of a cosine is the Math node's clamp (a cosine is at
+    most 1). L is emitted: each light adds two Emission shaders, under a Mix Shader whose
+    factor is the cone, and Cycles skips the nodes behind a zero factor, so a spot costs
+    nothing outside its cone. (Only the cone: each Mix Shader with a linked factor holds one
+    value of Cycles' shader stack to the end of the shader.) And Cycles folds what a light's
+    type and settings make constant: a sun's t (its 1/|t| is exactly 1), the default
+    attenuation (1, 0, 0), a cone that is not a spot's, the specular gate when it is off, the
+    light's colour times the material's kd and ks. L as a value (the material's Color output
+    and Gamma Space) and the Diffuse and Specular sums are compiled only where they are
+    linked."""
     i = g.input
     g.frame("Light type")
     is_sun = g.math("COMPARE", i("Type"), LIGHT_TYPE_CODES["SUN"], 0.5)
@@ -167,8 +170,8 @@ def _light_graph(g):
     specular_light = g.vmath("SCALE", color, scale=g.math("MULTIPLY", strength, i("Specular Factor")))
 
     g.frame("Diffuse max(0, n.l)")
-    n_dot_l = g.math("MULTIPLY", g.vmath("DOT_PRODUCT", i("Normal"), to_light), inverse_d)
-    diffuse_weight = g.math("MULTIPLY", g.math("MAXIMUM", n_dot_l, 0.0), shape)
+    lit = g.math("MULTIPLY", g.vmath("DOT_PRODUCT", i("Normal"), to_light), inverse_d, clamp=True)
+    diffuse_weight = g.math("MULTIPLY", lit, shape)
 
     g.frame("Specular max(0, a.h)^p, h = (l + o) / |l + o|")
     offset_dot_l = g.math("MULTIPLY", g.vmath("DOT_PRODUCT", i("Specular Offset"), to_light), inverse_d)
@@ -176,7 +179,7 @@ def _light_graph(g):
     axis_dot_l = g.vmath("DOT_PRODUCT", i("Specular Axis"), to_light)
     cosine = g.math("MULTIPLY", g.math("MULTIPLY_ADD", axis_dot_l, inverse_d, i("Axis Dot Offset")), inverse_h,
                     clamp=True)
-    gate = g.mix("FLOAT", i("Gate Specular"), 1.0, g.math("GREATER_THAN", n_dot_l, 0.0))
+    gate = g.mix("FLOAT", i("Gate Specular"), 1.0, g.math("GREATER_THAN", lit, 0.0))
     lobe = g.math("MULTIPLY", g.math("POWER", cosine, i("Shininess")), gate)
     specular_weight = g.math("MULTIPLY", lobe, shape)
 
@@ -184,12 +187,10 @@ def _light_graph(g):
     diffuse_color = g.vmath("MULTIPLY", i("Diffuse Color"), diffuse_light)
     specular_color = g.vmath("MULTIPLY", i("Specular Color"), specular_light)
 
-    def emission(color, factor):
-        emitted = g.add("ShaderNodeEmission", {"Color": color, "Strength": attenuation}).out
-        return g.add("ShaderNodeMixShader", {0: factor, 2: emitted}).out
+    def emission(color, weight):
+        return g.add("ShaderNodeEmission", {"Color": color, "Strength": g.math("MULTIPLY", weight, attenuation)}).out
 
-    emissions = g.add("ShaderNodeAddShader", {0: emission(diffuse_color, n_dot_l),
-                                              1: emission(specular_color, lobe)}).out
+    emissions = g.add("ShaderNodeAddShader", {0: emission(diffuse_color, lit), 1: emission(specular_color, lobe)}).out
     coned = g.add("ShaderNodeMixShader", {0: cone, 2: emissions}).out
     shader = g.add("ShaderNodeAddShader", {0: i("Shader In"), 1: coned}).out
 
@@ -205,7 +206,7 @@ def _light_graph(g):
     diffuse = g.vmath("MULTIPLY_ADD", diffuse_light, diffuse_weight, i("Diffuse In"))
     specular = g.vmath("MULTIPLY_ADD", specular_light, specular_weight, i("Specular In"))
     g.frame(None)
-    g.output(Shader=shader, **totals, Diffuse=diffuse, Specular=specular, Cosine=n_dot_l)
+    g.output(Shader=shader, **totals, Diffuse=diffuse, Specular=specular, Cosine=lit)
 
 
 LIGHT = GroupSpec(
@@ -338,7 +339,7 @@ BLINN_PHONG = GroupSpec(
     description="Ambient + Lambert + Blinn-Phong (a local model: no shadows, no interreflection)",
 )
 
-LIGHTS_NAME = "Shading Lab Lights"
+LIGHTS_NAME = ".Shading Lab Lights"
 
 # Custom properties on a Light datablock: the classic intensity and attenuation constants.
 # Plain ID properties, so files keep them without the add-on.
@@ -398,9 +399,11 @@ def _light_drivers(light_object):
 UNSEQUENCED_LIGHTS = 16
 """Cycles' SVM compiler evaluates every node whose inputs are ready, so without a dependency
 all lights' intermediate values are live at once and more than about 40 lights overflow its
-stack ("out of SVM stack space"). Lights after the first UNSEQUENCED_LIGHTS therefore take
-the position through a zero computed from the previous light's n.l (two cheap nodes), which
-makes Cycles finish each light before starting the next."""
+stack ("out of SVM stack space") where L is computed as a value (Gamma Space, the Color
+output). Lights after the first UNSEQUENCED_LIGHTS therefore take the position through a zero
+computed from the previous light's max(0, n.l) (two cheap nodes), which makes Cycles finish
+each light before starting the next. (Each spot also holds one stack value to the end of
+the shader, for its cone's Mix Shader: about 200 spots fit.)"""
 
 
 def _lights_graph(g, light_objects):

@@ -151,11 +151,15 @@ def test_term_outputs(api, scene, output):
 
 
 def test_sixty_four_lights(api, scene):
+    """Points and spots (a spot's cone is a Mix Shader, which holds a value of Cycles' shader
+    stack to the end of the shader)."""
     stage(scene)
     make(api, scene, diffuse=(0.3, 0.3, 0.3), specular=(0.2, 0.2, 0.2))
     for index in range(64):
         angle = 2 * math.pi * index / 64
-        light = helpers.add_light(scene, "POINT", location=(3 * math.cos(angle), 3 * math.sin(angle), 2.5),
-                                  color=(0.5 + 0.5 * math.cos(angle), 0.5, 0.5 + 0.5 * math.sin(angle)))
+        kind, more = ("SPOT", dict(spot_size=math.radians(60), spot_blend=0.3)) if index % 2 else ("POINT", {})
+        light = helpers.add_light(scene, kind, location=(3 * math.cos(angle), 3 * math.sin(angle), 2.5),
+                                  rotation=(0.6 * math.sin(angle), -0.6 * math.cos(angle), 0.0),
+                                  color=(0.5 + 0.5 * math.cos(angle), 0.5, 0.5 + 0.5 * math.sin(angle)), **more)
         api.set_classic_light(light, intensity=0.05)
     assert_matches_reference(scene, dict(diffuse=(0.3, 0.3, 0.3), specular=(0.2, 0.2, 0.2)), "sixty-four")

@@ -99,4 +99,4 @@ def test_each_scene_has_its_own_lights(api, scene):
     assert_matches_reference(other, dict(diffuse=(0.2, 0.7, 0.3)), "other-scene")
     assert_matches_reference(scene, {}, "first-scene")
     groups = sorted(group.name for group in bpy.data.node_groups if "Lights" in group.name)
-    assert groups == ["Shading Lab Lights", "Shading Lab Lights (Other)"]
+    assert groups == [".Shading Lab Lights", ".Shading Lab Lights (Other)"]

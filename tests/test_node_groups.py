@@ -53,6 +53,10 @@ def test_older_group_in_a_saved_file_is_upgraded_keeping_values_and_links(api, s
     old = bpy.data.node_groups[bp_spec.BLINN_PHONG_NAME]
     old[builder.VERSION_KEY] = 0  # as an older release made it
     old.nodes.clear()             # and with an older graph
+    for internal in (bp_spec.LIGHT_NAME, bp_spec.LIGHTS_NAME):  # 0.1 named them without the dot
+        group = bpy.data.node_groups[internal]
+        group.name = internal.lstrip(".")
+        group[builder.VERSION_KEY] = 0
     path = tmp_path / "old.blend"
     material_name = material.name
     bpy.ops.wm.save_as_mainfile(filepath=str(path))
@@ -62,6 +66,9 @@ def test_older_group_in_a_saved_file_is_upgraded_keeping_values_and_links(api, s
     assert upgraded[builder.VERSION_KEY] == bp_spec.BLINN_PHONG.version
     assert len(upgraded.nodes) > 20
     assert not [name for name in group_names() if name.endswith(".001")]
+    for internal in (bp_spec.LIGHT_NAME, bp_spec.LIGHTS_NAME):
+        assert bpy.data.node_groups[internal][builder.VERSION_KEY] > 0
+        assert internal.lstrip(".") not in bpy.data.node_groups
     material = bpy.data.materials[material_name]
     group_node = next(node for node in material.node_tree.nodes if node.bl_idname == "ShaderNodeGroup")
     assert group_node.node_tree == upgraded
