@@ -82,7 +82,7 @@ KINDS = {
     "dot": "vector Dot Product (minus a scalar Add)",
     "vector_multiply_add": "vector Multiply Add of a colour by a float (minus a scalar Multiply)",
     "power": "Math Power",
-    "emission": "Emission with a linked strength, added (minus a scalar Multiply)",
+    "emission_strength": "Emission with a linked strength, added (minus a scalar Multiply)",
     "mix_shader": "Mix Shader factor over a constant Emission, added (minus a scalar Multiply)",
 }
 """Calibration chains: kind -> what one step adds (steps of the closure and vector kinds
@@ -107,7 +107,7 @@ def chain(kind):
             total = t.vmath("MULTIPLY_ADD", (0.3, 0.2 + 0.01 * step, 0.1), varying, total)
         elif kind == "power":
             value = t.math("POWER", value, 1.001)
-        elif kind == "emission":
+        elif kind == "emission_strength":
             shader = t.add_shader(shader, t.emission((0.3, 0.2 + 0.01 * step, 0.1), varying))
         elif kind == "mix_shader":
             shader = t.add_shader(shader, t.mix_shader(varying, None, t.emission((0.3, 0.2 + 0.01 * step, 0.1))))
@@ -118,7 +118,7 @@ def chain(kind):
 
 
 # Which calibration chains also pay for a scalar node per step (their input), subtracted.
-EXTRA_SCALAR = {"dot": 1, "vector_multiply_add": 1, "emission": 1, "mix_shader": 1}
+EXTRA_SCALAR = {"dot": 1, "vector_multiply_add": 1, "emission_strength": 1, "mix_shader": 1}
 
 
 # -- the floor ---------------------------------------------------------------------------------------
@@ -181,11 +181,11 @@ def run(quick=False):
     objects = common.add_scene_geometry(scene)
     emission = common.emission_material()
 
-    chains = {kind: chain(kind) for kind in KINDS}
-    times, errors, _warm = common.side_by_side(scene, {"emission": emission, **chains}, repeats,
+    chains = {f"chain_{kind}": chain(kind) for kind in KINDS}
+    times, errors, _warm = common.side_by_side(scene, {"chain_baseline": emission, **chains}, repeats,
                                                lambda m: common.assign(objects, m))
-    base = common.median(times.cpu["emission"])
-    per_node = {kind: (common.median(times.cpu[kind]) - base) / CHAIN_LENGTH for kind in KINDS}
+    base = common.median(times.cpu["chain_baseline"])
+    per_node = {kind: (common.median(times.cpu[f"chain_{kind}"]) - base) / CHAIN_LENGTH for kind in KINDS}
     scalar = per_node["scalar"]
     cost_ms = {kind: 1000.0 * (value - EXTRA_SCALAR.get(kind, 0) * scalar) for kind, value in per_node.items()}
 

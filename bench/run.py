@@ -3,7 +3,7 @@
     .venv/bin/python bench/run.py [--quick] [--only NAME ...] [--results DIR]
 
 Each benchmark runs in its own fresh process of the Blender whose Python runs this script
-(.venv: bpy 5.0.1, .venv-4.5: bpy 4.5.17); benchmark 1 also runs on the other supported
+(.venv: bpy 5.0.1, .venv-4.5: bpy 4.5.17); benchmarks 1 and 7 also run on the other supported
 Blenders that are installed (OTHER_BLENDERS; --results must then be inside the checkout).
 Ratios are measured side by side within one run.
 """
@@ -30,15 +30,17 @@ OTHER_BLENDERS = (
     ("4.5", [str(BENCH.parent / ".venv-4.5" / "bin" / "python")], BENCH.parent / ".venv-4.5" / "bin" / "python"),
     ("5.2", ["bash", str(BENCH.parent / ".ci" / "blender-5.2.sh")], pathlib.Path("/opt/sid/usr/bin/blender")),
 )
-"""Benchmark 1 also runs on these Blenders where they are installed (make test sets them up):
-(series, command that runs a script, file that must exist)."""
-MATERIAL_COST_ON = tuple(f"material_cost_{series}" for series, _command, _needs in OTHER_BLENDERS)
+"""Benchmarks 1 and 7 also run on these Blenders where they are installed (make test sets
+them up): (series, command that runs a script, file that must exist)."""
+ON_EVERY_BLENDER = ("material_cost", "node_costs")
+ON_OTHER_BLENDERS = tuple(f"{name}_{series}" for series, _command, _needs in OTHER_BLENDERS
+                          for name in ON_EVERY_BLENDER)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="fewer repeats (a smoke run)")
-    parser.add_argument("--only", nargs="*", choices=[name for name, _ in BENCHMARKS] + list(MATERIAL_COST_ON),
+    parser.add_argument("--only", nargs="*", choices=[name for name, _ in BENCHMARKS] + list(ON_OTHER_BLENDERS),
                         help="run only these")
     parser.add_argument("--results", type=pathlib.Path, default=BENCH / "results")
     parser.add_argument("--readme-only", action="store_true", help="rewrite README.md from the JSON files")
@@ -48,8 +50,9 @@ def main():
     args.results.mkdir(parents=True, exist_ok=True)
     failed = []
     runs = [(name, [sys.executable, str(BENCH / module)]) for name, module in BENCHMARKS]
-    runs += [(f"material_cost_{series}", command + ["bench/bench_material_cost.py"])
-             for series, command, needs in OTHER_BLENDERS if needs.exists()]
+    modules = dict(BENCHMARKS)
+    runs += [(f"{name}_{series}", command + [f"bench/{modules[name]}"])
+             for series, command, needs in OTHER_BLENDERS if needs.exists() for name in ON_EVERY_BLENDER]
     for name, command in runs:
         if args.only and name not in args.only:
             continue
@@ -65,7 +68,7 @@ def main():
             (args.results / f"{name}.log").write_text(result.stdout + "\n--- stderr ---\n" + result.stderr)
             print(result.stderr[-3000:], file=sys.stderr)
     results = {}
-    for name in [name for name, _module in BENCHMARKS] + list(MATERIAL_COST_ON):
+    for name in [name for name, _module in BENCHMARKS] + list(ON_OTHER_BLENDERS):
         path = args.results / f"{name}.json"
         if path.exists():
             results[name] = json.loads(path.read_text())
@@ -110,17 +113,18 @@ def _material_rows(material: dict, other_blender: str) -> list:
     return lines
 
 
-def _node_cost_rows(costs: dict) -> list:
+def _node_cost_rows(costs: dict, other_blender: str) -> list:
+    label_of = "7. node costs" + (f" (Blender {other_blender})" if other_blender else "")
     per = ", ".join(f"{kind.replace('_', ' ')} {c['ns_per_shading_point']:.1f}"
                     for kind, c in costs["node_cost_ms_per_render"].items())
     floor, ours, against = (costs["ratios"][key] for key in
                             ("floor_over_emission", "blinn_phong_over_emission", "blinn_phong_over_floor"))
     return [
-        f"| 7. node costs | ns per shading point of one node ({costs['settings']['shading_points']:,} shading "
+        f"| {label_of} | ns per shading point of one node ({costs['settings']['shading_points']:,} shading "
         f"points per render) | {per} | | |",
-        f"| 7. node costs | hand-written floor (the formula for these three lights, constants baked) / "
+        f"| {label_of} | hand-written floor (the formula for these three lights, constants baked) / "
         f"flat Emission | {floor['ratio_of_medians']:.2f} (CPU time {floor['cpu_ratio_of_medians']:.2f}) | | |",
-        f"| 7. node costs | Blinn-Phong / floor (the price of the group's generality) | "
+        f"| {label_of} | Blinn-Phong / floor (the price of the group's generality) | "
         f"{against['ratio_of_medians']:.2f} (CPU time {against['cpu_ratio_of_medians']:.2f}; Blinn-Phong / "
         f"Emission {ours['ratio_of_medians']:.2f}; pixels of the two within "
         f"{costs['floor_vs_blinn_phong_max_abs_difference']:.1e}) | | |",
@@ -156,7 +160,7 @@ def readme(results: dict) -> str:
         "| Benchmark | Measure | Measured | Goal | Status |",
         "|---|---|---|---|---|",
     ]
-    for name in ("material_cost",) + MATERIAL_COST_ON:
+    for name in ("material_cost",) + tuple(n for n in ON_OTHER_BLENDERS if n.startswith("material_cost")):
         if name in results:
             lines += _material_rows(results[name], results[name].get("blender", "?") if name != "material_cost" else "")
     scaling = results.get("light_scaling")
@@ -223,8 +227,9 @@ def readme(results: dict) -> str:
                      f"{_status(eevee['meets_goals']['first_render_ratio'])} |")
         lines.append(f"| 6. EEVEE | second render Blinn-Phong / Principled | {eevee['second_render_ratio']:.2f} "
                      f"({second['blinn_phong']:.2f} s / {second['principled']:.2f} s) | | |")
-    if "node_costs" in results:
-        lines += _node_cost_rows(results["node_costs"])
+    for name in ("node_costs",) + tuple(n for n in ON_OTHER_BLENDERS if n.startswith("node_costs")):
+        if name in results:
+            lines += _node_cost_rows(results[name], results[name].get("blender", "?") if name != "node_costs" else "")
     lines += ["", "Benchmark wall times: " + ", ".join(
         f"{name} {r.get('benchmark_seconds', 0):.0f} s" for name, r in results.items()), ""]
     return "\n".join(lines)
