@@ -3,8 +3,10 @@
 The scene of benchmark 1 (three spheres on a plane, Blinn-Phong on every object) with 1, 4,
 16 and 64 lights (the first three: the sun, point and spot of benchmark 1; then points and
 spots on rings), each count in its own scene of one file, rendered in rotating order. Goal:
-near-linear growth (a linear fit of time against light count, R^2 and largest relative
-deviation reported) and every count renders: a shader Cycles cannot compile ("out of SVM
+near-linear growth (a linear fit of time against light count with R^2 >= 0.98, and the cost
+of an added light, between consecutive counts, the same within a factor 1.5; the largest
+relative deviation from the fitted line is reported too, but at one light it is mostly the
+line's intercept) and every count renders: a shader Cycles cannot compile ("out of SVM
 stack space") renders black, so each count is also checked by its Cycles errors and by a
 small render's mean colour.
 """
@@ -21,7 +23,7 @@ COUNTS = (1, 4, 16, 64)
 BUDGET_SECONDS = 150.0
 """Timed repeats stop being added when they would take the run past this (warm-ups included)."""
 TAG = "shading_lab_group"
-GOALS = {"r_squared_min": 0.98, "max_relative_deviation": 0.15}
+GOALS = {"r_squared_min": 0.98, "added_light_cost_spread_max": 1.5}
 
 
 def build(counts):
@@ -75,6 +77,8 @@ def run(quick=False):
         fit = {"intercept_s": float("nan"), "slope_s_per_light": float("nan"), "r_squared": float("nan"),
                "max_relative_deviation": float("nan"), "fitted": []}
     fit["counts"] = [f[0] for f in fitted]
+    added = {f"{a[0]}-{b[0]}": (b[1] - a[1]) / (b[0] - a[0]) for a, b in zip(fitted, fitted[1:])}
+    spread = max(added.values()) / min(added.values()) if len(added) >= 2 else float("nan")
     nodes = common.light_group_node_count()
     return {
         "settings": {"resolution": [common.WIDTH, common.HEIGHT], "samples": common.SAMPLES, "device": "CPU",
@@ -85,6 +89,8 @@ def run(quick=False):
         "median_seconds": dict(zip(names, medians)),
         "median_cpu_seconds": dict(zip(names, cpu_medians)),
         "seconds_per_added_light": fit["slope_s_per_light"],
+        "seconds_per_added_light_between_counts": added,
+        "added_light_cost_spread": spread,
         "linear_fit": fit,
         "goals": GOALS,
         "every_count_renders": all(works.values()),
@@ -92,7 +98,7 @@ def run(quick=False):
         "meets_goals": {
             "every_count_renders": all(works.values()),
             "r_squared_min": bool(fit["r_squared"] >= GOALS["r_squared_min"]),
-            "max_relative_deviation": bool(fit["max_relative_deviation"] <= GOALS["max_relative_deviation"]),
+            "added_light_cost_spread_max": bool(spread <= GOALS["added_light_cost_spread_max"]),
         },
         "light_group_nodes": nodes,
         "light_group_nodes_per_scene": {key: nodes["functional"] * int(key) for key in names},

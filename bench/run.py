@@ -171,20 +171,19 @@ def readme(results: dict) -> str:
         lines.append(f"| 2. light scaling | median render time per light count (n = {scaling['settings']['repeats']}) "
                      f"| {per} | near-linear | |")
         fit = scaling["linear_fit"]
+        goals = scaling["goals"]
         lines.append(f"| 2. light scaling | linear fit t = a + b N over N = {fit.get('counts')} (the counts "
                      f"that render) | a = {fit['intercept_s']:.3f} s, "
-                     f"b = {fit['slope_s_per_light'] * 1000:.1f} ms/light, R^2 = {fit['r_squared']:.4f}, "
-                     f"max deviation {fit['max_relative_deviation'] * 100:.1f} % | R^2 >= "
-                     f"{scaling['goals']['r_squared_min']}, deviation <= "
-                     f"{scaling['goals']['max_relative_deviation'] * 100:.0f} % | "
-                     f"{_status(fit['r_squared'] >= scaling['goals']['r_squared_min'] and fit['max_relative_deviation'] <= scaling['goals']['max_relative_deviation'])}"
-                     f"{'' if len(fit.get('counts', [])) == len(scaling['median_seconds']) else ' (over the counts that render only)'} |")
-        if "cpu" in fit:
-            c = fit["cpu"]
-            lines.append(f"| 2. light scaling | the same fit of CPU times | a = {c['intercept_s']:.3f} s, "
-                         f"b = {c['slope_s_per_light'] * 1000:.1f} ms/light, R^2 = {c['r_squared']:.4f}, "
-                         f"max deviation {c['max_relative_deviation'] * 100:.1f} % | (as above) | "
-                         f"{_status(c['r_squared'] >= scaling['goals']['r_squared_min'] and c['max_relative_deviation'] <= scaling['goals']['max_relative_deviation'])} |")
+                     f"b = {fit['slope_s_per_light'] * 1000:.1f} ms/light, R^2 = {fit['r_squared']:.4f} (CPU times: "
+                     f"R^2 = {fit['cpu']['r_squared']:.4f}); largest deviation from the line "
+                     f"{fit['max_relative_deviation'] * 100:.0f} % | R^2 >= {goals['r_squared_min']} | "
+                     f"{_status(fit['r_squared'] >= goals['r_squared_min'])} |")
+        added = scaling["seconds_per_added_light_between_counts"]
+        lines.append(f"| 2. light scaling | time per added light between counts | "
+                     + ", ".join(f"{k}: {v * 1000:.0f} ms" for k, v in added.items())
+                     + f"; largest / smallest {scaling['added_light_cost_spread']:.2f} | <= "
+                     f"{goals['added_light_cost_spread_max']} | "
+                     f"{_status(scaling['meets_goals']['added_light_cost_spread_max'])} |")
         renders = ", ".join(f"{k}: {'ok' if ok else 'FAILS'}" for k, ok in scaling["renders"].items())
         lines.append(f"| 2. light scaling | every count renders correctly | {renders} | all ok | "
                      f"{_status(scaling['every_count_renders'])} |")

@@ -84,7 +84,7 @@ SUM_OUTPUTS = (
 ) + (
     Socket("Diffuse", "COLOR", description="Diffuse In + I max(0, n.l) (with the light's diffuse factor)"),
     Socket("Specular", "COLOR", description="Specular In + I max(0, n.h)^p (with the light's specular factor)"),
-    Socket("Cosine", "FLOAT", description="n.l (the next light waits for it; see UNSEQUENCED_LIGHTS)"),
+    Socket("Cosine", "FLOAT", description="max(0, n.l) (in Gamma Space the next light waits for it)"),
 )
 TOTAL_OUTPUTS = tuple(f"Total {channel}" for channel, _axis in CHANNELS)
 LIGHTS_OUTPUTS = SUM_OUTPUTS[:-1]
@@ -397,13 +397,15 @@ def _light_drivers(light_object):
 
 
 UNSEQUENCED_LIGHTS = 16
-"""Cycles' SVM compiler evaluates every node whose inputs are ready, so without a dependency
-all lights' intermediate values are live at once and more than about 40 lights overflow its
-stack ("out of SVM stack space") where L is computed as a value (Gamma Space, the Color
-output). Lights after the first UNSEQUENCED_LIGHTS therefore take the position through a zero
-computed from the previous light's max(0, n.l) (two cheap nodes), which makes Cycles finish
-each light before starting the next. (Each spot also holds one stack value to the end of
-the shader, for its cone's Mix Shader: about 200 spots fit.)"""
+"""Where L is computed as a value (Gamma Space), Cycles' SVM compiler (4.5, 5.0) evaluates
+every node whose inputs are ready, so without a dependency all lights' intermediate values
+are live at once and about 90 lights overflow its stack ("out of SVM stack space"). In Gamma
+Space, lights after the first UNSEQUENCED_LIGHTS therefore take the position through a zero
+computed from the previous light's max(0, n.l) (three cheap nodes), which makes Cycles
+finish each light before starting the next; in linear space the zero folds away (Cycles
+compiles the emissions light by light). Each spot also holds one stack value to the end of
+the shader, for its cone's Mix Shader (linear space: some 400 lights fit, half of them
+spots)."""
 
 
 def _lights_graph(g, light_objects):
@@ -416,7 +418,8 @@ def _lights_graph(g, light_objects):
         inputs = {**shared, **{f"{name} In": value for name, value in sums.items()}}
         if index >= UNSEQUENCED_LIGHTS:
             cosine = previous["Cosine"]
-            zero = g.math("SUBTRACT", cosine, cosine, label="Sequence after the light before")
+            zero = g.math("MULTIPLY", g.math("SUBTRACT", cosine, cosine), shared["Gamma Space"],
+                          label="Sequence after the light before (Gamma Space)")
             inputs["Position"] = g.vmath("ADD", shared["Position"], zero)
         previous = g.group(LIGHT_NAME, inputs, label=light_object.name)
         previous.custom.update(zip(LIGHT_NODE_KEYS, light_signature(light_object)))

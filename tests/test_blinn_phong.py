@@ -150,16 +150,19 @@ def test_term_outputs(api, scene, output):
     assert reference[hit].max() > 0.01
 
 
-def test_sixty_four_lights(api, scene):
+@pytest.mark.parametrize("count, space", [(64, "LINEAR"), (96, "GAMMA")])
+def test_many_lights(api, scene, count, space):
     """Points and spots (a spot's cone is a Mix Shader, which holds a value of Cycles' shader
-    stack to the end of the shader)."""
+    stack to the end of the shader); in Gamma Space, L is a value and the lights after the
+    16th wait for the one before (without that, 4.5 and 5.0 overflow their stack at ~90)."""
     stage(scene)
-    make(api, scene, diffuse=(0.3, 0.3, 0.3), specular=(0.2, 0.2, 0.2))
-    for index in range(64):
-        angle = 2 * math.pi * index / 64
+    keywords = dict(diffuse=(0.3, 0.3, 0.3), specular=(0.2, 0.2, 0.2), shading_space=space)
+    make(api, scene, **keywords)
+    for index in range(count):
+        angle = 2 * math.pi * index / count
         kind, more = ("SPOT", dict(spot_size=math.radians(60), spot_blend=0.3)) if index % 2 else ("POINT", {})
         light = helpers.add_light(scene, kind, location=(3 * math.cos(angle), 3 * math.sin(angle), 2.5),
                                   rotation=(0.6 * math.sin(angle), -0.6 * math.cos(angle), 0.0),
                                   color=(0.5 + 0.5 * math.cos(angle), 0.5, 0.5 + 0.5 * math.sin(angle)), **more)
-        api.set_classic_light(light, intensity=0.05)
-    assert_matches_reference(scene, dict(diffuse=(0.3, 0.3, 0.3), specular=(0.2, 0.2, 0.2)), "sixty-four")
+        api.set_classic_light(light, intensity=3.2 / count)
+    assert_matches_reference(scene, keywords, f"many-{count}-{space.lower()}")
