@@ -404,8 +404,8 @@ Space, lights after the first UNSEQUENCED_LIGHTS therefore take the position thr
 computed from the previous light's max(0, n.l) (three cheap nodes), which makes Cycles
 finish each light before starting the next; in linear space the zero folds away (Cycles
 compiles the emissions light by light). Each spot also holds one stack value to the end of
-the shader, for its cone's Mix Shader (linear space: some 400 lights fit, half of them
-spots)."""
+the shader, for its cone's Mix Shader (in linear space 200 lights, half of them spots,
+compile)."""
 
 
 def _lights_graph(g, light_objects):
