@@ -35,13 +35,13 @@ them up): (series, command that runs a script, file that must exist)."""
 ON_EVERY_BLENDER = ("material_cost", "node_costs")
 ON_OTHER_BLENDERS = tuple(f"{name}_{series}" for series, _command, _needs in OTHER_BLENDERS
                           for name in ON_EVERY_BLENDER)
+RESULT_NAMES = tuple(name for name, _module in BENCHMARKS) + ON_OTHER_BLENDERS
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="fewer repeats (a smoke run)")
-    parser.add_argument("--only", nargs="*", choices=[name for name, _ in BENCHMARKS] + list(ON_OTHER_BLENDERS),
-                        help="run only these")
+    parser.add_argument("--only", nargs="*", choices=RESULT_NAMES, help="run only these")
     parser.add_argument("--results", type=pathlib.Path, default=BENCH / "results")
     parser.add_argument("--readme-only", action="store_true", help="rewrite README.md from the JSON files")
     args = parser.parse_args()
@@ -58,7 +58,7 @@ def main():
             continue
         out = args.results / f"{name}.json"
         # relative to the checkout: the 5.2 Blender sees it at another path inside its chroot
-        command = command + ["--out", os.path.relpath(out.resolve(), BENCH.parent)] + (["--quick"] if args.quick else [])
+        command += ["--out", os.path.relpath(out.resolve(), BENCH.parent)] + (["--quick"] if args.quick else [])
         print(f"== {name} ({' '.join(command[-4:])})", flush=True)
         start = time.perf_counter()
         result = subprocess.run(command, capture_output=True, text=True, cwd=BENCH.parent)
@@ -68,7 +68,7 @@ def main():
             (args.results / f"{name}.log").write_text(result.stdout + "\n--- stderr ---\n" + result.stderr)
             print(result.stderr[-3000:], file=sys.stderr)
     results = {}
-    for name in [name for name, _module in BENCHMARKS] + list(ON_OTHER_BLENDERS):
+    for name in RESULT_NAMES:
         path = args.results / f"{name}.json"
         if path.exists():
             results[name] = json.loads(path.read_text())
@@ -85,8 +85,16 @@ def _status(ok):
     return "meets goal" if ok else "**misses goal**"
 
 
+def _on_every_blender(results: dict, name: str):
+    """(result, label suffix: "" on this script's Blender, else " (Blender <version>)") of
+    benchmark name on every Blender it ran on."""
+    for key in (name,) + tuple(other for other in ON_OTHER_BLENDERS if other.startswith(f"{name}_")):
+        if key in results:
+            yield results[key], "" if key == name else f" (Blender {results[key].get('blender', '?')})"
+
+
 def _material_rows(material: dict, other_blender: str) -> list:
-    label_of = "1. material cost" + (f" (Blender {other_blender})" if other_blender else "")
+    label_of = "1. material cost" + other_blender
     s = material["seconds"]
     lines = []
     for key, label in (("blinn_phong_over_principled", "Blinn-Phong / Principled BSDF"),
@@ -114,7 +122,7 @@ def _material_rows(material: dict, other_blender: str) -> list:
 
 
 def _node_cost_rows(costs: dict, other_blender: str) -> list:
-    label_of = "7. node costs" + (f" (Blender {other_blender})" if other_blender else "")
+    label_of = "7. node costs" + other_blender
     per = ", ".join(f"{kind.replace('_', ' ')} {c['ns_per_shading_point']:.1f}"
                     for kind, c in costs["node_cost_ms_per_render"].items())
     floor, ours, against = (costs["ratios"][key] for key in
@@ -160,9 +168,8 @@ def readme(results: dict) -> str:
         "| Benchmark | Measure | Measured | Goal | Status |",
         "|---|---|---|---|---|",
     ]
-    for name in ("material_cost",) + tuple(n for n in ON_OTHER_BLENDERS if n.startswith("material_cost")):
-        if name in results:
-            lines += _material_rows(results[name], results[name].get("blender", "?") if name != "material_cost" else "")
+    for material, other_blender in _on_every_blender(results, "material_cost"):
+        lines += _material_rows(material, other_blender)
     scaling = results.get("light_scaling")
     if scaling:
         cpu = scaling.get("median_cpu_seconds", {})
@@ -226,9 +233,8 @@ def readme(results: dict) -> str:
                      f"{_status(eevee['meets_goals']['first_render_ratio'])} |")
         lines.append(f"| 6. EEVEE | second render Blinn-Phong / Principled | {eevee['second_render_ratio']:.2f} "
                      f"({second['blinn_phong']:.2f} s / {second['principled']:.2f} s) | | |")
-    for name in ("node_costs",) + tuple(n for n in ON_OTHER_BLENDERS if n.startswith("node_costs")):
-        if name in results:
-            lines += _node_cost_rows(results[name], results[name].get("blender", "?") if name != "node_costs" else "")
+    for costs, other_blender in _on_every_blender(results, "node_costs"):
+        lines += _node_cost_rows(costs, other_blender)
     lines += ["", "Benchmark wall times: " + ", ".join(
         f"{name} {r.get('benchmark_seconds', 0):.0f} s" for name, r in results.items()), ""]
     return "\n".join(lines)
