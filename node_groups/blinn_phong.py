@@ -63,19 +63,20 @@ COEFFICIENT_INPUTS = (
 # What the lights add up, passed from light to light: L as emission closures (what the
 # material renders), L as a value channel by channel (its Color output and Gamma Space), and
 # the term sums. Cycles compiles only the sums that are used.
-SUM_INPUTS = (
-    Socket("Shader In", "SHADER", description="The emission of the lights before this one", panel="Sums"),
-) + tuple(
+TOTAL_INPUTS = tuple(
     Socket(f"Total {channel} In", "FLOAT", 0.0, hide_value=True, panel="Sums",
            description=f"L before this light, {channel} channel")
     for channel, _axis in CHANNELS
-) + (
+)
+SUM_INPUTS = (
+    Socket("Shader In", "SHADER", description="The emission of the lights before this one", panel="Sums"),
+) + TOTAL_INPUTS + (
     Socket("Diffuse In", "COLOR", (0.0, 0.0, 0.0, 1.0), hide_value=True, panel="Sums",
            description="The diffuse sum of the lights before this one"),
     Socket("Specular In", "COLOR", (0.0, 0.0, 0.0, 1.0), hide_value=True, panel="Sums",
            description="The specular sum of the lights before this one"),
 )
-SUM_OUTPUTS = (
+LIGHTS_OUTPUTS = (
     Socket("Shader", "SHADER", description="Shader In + emission of I (kd max(0, n.l) + ks max(0, n.h)^p)"),
 ) + tuple(
     Socket(f"Total {channel}", "FLOAT", description=f"Total In + I (kd max(0, n.l) + ks max(0, n.h)^p), "
@@ -84,10 +85,11 @@ SUM_OUTPUTS = (
 ) + (
     Socket("Diffuse", "COLOR", description="Diffuse In + I max(0, n.l) (with the light's diffuse factor)"),
     Socket("Specular", "COLOR", description="Specular In + I max(0, n.h)^p (with the light's specular factor)"),
+)
+SUM_OUTPUTS = LIGHTS_OUTPUTS + (
     Socket("Cosine", "FLOAT", description="max(0, n.l) (in Gamma Space the next light waits for it)"),
 )
 TOTAL_OUTPUTS = tuple(f"Total {channel}" for channel, _axis in CHANNELS)
-LIGHTS_OUTPUTS = SUM_OUTPUTS[:-1]
 
 LIGHT_INPUTS = (
     Socket("Type", "FLOAT", 0.0, 0.0, 3.0, "0 point, 1 sun, 2 spot, 3 area (Blender's Light.type order)",
@@ -428,12 +430,13 @@ def _lights_graph(g, light_objects):
         sums = {socket.name: previous[socket.name] for socket in LIGHTS_OUTPUTS}
     g.output(**sums)
 
+
 LIGHTS = GroupSpec(
     id="scene_lights",
     name=LIGHTS_NAME,
     version=5,
     tree_type="ShaderNodeTree",
-    inputs=SURFACE_INPUTS + COEFFICIENT_INPUTS + SUM_INPUTS[1:4],
+    inputs=SURFACE_INPUTS + COEFFICIENT_INPUTS + TOTAL_INPUTS,
     outputs=LIGHTS_OUTPUTS,
     graph=_lights_graph,
     description="The lights of one scene, each driven by its light datablock (kept in sync by Shading Lab)",
