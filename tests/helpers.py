@@ -105,6 +105,21 @@ def add_light(scene, kind, *, name=None, location=(0.0, 0.0, 0.0), rotation=(0.0
     return obj
 
 
+def add_light_ring(api, scene, count):
+    """count lights on a ring above the stage, points and spots by turns, coloured around the
+    hue circle; their classic intensities add up to 3.2."""
+    lights = []
+    for index in range(count):
+        angle = 2 * math.pi * index / count
+        kind, more = ("SPOT", dict(spot_size=math.radians(60), spot_blend=0.3)) if index % 2 else ("POINT", {})
+        light = add_light(scene, kind, location=(3 * math.cos(angle), 3 * math.sin(angle), 2.5),
+                          rotation=(0.6 * math.sin(angle), -0.6 * math.cos(angle), 0.0),
+                          color=(0.5 + 0.5 * math.cos(angle), 0.5, 0.5 + 0.5 * math.sin(angle)), **more)
+        api.set_classic_light(light, intensity=3.2 / count)
+        lights.append(light)
+    return lights
+
+
 def render(scene, name, file_format="OPEN_EXR", color_depth=None):
     """Render the scene's camera to a file and return (pixels H x W x 4 float, row 0 top, path)."""
     settings = scene.render.image_settings

@@ -158,11 +158,5 @@ def test_many_lights(api, scene, count, space):
     stage(scene)
     keywords = dict(diffuse=(0.3, 0.3, 0.3), specular=(0.2, 0.2, 0.2), shading_space=space)
     make(api, scene, **keywords)
-    for index in range(count):
-        angle = 2 * math.pi * index / count
-        kind, more = ("SPOT", dict(spot_size=math.radians(60), spot_blend=0.3)) if index % 2 else ("POINT", {})
-        light = helpers.add_light(scene, kind, location=(3 * math.cos(angle), 3 * math.sin(angle), 2.5),
-                                  rotation=(0.6 * math.sin(angle), -0.6 * math.cos(angle), 0.0),
-                                  color=(0.5 + 0.5 * math.cos(angle), 0.5, 0.5 + 0.5 * math.sin(angle)), **more)
-        api.set_classic_light(light, intensity=3.2 / count)
+    helpers.add_light_ring(api, scene, count)
     assert_matches_reference(scene, keywords, f"many-{count}-{space.lower()}")

@@ -60,14 +60,7 @@ def add_lights(api, scene, kind):
         api.set_classic_light(point, intensity=2.0, quadratic=0.1)
         return
     if kind == "many":  # 32 points and spots: as many Emission shaders and cones for EEVEE
-        for index in range(32):
-            angle = 2 * math.pi * index / 32
-            light = helpers.add_light(scene, "SPOT" if index % 2 else "POINT",
-                                      location=(3 * math.cos(angle), 3 * math.sin(angle), 2.5),
-                                      rotation=(0.6 * math.sin(angle), -0.6 * math.cos(angle), 0.0),
-                                      color=(0.5 + 0.5 * math.cos(angle), 0.5, 0.5 + 0.5 * math.sin(angle)),
-                                      **({"spot_size": math.radians(60), "spot_blend": 0.3} if index % 2 else {}))
-            api.set_classic_light(light, intensity=0.1)
+        helpers.add_light_ring(api, scene, 32)
         return
     assert kind == "three", kind
     helpers.add_light(scene, "SUN", rotation=(0.5, -0.6, 0.0), color=(1.0, 0.8, 0.6), diffuse_factor=0.7)
