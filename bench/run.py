@@ -186,7 +186,7 @@ def readme(results: dict) -> str:
                      f"{fit['max_relative_deviation'] * 100:.0f} % | R^2 >= {goals['r_squared_min']} | "
                      f"{_status(fit['r_squared'] >= goals['r_squared_min'])} |")
         added = scaling["seconds_per_added_light_between_counts"]
-        lines.append(f"| 2. light scaling | time per added light between counts | "
+        lines.append("| 2. light scaling | time per added light between counts | "
                      + ", ".join(f"{k}: {v * 1000:.0f} ms" for k, v in added.items())
                      + f"; largest / smallest {scaling['added_light_cost_spread']:.2f} | <= "
                      f"{goals['added_light_cost_spread_max']} | "
