@@ -77,10 +77,6 @@ def main():
     return 1 if failed else 0
 
 
-def _fmt(value, digits=3):
-    return f"{value:.{digits}g}" if isinstance(value, float) else str(value)
-
-
 def _status(ok):
     return "meets goal" if ok else "**misses goal**"
 
