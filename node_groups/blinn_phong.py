@@ -18,8 +18,9 @@ LIGHT_NAME = ".Shading Lab Light"
 data-block lists (unless Preferences > File Paths shows hidden data-blocks)."""
 BLINN_PHONG_NAME = "Shading Lab Blinn-Phong"
 
-LIGHT_TYPE_CODES = {"POINT": 0.0, "SUN": 1.0, "SPOT": 2.0, "AREA": 3.0}
-"""Blender's own enum order of Light.type, so a driver reading ``type`` gives these values."""
+LIGHT_TYPE_CODES = {"POINT": 0.0, "SUN": 1.0, "SPOT": 2.0, "AREA": 4.0}
+"""What a driver reading ``Light.type`` gives: the enum's values in Blender's DNA (LA_LOCAL 0,
+LA_SUN 1, LA_SPOT 2, LA_AREA 4; 3 was the removed Hemi light), not the enum's positions."""
 
 # Physical units: radiance the classic formula needs so that kd I n.l equals Cycles' Diffuse
 # BSDF (colour kd) under the same light: sun c S cos / pi; point and spot c P cos / (4 pi^2 d^2).
@@ -92,7 +93,7 @@ SUM_OUTPUTS = LIGHTS_OUTPUTS + (
 TOTAL_OUTPUTS = tuple(f"Total {channel}" for channel, _axis in CHANNELS)
 
 LIGHT_INPUTS = (
-    Socket("Type", "FLOAT", 0.0, 0.0, 3.0, "0 point, 1 sun, 2 spot, 3 area (Blender's Light.type order)",
+    Socket("Type", "FLOAT", 0.0, 0.0, 4.0, "0 point, 1 sun, 2 spot, 4 area (Blender's Light.type values)",
            panel="Light"),
     Socket("Location", "VECTOR", hide_value=False, description="Light position, world space", panel="Light"),
     Socket("Axis", "VECTOR", (0.0, 0.0, 1.0), description="The light's local +Z axis in world space "
@@ -214,7 +215,7 @@ def _light_graph(g):
 LIGHT = GroupSpec(
     id="light",
     name=LIGHT_NAME,
-    version=5,
+    version=6,
     tree_type="ShaderNodeTree",
     inputs=SURFACE_INPUTS + LIGHT_INPUTS + COEFFICIENT_INPUTS + SUM_INPUTS,
     outputs=SUM_OUTPUTS,

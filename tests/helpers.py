@@ -105,6 +105,26 @@ def add_light(scene, kind, *, name=None, location=(0.0, 0.0, 0.0), rotation=(0.0
     return obj
 
 
+LIGHT_TYPES = ("POINT", "SUN", "SPOT", "AREA")
+"""Every type of Blender light. Test matrices parametrize over this one list (a test about
+one type says so), so a type added here is covered everywhere."""
+
+STAGE_LIGHTS = {
+    "POINT": dict(location=(2.0, 1.0, 2.5)),
+    "SUN": dict(rotation=(0.4, 0.7, 0.0)),
+    "SPOT": dict(location=(0.6, 0.4, 4.0), rotation=(0.1, 0.15, 0.0), spot_size=math.radians(60), spot_blend=0.4),
+    "AREA": dict(location=(1.5, 0.8, 3.0), rotation=(-0.25, 0.45, 0.0), size=0.5),
+}
+"""A placement of each light type that lights the test stage (sphere and back plane) with
+some of it, the spot's cone edge and the area's lobe, in view."""
+assert set(STAGE_LIGHTS) == set(LIGHT_TYPES)
+
+
+def add_stage_light(scene, kind, **overrides):
+    """A light of the given type placed as STAGE_LIGHTS says (overrides replace settings)."""
+    return add_light(scene, kind, **{**STAGE_LIGHTS[kind], **overrides})
+
+
 def add_light_ring(api, scene, count):
     """count lights on a ring above the stage, points and spots by turns, coloured around the
     hue circle; their classic intensities add up to 3.2."""
