@@ -61,7 +61,7 @@ sid:
 # colour-science is not among them: tests use the copy the extension bundles.
 $(SID_SITE)/.ready: .venv/.ready | sid
 	mkdir -p $(SID_SITE)
-	.venv/bin/pip install --quiet --no-deps --target $(SID_SITE) daltonlens==0.1.5
+	.venv/bin/pip install --quiet --no-deps --target $(SID_SITE) daltonlens==0.1.5 PyOpenGL==4.0.0
 	touch $@
 
 test-4.5: system-packages .venv-4.5/.ready
