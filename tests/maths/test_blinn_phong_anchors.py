@@ -114,6 +114,10 @@ def test_phong_mirror_direction():
     # v 20 degrees past r (80 degrees from n, on r's side): r.v = cos 20.
     close(shade(lights, mtl, specular_model="PHONG", incoming=direction(80.0, 180.0))["specular"],
           [math.cos(20 * DEG) ** 4] * 3)
+    # v on l's side at 60 degrees: 120 degrees from r, r.v = -1/2, clamped to 0 (an odd p would
+    # otherwise give a negative or, through |r.v|, a positive highlight).
+    odd = material(specular=WHITE, shininess=3.0)
+    close(shade(lights, odd, specular_model="PHONG", incoming=direction(60.0))["specular"], [0.0] * 3)
 
 
 @pytest.mark.parametrize("model, cosine", [
@@ -243,16 +247,17 @@ def test_one_sided_lights_a_back_face_with_its_front_normal():
 
 def test_gamma_space_encodes_every_colour_and_decodes_the_result():
     """The classic mistake: ka Ia + kd I n.l computed on sRGB-encoded colours, and the sum read
-    as sRGB. ka = 0.5, Ia = 0.5, kd = 0.2, I = 1 at n.l = 1/2, emission 0.002."""
+    as sRGB. ka = 0.5, Ia = 0.5, kd = 0.2, a light of colour 0.5 and intensity 0.8 (a number,
+    not encoded) at n.l = 1/2, emission 0.002."""
     mtl = material(ambient=(0.5, 0.5, 0.5), ambient_light=(0.5, 0.5, 0.5), diffuse=(0.2, 0.2, 0.2),
                    emission=(0.002, 0.002, 0.002))
-    lights = [sun(direction(60.0))]
-    encoded_sum = SRGB_OF_0_5 * SRGB_OF_0_5 + SRGB_OF_0_2 * 0.5 + SRGB_OF_0_002
+    lights = [sun(direction(60.0), color=(0.5, 0.5, 0.5), intensity=0.8)]
+    encoded_sum = SRGB_OF_0_5 * SRGB_OF_0_5 + SRGB_OF_0_2 * SRGB_OF_0_5 * 0.8 * 0.5 + SRGB_OF_0_002
     result = shade(lights, mtl, shading_space="GAMMA", terms=("AMBIENT", "DIFFUSE"))
     close(result["color"], [srgb_decode_point(encoded_sum)] * 3)
     close(result["ambient"], [SRGB_OF_0_5**2] * 3)  # the terms stay encoded
     linear = shade(lights, mtl, shading_space="LINEAR", terms=("AMBIENT", "DIFFUSE"))["color"]
-    close(linear, [0.25 + 0.1 + 0.002] * 3)
+    close(linear, [0.25 + 0.2 * 0.5 * 0.8 * 0.5 + 0.002] * 3)
 
 
 def test_gamma_space_clips_the_encoded_sum_at_one():
