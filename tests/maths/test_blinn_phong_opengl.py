@@ -2,7 +2,7 @@
 fixed-function lighting (glLight, glMaterial, glLightModel; The OpenGL Graphics System 2.1,
 section 2.14.1) as Mesa's llvmpipe computes it.
 
-Mesa runs headless through EGL (surfaceless platform) in a compatibility-profile context; the lit
+Mesa runs headless through EGL (its surfaceless platform) in a compatibility-profile context; the lit
 vertex colours are read back as floats with glRenderMode(GL_FEEDBACK) and GL_3D_COLOR, so there is
 no 8-bit quantisation. GL clamps colours to [0, 1], so every scene keeps the reference below 1.
 
@@ -20,10 +20,17 @@ import os
 import numpy as np
 import pytest
 
-os.environ["PYOPENGL_PLATFORM"] = "egl"  # before OpenGL is imported: no X display here
-os.environ.setdefault("EGL_PLATFORM", "surfaceless")
-
-from OpenGL import EGL, GL  # noqa: E402
+# PyOpenGL picks its platform when it is imported: EGL (there is no X display). The variable is
+# put back at once so that the Blender processes other tests start do not inherit it.
+_platform = os.environ.get("PYOPENGL_PLATFORM")
+os.environ["PYOPENGL_PLATFORM"] = "egl"
+try:
+    from OpenGL import EGL, GL  # noqa: E402
+finally:
+    if _platform is None:
+        del os.environ["PYOPENGL_PLATFORM"]
+    else:
+        os.environ["PYOPENGL_PLATFORM"] = _platform
 
 from maths_module import load  # noqa: E402
 
@@ -33,6 +40,7 @@ bp = load("blinn_phong")
 # by p, i.e. up to 7.6e-6 of the highlight at p = 128. Measured largest difference: 2.2e-6
 # (two_coloured_suns_p128, infinite viewer); 7.4e-7 or less at p <= 64.
 TOLERANCE_MESA_FLOAT32 = 5e-6
+EGL_PLATFORM_SURFACELESS_MESA = 0x31DD  # EGL_MESA_platform_surfaceless: no window system
 # Feedback returns window coordinates; the viewport maps eye x, y in [-10, 10] to [0, 200] px.
 VIEW_HALF_SIZE = 10.0
 VIEWPORT = 200
@@ -69,7 +77,7 @@ SCENES = {
 def gl_context():
     """A headless compatibility-profile context drawing into a renderbuffer (feedback needs a
     complete framebuffer)."""
-    display = EGL.eglGetDisplay(EGL.EGL_DEFAULT_DISPLAY)
+    display = EGL.eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL.EGL_DEFAULT_DISPLAY, None)
     assert EGL.eglInitialize(display, None, None), "EGL (Mesa) could not be initialised"
     attributes = (EGL.EGLint * 5)(EGL.EGL_RENDERABLE_TYPE, EGL.EGL_OPENGL_BIT,
                                   EGL.EGL_SURFACE_TYPE, EGL.EGL_PBUFFER_BIT, EGL.EGL_NONE)
