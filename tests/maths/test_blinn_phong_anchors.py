@@ -360,7 +360,7 @@ def test_blinn_phong_approximation_worst_case():
     assert ratio.argmax() + 1 in (8, 9)
 
 
-def test_normalisation_off_leaves_the_peak_at_ks_i():
+def test_peak_is_ks_i_times_the_normalisation_constant():
     close(shade([sun()], material(specular=WHITE, shininess=50.0), normalize=False)["specular"], [1.0] * 3)
     close(shade([sun()], material(specular=WHITE, shininess=50.0), normalize=True, specular_model="PHONG")["specular"],
           [52.0 / (2 * math.pi)] * 3)
