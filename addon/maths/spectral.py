@@ -19,20 +19,28 @@ power in any unit (only the shape of the distribution matters).
 
 Integration
 -----------
-The distribution is used at its own wavelengths within the range of the
-*CIE 1931 2 Degree Standard Observer* (360 - 830 nm); nothing is assumed
-outside the wavelengths it gives (no extrapolation). The colour matching
-functions are taken from colour-science's 1 nm table at those wavelengths
-(exact for integer wavelengths, linearly interpolated between table entries
-otherwise) and
+As *CIE 15:2004* (section 7) computes tristimulus values, by summation at
+the colour matching functions' 1 nm interval: the distribution is first
+interpolated linearly (``numpy.interp``) onto the 1 nm wavelengths of the
+*CIE 1931 2 Degree Standard Observer* (360 - 830 nm) that lie within its own
+range, and
 
-    XYZ = sum_i S(l_i) [x(l_i), y(l_i), z(l_i)] w_i,
+    XYZ = sum_l S(l) [x(l), y(l), z(l)],   l = the whole nanometres from
+          max(360, ceil(first wavelength)) to min(830, floor(last)),
 
-with w_i = (l_{i+1} - l_{i-1}) / 2 (``numpy.gradient``): for uniformly
-spaced data this is colour-science's ``sd_to_XYZ(..., method="Integration")``
-of the distribution as an emitter (under illuminant *E*, normalised by *Y*),
-which the tests check. ``colour.sd_to_XYZ`` treats its argument as a
-reflectance by default, which is why it is not called directly.
+normalised to *Y* = 1. Data on any grid (irregular, 10 or 20 nm, denser than
+1 nm) is integrated the same way, the tabulated illuminants (5 nm) and
+blackbodies (1 nm, where the interpolation changes nothing) too. Nothing is
+assumed outside the wavelengths the data gives (no extrapolation). Linear
+interpolation needs no SciPy and never overshoots a narrow peak;
+*CIE 15:2004* section 7.2.2 (interpolation of data measured at intervals
+wider than 5 nm) suggests higher-order methods, which for the spectra tested
+differ from linear by less than the colour-science comparisons' tolerance.
+The result is colour-science's ``sd_to_XYZ(..., method="Integration")`` of
+the distribution interpolated with ``LinearInterpolator`` to 1 nm, as an
+emitter (under illuminant *E*, normalised by *Y*), which the tests check.
+``colour.sd_to_XYZ`` treats its argument as a reflectance by default, which
+is why it is not called directly.
 
 Linear Rec.709 values come from *XYZ* with the lecture's (and *IEC
 61966-2-1*'s) 4-decimal *XYZ* to sRGB matrix, without chromatic adaptation:
@@ -84,13 +92,14 @@ __all__ = [
     "blackbody_spectrum",
     "read_spectrum_csv",
     "check_spectrum",
+    "observer_wavelengths",
     "emitter_xyz",
     "linear_rec709_from_xyz",
     "light_color",
 ]
 
 CMFS_NAME = "CIE 1931 2 Degree Standard Observer"
-CMFS_RANGE = (360.0, 830.0)
+CMFS_RANGE = (360.0, 830.0)  # at 1 nm, the interval the spectra are summed at
 SCALES = ("MAX", "Y")
 
 # First and second radiation constants as CIE 15:2004 and colour-science use
@@ -234,8 +243,8 @@ def check_spectrum(wavelengths, values, name: str = "spectrum") -> tuple[np.ndar
     ------
     ValueError
         Naming ``name`` if the arrays are not 1-D of the same length >= 2,
-        not finite, the wavelengths not strictly increasing or not
-        overlapping 360 - 830 nm, or any value negative.
+        not finite, the wavelengths not strictly increasing or not spanning
+        at least 2 whole nanometres of 360 - 830 nm, or any value negative.
     """
 
     try:
@@ -257,11 +266,18 @@ def check_spectrum(wavelengths, values, name: str = "spectrum") -> tuple[np.ndar
         at = int(np.argmax(values < 0))
         raise ValueError(f"{name}: values must be >= 0 (spectral power); got {values[at]:g} at "
                          f"{wavelengths[at]:g} nm")
-    inside = (wavelengths >= CMFS_RANGE[0]) & (wavelengths <= CMFS_RANGE[1])
-    if inside.sum() < 2:
-        raise ValueError(f"{name}: needs at least 2 wavelengths (in nm) within {CMFS_RANGE[0]:g} - "
-                         f"{CMFS_RANGE[1]:g} nm; got {wavelengths[0]:g} - {wavelengths[-1]:g}")
+    if len(observer_wavelengths(wavelengths)) < 2:
+        raise ValueError(f"{name}: needs wavelengths (in nm) spanning at least 2 whole nanometres within "
+                         f"{CMFS_RANGE[0]:g} - {CMFS_RANGE[1]:g} nm; got {wavelengths[0]:g} - {wavelengths[-1]:g}")
     return wavelengths, values
+
+
+def observer_wavelengths(wavelengths) -> np.ndarray:
+    """The observer's 1 nm wavelengths within the range of ``wavelengths`` (increasing):
+    where a spectrum is summed (module docstring, "Integration")."""
+    first = max(CMFS_RANGE[0], np.ceil(wavelengths[0]))
+    last = min(CMFS_RANGE[1], np.floor(wavelengths[-1]))
+    return np.arange(first, last + 0.5, 1.0)
 
 
 def read_spectrum_csv(path) -> tuple[np.ndarray, np.ndarray]:
@@ -356,25 +372,27 @@ def emitter_xyz(wavelengths, values, name: str = "spectrum") -> np.ndarray:
 
     Notes
     -----
-    The sum of the module docstring ("Integration"); the relative values of
-    *XYZ* (and so the chromaticity) do not depend on the spectrum's unit.
+    The spectrum is interpolated linearly onto the observer's 1 nm
+    wavelengths within its range and summed there (module docstring,
+    "Integration"); the relative values of *XYZ* (and so the chromaticity) do
+    not depend on the spectrum's unit.
 
     References
     ----------
-    :cite:`CIE2004` (section 7.1)
+    :cite:`CIE2004` (section 7: summation at 1 nm after interpolating coarser
+    data)
 
     Examples
     --------
     >>> emitter_xyz(*illuminant_spectrum("D65")).round(4)
-    array([0.9505, 1.    , 1.089 ])
+    array([0.9505, 1.    , 1.0888])
     """
 
     wavelengths, values = check_spectrum(wavelengths, values, name)
-    inside = (wavelengths >= CMFS_RANGE[0]) & (wavelengths <= CMFS_RANGE[1])
-    wavelengths, values = wavelengths[inside], values[inside]
     table_wavelengths, table = cmfs_cie1931()
-    xyz_bar = np.stack([np.interp(wavelengths, table_wavelengths, table[:, i]) for i in range(3)], axis=-1)
-    xyz = (values * np.gradient(wavelengths)) @ xyz_bar
+    summed = observer_wavelengths(wavelengths)
+    rows = np.searchsorted(table_wavelengths, summed)
+    xyz = np.interp(summed, wavelengths, values) @ table[rows]
     if not xyz[1] > 0:
         raise ValueError(f"{name}: emits nothing within 360 - 830 nm (Y = 0)")
     return xyz / xyz[1]

@@ -2,6 +2,7 @@
 
 import importlib
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -12,17 +13,20 @@ spectral = importlib.import_module(f"{PACKAGE}.addon.maths.spectral")
 srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
 colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
 
+# Against colour-science's sum of the same spectrum at 1 nm: the same arithmetic, measured at
+# most 2.3e-16 (XYZ and light colours, every illuminant, blackbody and grid_spectra case).
 TOLERANCE_COLOUR_SCIENCE = 1e-6
 TOLERANCE_PLANCK_RELATIVE = 1e-12
 TOLERANCE_MATRIX_4_DECIMALS = 5e-5
 TOLERANCE_MATRIX_PRODUCT = 1e-12
 # 0.2126 R + 0.7152 G + 0.0722 B of XYZ -> RGB with the 4-decimal matrix, for Y = 1.
 TOLERANCE_LUMINANCE_MATRIX_ROUNDING = 1e-4
-# ASTM E308 (colour-science's default method) vs summation at the data's wavelengths.
+# ASTM E308 (colour-science's default method) vs linear interpolation and summation at 1 nm:
+# measured 5.8e-5 (A), 1.4e-4 (D65), 8.2e-4 (FL2, whose mercury lines E308 weights differently).
 TOLERANCE_ASTM_E308 = 1e-3
-TOLERANCE_EXTRA_SAMPLE = 1e-3
-# Tabulated D65 (CIE 15, 5 nm) vs the white of the 4-decimal sRGB matrix.
-TOLERANCE_D65_TABLE_WHITE = 2e-4
+# Tabulated D65 (CIE 15, 5 nm, summed at 1 nm) vs the white of the 4-decimal sRGB matrix:
+# measured 2.4e-4.
+TOLERANCE_D65_TABLE_WHITE = 3e-4
 
 ILLUMINANTS = ("A", "D65", "D50", "FL2", "FL11", "LED-B3", "HP1")
 TEMPERATURES = (1000.0, 1500.0, 2856.0, 4000.0, 4500.0, 6500.0, 10000.0, 25000.0)
@@ -48,15 +52,20 @@ def cmfs(colour):
 
 
 def colour_emitter_xyz(colour, cmfs, sd):
-    """colour-science's integration of an emitter at the distribution's own wavelengths
-    within the CMFs' range: the CMFs are aligned to the (trimmed) distribution, which is
-    integrated as a reflectance under the equal-energy illuminant, normalised to Y = 1."""
-    sd = sd.copy()
-    if sd.shape.start < cmfs.shape.start or sd.shape.end > cmfs.shape.end:
-        sd.trim(colour.SpectralShape(max(sd.shape.start, cmfs.shape.start),
-                                     min(sd.shape.end, cmfs.shape.end), sd.shape.interval))
-    aligned = cmfs.copy().align(sd.shape) if sd.shape != cmfs.shape else cmfs
-    xyz = colour.sd_to_XYZ(sd, aligned, illuminant=colour.sd_ones(sd.shape), method="Integration")
+    """colour-science's XYZ of a spectral distribution as the extension integrates it."""
+    return colour_emitter_xyz_at_1nm(colour, cmfs, sd.wavelengths, sd.values)
+
+
+def colour_emitter_xyz_at_1nm(colour, cmfs, wavelengths, values):
+    """colour-science's XYZ of a tabulated emitter, interpolated linearly to the CMFs' 1 nm
+    wavelengths within the data's range, integrated there under illuminant E, Y = 1."""
+    shape = colour.SpectralShape(max(math.ceil(wavelengths[0]), cmfs.shape.start),
+                                 min(math.floor(wavelengths[-1]), cmfs.shape.end), 1)
+    with warnings.catch_warnings():  # colour-science's note that irregular data has no single interval
+        warnings.filterwarnings("ignore", "\".*\" spectral distribution is not uniform")
+        sd = colour.SpectralDistribution(dict(zip(wavelengths, values)), interpolator=colour.LinearInterpolator)
+        sd.interpolate(shape, interpolator=colour.LinearInterpolator)
+    xyz = colour.sd_to_XYZ(sd, cmfs.copy().trim(shape), illuminant=colour.sd_ones(shape), method="Integration")
     return xyz / xyz[1]
 
 
@@ -229,21 +238,63 @@ def test_csv_formats(tmp_path):
         assert spectral.light_color(spd_csv=path) == expected, name
 
 
-def test_csv_with_uneven_wavelengths_uses_midpoint_weights(colour, tmp_path):
-    sd = colour.SDS_ILLUMINANTS["A"]
-    wavelengths = np.concatenate([sd.wavelengths, [362.5, 577.5]])
-    order = np.argsort(wavelengths)
-    wavelengths = wavelengths[order]
-    values = np.concatenate([sd.values, [sd[362.5], sd[577.5]]])[order]
-    path = write_csv(tmp_path / "uneven.csv", zip(wavelengths, values))
-    xyz = spectral.emitter_xyz(*spectral.read_spectrum_csv(path))
-    inside = wavelengths >= 360
+def grid_spectra(colour):
+    """Spectra as datasheets and hand-typed files give them, (wavelengths, values) each: on
+    irregular, coarse and dense grids, and single peaks narrower than the CMFs' 5 nm detail."""
+    rng = np.random.default_rng(2004)
+    table = {name: colour.SDS_ILLUMINANTS[name] for name in ("A", "FL2", "FL11", "LED-B3")}
+
+    def sampled(name, wavelengths):
+        sd = table[name]
+        return wavelengths, np.interp(wavelengths, sd.wavelengths, sd.values)
+
+    def irregular(count, low=380.0, high=780.0):
+        inner = np.round(rng.uniform(low, high, count - 2), 1)
+        return np.unique(np.concatenate([[low], inner, [high]]))
+
+    dense = 380.37 + np.cumsum(rng.uniform(0.3, 0.7, 790))
+    peak = np.unique(np.round(np.concatenate([rng.uniform(380.0, 780.0, 15), rng.uniform(575.0, 605.0, 20)]), 2))
+    return {
+        "irregular 40, A": sampled("A", irregular(40)),
+        "irregular 40, FL2": sampled("FL2", irregular(40)),
+        "irregular 40, LED-B3": sampled("LED-B3", irregular(40)),
+        "irregular 40, FL11 from 365.5 nm": sampled("FL11", irregular(40, 365.5, 800.0)),
+        "10 nm, FL2": sampled("FL2", np.arange(380.0, 781.0, 10.0)),
+        "10 nm, FL11": sampled("FL11", np.arange(380.0, 781.0, 10.0)),
+        "20 nm, FL2": sampled("FL2", np.arange(380.0, 781.0, 20.0)),
+        "20 nm, LED-B3": sampled("LED-B3", np.arange(380.0, 781.0, 20.0)),
+        "dense 0.5 nm irregular, FL11": sampled("FL11", dense[dense < 780.0]),
+        "single peak, 589.3 nm gaussian on a floor": (peak, 0.05 + np.exp(-0.5 * ((peak - 589.3) / 4.0) ** 2)),
+        "single peak, 3-point triangle at 532.4 nm": (np.array([529.6, 532.4, 535.2]), np.array([0.0, 1.0, 0.0])),
+    }
+
+
+@pytest.mark.parametrize("case", grid_spectra(colour_science.import_colour()))
+def test_csv_on_any_grid_matches_colour_science_at_1nm(colour, cmfs, tmp_path, case):
+    wavelengths, values = grid_spectra(colour)[case]
+    path = write_csv(tmp_path / "spectrum.csv", zip(wavelengths, values), header="nm,power")
+    theirs = colour_emitter_xyz_at_1nm(colour, cmfs, wavelengths, values)
+    np.testing.assert_allclose(spectral.emitter_xyz(*spectral.read_spectrum_csv(path)), theirs,
+                               rtol=0, atol=TOLERANCE_COLOUR_SCIENCE)
+    ours = spectral.light_color(spd_csv=str(path))
+    print(f"{case}: {np.abs(np.subtract(ours, colour_light_color(colour, theirs))).max():.2e}")
+    np.testing.assert_allclose(ours, colour_light_color(colour, theirs), rtol=0, atol=TOLERANCE_COLOUR_SCIENCE)
+
+
+def test_a_spectrum_is_summed_at_the_observers_whole_nanometres_within_its_range(tmp_path):
+    """Two samples around the observer's range: a flat spectrum over all of 360 - 830 nm, the
+    equal-energy illuminant E; ends between whole nanometres: only the ones inside count."""
     table_wavelengths, table = spectral.cmfs_cie1931()
-    bars = np.stack([np.interp(wavelengths[inside], table_wavelengths, table[:, i]) for i in range(3)], -1)
-    expected = (values[inside] * np.gradient(wavelengths[inside])) @ bars
-    np.testing.assert_allclose(xyz, expected / expected[1], rtol=0, atol=1e-12)
-    np.testing.assert_allclose(xyz, spectral.emitter_xyz(*spectral.illuminant_spectrum("A")),
-                               atol=TOLERANCE_EXTRA_SAMPLE)
+    flat = write_csv(tmp_path / "flat.csv", [(300, 2.5), (900, 2.5)])
+    np.testing.assert_allclose(spectral.emitter_xyz(*spectral.read_spectrum_csv(flat)),
+                               table.sum(axis=0) / table[:, 1].sum(), rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(spectral.observer_wavelengths(np.array([400.2, 402.0, 450.9])),
+                                  np.arange(401.0, 451.0))
+    inside = (table_wavelengths >= 401) & (table_wavelengths <= 450)
+    ramp = write_csv(tmp_path / "ramp.csv", [(400.2, 0.0), (450.9, 1.0)])
+    expected = ((table_wavelengths[inside] - 400.2) / 50.7) @ table[inside]
+    np.testing.assert_allclose(spectral.emitter_xyz(*spectral.read_spectrum_csv(ramp)), expected / expected[1],
+                               rtol=0, atol=1e-12)
 
 
 BAD_CSVS = {
@@ -263,6 +314,7 @@ BAD_CSVS = {
     "micrometres": ("0.4,1\n0.5,1\n0.6,1\n", "in nm"),
     "all zero": ("400,0\n500,0\n600,0\n", "emits nothing"),
     "outside the observer": ("200,1\n300,1\n350,1\n", "within 360 - 830 nm"),
+    "less than 2 nm of the observer": ("829.5,1\n831,1\n", "at least 2 whole nanometres within 360 - 830 nm"),
 }
 
 
