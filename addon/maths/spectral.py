@@ -31,11 +31,14 @@ range, and
 normalised to *Y* = 1. Data on any grid (irregular, 10 or 20 nm, denser than
 1 nm) is integrated the same way, the tabulated illuminants (5 nm) and
 blackbodies (1 nm, where the interpolation changes nothing) too. Nothing is
-assumed outside the wavelengths the data gives (no extrapolation). Linear
-interpolation needs no SciPy and never overshoots a narrow peak;
-*CIE 15:2004* section 7.2.2 (interpolation of data measured at intervals
-wider than 5 nm) suggests higher-order methods, which for the spectra tested
-differ from linear by less than the colour-science comparisons' tolerance.
+assumed outside the wavelengths the data gives (no extrapolation).
+*CIE 15:2004* asks for coarser data to be interpolated but does not make it
+linear; linear interpolation is used because it needs no SciPy and never
+leaves the range of the data: Sprague's interpolation (colour-science's
+default for uniform data) gives negative spectral power beside the lines of
+FL11 sampled at 10 nm and of LED-B3 at 20 nm, and light colours up to 1.2e-2
+away from linear's for a 20 nm FL2 (which of the two is nearer the true
+spectrum depends on what happened between the samples).
 The result is colour-science's ``sd_to_XYZ(..., method="Integration")`` of
 the distribution interpolated with ``LinearInterpolator`` to 1 nm, as an
 emitter (under illuminant *E*, normalised by *Y*), which the tests check.
