@@ -81,7 +81,8 @@ def set_classic_light(light_object, *, intensity=1.0, constant=1.0, linear=0.0, 
         "quadratic": checks.real(quadratic, "quadratic", minimum=0.0),
     }
     if values["constant"] == values["linear"] == values["quadratic"] == 0.0:
-        raise ValueError("constant=linear=quadratic=0: at least one attenuation constant must be positive")
+        raise ValueError(f"constant={constant!r}, linear={linear!r}, quadratic={quadratic!r}: "
+                         "expected at least one attenuation constant > 0")
     data = checks.editable(light_object.data, "light_object.data")
     for key, value in values.items():
         lights.set_classic_property(data, key, value)

@@ -41,7 +41,7 @@ def check_settings(settings: dict) -> dict:
     if settings["compare"] is not None:
         checked["compare"] = checks.real(settings["compare"], "compare", minimum=0.0, above_minimum=True)
         if checked["compare"] >= 1.0:
-            raise ValueError(f"compare must be None or a split position in (0, 1); got {settings['compare']!r}")
+            raise ValueError(f"compare={settings['compare']!r}: expected None or a split position in (0, 1)")
     checked["severity"] = checks.real(settings["severity"], "severity", minimum=0.0, maximum=1.0)
     checked["method"] = checks.choice(settings["method"], "method", cvd.METHODS)
     if settings["deficiency"] is not None:

@@ -29,19 +29,19 @@ def label(deficiency, severity, method) -> list:
 
 def check(deficiencies, severity, method, filepath):
     if isinstance(deficiencies, str) or not deficiencies:
-        raise ValueError(f"deficiencies must be a non-empty sequence of None and {', '.join(cvd.DEFICIENCIES)}; "
-                         f"got {deficiencies!r}")
+        raise ValueError(f"deficiencies={deficiencies!r}: expected a non-empty sequence of None and "
+                         f"{', '.join(cvd.DEFICIENCIES)}")
     severity = checks.real(severity, "severity", 0.0, 1.0)
     method = checks.choice(method, "method", cvd.METHODS)
-    for deficiency in deficiencies:
+    for index, deficiency in enumerate(deficiencies):
         if deficiency is not None:
-            checks.choice(deficiency, "deficiencies", cvd.DEFICIENCIES)
+            checks.choice(deficiency, f"deficiencies[{index}]", cvd.DEFICIENCIES)
             cvd.resolve_method(deficiency, severity, method)
     if not isinstance(filepath, (str, os.PathLike)) or not os.fspath(filepath).lower().endswith(".png"):
-        raise ValueError(f"filepath must be a path ending in .png; got {filepath!r}")
+        raise ValueError(f"filepath={filepath!r}: expected a path ending in .png")
     folder = os.path.dirname(os.path.abspath(bpy.path.abspath(os.fspath(filepath))))
     if not os.path.isdir(folder):
-        raise ValueError(f"filepath {filepath!r}: the folder {folder!r} does not exist")
+        raise ValueError(f"filepath={filepath!r}: the folder {folder!r} does not exist")
     return list(deficiencies), severity, method
 
 

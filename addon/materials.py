@@ -61,7 +61,8 @@ def socket_values(**keywords) -> dict:
     """
     unknown = set(keywords) - set(DEFAULTS)
     if unknown:
-        raise TypeError(f"unknown keyword(s) {', '.join(sorted(unknown))}; allowed: {', '.join(DEFAULTS)}")
+        raise TypeError(f"unknown keyword argument(s) {', '.join(map(repr, sorted(unknown)))}; "
+                        f"the keywords are {', '.join(DEFAULTS)}")
     values = {}
     for key, value in keywords.items():
         if key in _COLOR_SOCKETS:
@@ -80,14 +81,12 @@ def socket_values(**keywords) -> dict:
 
 
 def _terms(value) -> set:
-    if isinstance(value, str):
-        raise ValueError(f"terms={value!r}: expected a collection of {', '.join(map(repr, TERMS))}")
     try:
-        chosen = set(value)
+        chosen = None if isinstance(value, str) else set(value)
     except TypeError:
-        raise ValueError(f"terms={value!r}: expected a collection of {', '.join(map(repr, TERMS))}") from None
-    for term in chosen:
-        checks.choice(term, "terms", TERMS)
+        chosen = None
+    if chosen is None or not chosen <= set(TERMS):
+        raise ValueError(f"terms={checks.describe(value)}: expected a collection of {', '.join(map(repr, TERMS))}")
     return chosen
 
 

@@ -1,10 +1,12 @@
-"""Bad input raises ValueError naming the parameter, and leaves bpy.data exactly as it was."""
+"""Bad input raises ValueError naming the parameter and its value (``name=repr(value)``) and
+what is allowed, and leaves bpy.data exactly as it was; an unknown keyword is a TypeError."""
 
 import math
 
 import bpy
 import pytest
 
+import bad_input
 import helpers
 
 NAN, INF = math.nan, math.inf
@@ -47,7 +49,7 @@ def lit_scene(scene):
 @pytest.mark.parametrize("keyword,value", BAD_MATERIAL_KEYWORDS)
 def test_blinn_phong_material_rejects(api, lit_scene, keyword, value):
     before = snapshot()
-    with pytest.raises(ValueError, match=keyword):
+    with pytest.raises(ValueError, match=bad_input.named(keyword, value, "expected")):
         api.blinn_phong_material(scene=lit_scene, **{keyword: value})
     assert snapshot() == before
 
@@ -56,15 +58,36 @@ def test_blinn_phong_material_rejects(api, lit_scene, keyword, value):
 def test_update_rejects(api, lit_scene, keyword, value):
     material = api.blinn_phong_material(scene=lit_scene)
     before = snapshot()
-    with pytest.raises(ValueError, match=keyword):
+    with pytest.raises(ValueError, match=bad_input.named(keyword, value, "expected")):
         api.update_blinn_phong_material(material, **{keyword: value})
     assert snapshot() == before
 
 
 def test_update_needs_a_blinn_phong_material(api, lit_scene):
     plain = bpy.data.materials.new("Plain")
-    with pytest.raises(ValueError, match="material"):
+    with pytest.raises(ValueError, match=bad_input.named("material", "Plain", "has no Shading Lab Blinn-Phong node")):
         api.update_blinn_phong_material(plain, shininess=4.0)
+
+
+ALLOWED_KEYWORDS = ("ambient, ambient_light, diffuse, specular, shininess, emission, units, specular_model, "
+                    "gate_specular, normalize, shading_space, viewer, two_sided, terms")
+
+
+def test_unknown_keyword_is_a_type_error_listing_the_keywords_and_changes_nothing(api, lit_scene):
+    material = api.blinn_phong_material(scene=lit_scene, shininess=8.0)
+    plain = bpy.data.materials.new("Plain")
+    tree_before, before = helpers.dump_tree(material.node_tree), snapshot()
+    message = "unknown keyword argument\\(s\\) 'shine'; the keywords are " + ALLOWED_KEYWORDS + "$"
+    with pytest.raises(TypeError, match=message):
+        api.update_blinn_phong_material(material, shininess=64.0, shine=64.0)
+    with pytest.raises(TypeError, match="unknown keyword argument\\(s\\) 'colour', 'gloss'; the keywords are"):
+        api.update_blinn_phong_material(material, gloss=2, colour=(1, 0, 0))
+    with pytest.raises(TypeError, match="unexpected keyword argument 'colour'"):  # Python's own: named keywords
+        api.blinn_phong_material(scene=lit_scene, colour=(1, 0, 0))
+    with pytest.raises(TypeError, match=message):
+        api.convert_material(plain, scene=lit_scene, shine=1.0)
+    assert helpers.dump_tree(material.node_tree) == tree_before
+    assert snapshot() == before
 
 
 BAD_LIGHT_KEYWORDS = [
@@ -73,25 +96,46 @@ BAD_LIGHT_KEYWORDS = [
 ]
 
 
+@pytest.fixture(params=helpers.LIGHT_TYPES)
+def light(request, scene):
+    """A light of each type."""
+    return helpers.add_stage_light(scene, request.param)
+
+
 @pytest.mark.parametrize("keyword,value", BAD_LIGHT_KEYWORDS)
-def test_set_classic_light_rejects(api, lit_scene, keyword, value):
-    light = lit_scene.objects["Point"]
+def test_set_classic_light_rejects(api, scene, light, keyword, value):
+    api.blinn_phong_material(scene=scene)
     before = snapshot()
-    with pytest.raises(ValueError, match=keyword):
+    with pytest.raises(ValueError, match=bad_input.named(keyword, value, "expected a finite real number >= 0")):
         api.set_classic_light(light, **{keyword: value})
     assert snapshot() == before
 
 
-def test_set_classic_light_rejects_zero_attenuation_and_non_lights(api, lit_scene):
-    light = lit_scene.objects["Point"]
-    mesh = helpers.add_plane(lit_scene)
+def test_set_classic_light_rejects_zero_attenuation_and_non_lights(api, scene, light):
+    api.blinn_phong_material(scene=scene)
+    mesh = helpers.add_plane(scene)
     before = snapshot()
-    with pytest.raises(ValueError, match="constant=linear=quadratic=0"):
-        api.set_classic_light(light, constant=0.0, linear=0.0, quadratic=0.0)
-    with pytest.raises(ValueError, match="light_object"):
+    with pytest.raises(ValueError, match=bad_input.named("constant", 0.0) + ", " + bad_input.named("linear", 0)
+                       + ", " + bad_input.named("quadratic", 0.0, "expected at least one attenuation constant > 0")):
+        api.set_classic_light(light, constant=0.0, linear=0, quadratic=0.0)
+    with pytest.raises(ValueError, match=bad_input.named("light_object", mesh.name, "is a MESH, expected a light")):
         api.set_classic_light(mesh)
-    with pytest.raises(ValueError, match="light_object"):
+    with pytest.raises(ValueError, match=bad_input.named("light_object", light.data.name,
+                                                         f"is a {light.data.type}, expected a light object")):
+        api.set_classic_light(light.data)
+    with pytest.raises(ValueError, match=bad_input.named("light_object", None, "is a NoneType")):
         api.set_classic_light(None)
+    assert snapshot() == before
+
+
+@pytest.mark.parametrize("keywords,param", [
+    ({"temperature": -1.0}, "temperature"), ({"illuminant": "D99"}, "illuminant"),
+    ({"illuminant": "A", "scale": "MIN"}, "scale"),
+])
+def test_light_color_from_spectrum_rejects(api, scene, light, keywords, param):
+    before = snapshot()
+    with pytest.raises(ValueError, match=bad_input.named(param, keywords[param], "expected")):
+        api.light_color_from_spectrum(light, **keywords)
     assert snapshot() == before
 
 
@@ -106,8 +150,8 @@ def test_linked_material_and_scene_are_refused(api, lit_scene, tmp_path):
     linked_material = bpy.data.materials["Library Material"]
     linked_scene = next(s for s in bpy.data.scenes if s.library is not None)
     before = snapshot()
-    with pytest.raises(ValueError, match="material.*linked"):
+    with pytest.raises(ValueError, match=bad_input.named("material", "Library Material", "is linked from library")):
         api.update_blinn_phong_material(linked_material, shininess=2.0)
-    with pytest.raises(ValueError, match="scene.*linked"):
+    with pytest.raises(ValueError, match=bad_input.named("scene", linked_scene.name, "is linked from library")):
         api.blinn_phong_material(scene=linked_scene)
     assert snapshot() == before

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 from PIL import Image as PILImage
 
+import bad_input
 import helpers
 from conftest import PACKAGE
 
@@ -156,7 +157,7 @@ def test_bad_input_changes_nothing(api, scene, keyword, value):
     small_scene(scene)
     user_compositor(scene)
     before = helpers.dump_compositing(scene)
-    with pytest.raises(ValueError, match=keyword):
+    with pytest.raises(ValueError, match=bad_input.named(keyword, value, "expected")):
         api.color_pass(scene, **{keyword: value})
     assert helpers.dump_compositing(scene) == before
 
@@ -164,9 +165,11 @@ def test_bad_input_changes_nothing(api, scene, keyword, value):
 def test_unmodelled_method_and_unsupported_view_are_refused(api, scene):
     small_scene(scene)
     before = helpers.dump_compositing(scene)
-    with pytest.raises(ValueError, match="deficiency 'TRITAN' is not modelled by VIENOT1999"):
+    with pytest.raises(ValueError, match=bad_input.named("method", "VIENOT1999", "does not model deficiency='TRITAN' "
+                                                         r"\(it models PROTAN, DEUTAN\); use method=")):
         api.color_pass(scene, deficiency="TRITAN", method="VIENOT1999")
-    with pytest.raises(ValueError, match="method must be AUTO"):
+    with pytest.raises(ValueError, match=bad_input.named("method", "MACHADO2009", "does not model deficiency='ACHROMAT'"
+                                                         ".*; use method='AUTO'")):
         api.color_pass(scene, deficiency="ACHROMAT", method="MACHADO2009")
     scene.display_settings.display_device = "Display P3" if compat.IS_5 else "Display P3"
     with pytest.raises(ValueError, match="display device"):

@@ -6,6 +6,7 @@ import importlib
 import numpy as np
 import pytest
 
+import bad_input
 import helpers
 from conftest import PACKAGE
 
@@ -59,19 +60,21 @@ def test_an_active_pass_is_kept(api, scene, tmp_path):
     assert helpers.dump_compositing(scene) == before
 
 
-@pytest.mark.parametrize("keywords,match", [
-    (dict(deficiencies="PROTAN"), "deficiencies"), (dict(deficiencies=("BLUE",)), "deficiencies"),
-    (dict(deficiencies=()), "deficiencies"), (dict(severity=2.0), "severity"), (dict(method="FAST"), "method"),
-    (dict(deficiencies=("TRITAN",), method="VIENOT1999"), "TRITAN"),
+@pytest.mark.parametrize("keywords,param,value", [
+    (dict(deficiencies="PROTAN"), "deficiencies", "PROTAN"),
+    (dict(deficiencies=("BLUE",)), "deficiencies[0]", "BLUE"),
+    (dict(deficiencies=()), "deficiencies", ()), (dict(severity=2.0), "severity", 2.0),
+    (dict(method="FAST"), "method", "FAST"),
+    (dict(deficiencies=("TRITAN",), method="VIENOT1999"), "method", "VIENOT1999"),
 ])
-def test_bad_input_changes_nothing(api, scene, tmp_path, keywords, match):
+def test_bad_input_changes_nothing(api, scene, tmp_path, keywords, param, value):
     colourful_scene(api, scene)
     before = helpers.dump_compositing(scene)
-    with pytest.raises(ValueError, match=match):
+    with pytest.raises(ValueError, match=bad_input.named(param, value)):
         api.cvd_sheet(scene, str(tmp_path / "cvd.png"), **keywords)
-    with pytest.raises(ValueError, match="filepath"):
-        api.cvd_sheet(scene, str(tmp_path / "cvd.jpg"))
-    with pytest.raises(ValueError, match="filepath"):
-        api.cvd_sheet(scene, str(tmp_path / "missing" / "cvd.png"))
+    for path, allowed in [(tmp_path / "cvd.jpg", "expected a path ending in .png"),
+                          (tmp_path / "missing" / "cvd.png", "does not exist")]:
+        with pytest.raises(ValueError, match=bad_input.named("filepath", str(path), allowed)):
+            api.cvd_sheet(scene, str(path))
     assert helpers.dump_compositing(scene) == before
     assert not list(tmp_path.iterdir())

@@ -8,6 +8,7 @@ import bpy
 import numpy as np
 import pytest
 
+import bad_input
 import helpers
 from conftest import PACKAGE
 
@@ -118,14 +119,14 @@ def test_light_data_shared_by_two_objects(api, scene, light):
 
 
 BAD_LIGHT_CALLS = [
-    ({}, "exactly one source.*got none"),
-    ({"illuminant": "A", "temperature": 4000.0}, "exactly one source.*illuminant='A', temperature=4000.0"),
-    ({"illuminant": "A", "spd_csv": "a.csv"}, "exactly one source"),
-    ({"temperature": 0}, "temperature must be a finite real number > 0; got 0"),
-    ({"temperature": -5.0}, "temperature must be .* > 0; got -5.0"),
-    ({"illuminant": "D99"}, "illuminant must be one of A, B, C.*; got 'D99'"),
-    ({"illuminant": "A", "scale": "MIN"}, "scale must be one of MAX, Y; got 'MIN'"),
-    ({"spd_csv": "/nonexistent/spectrum.csv"}, "spd_csv='/nonexistent/spectrum.csv': cannot read"),
+    ({}, "expected exactly one of illuminant, temperature or spd_csv; got none"),
+    ({"illuminant": "A", "temperature": 4000.0}, "illuminant='A', temperature=4000.0: expected exactly one of"),
+    ({"illuminant": "A", "spd_csv": "a.csv"}, "illuminant='A', spd_csv='a.csv': expected exactly one of"),
+    ({"temperature": 0}, bad_input.named("temperature", 0, "expected a finite real number > 0")),
+    ({"temperature": -5.0}, bad_input.named("temperature", -5.0, "> 0")),
+    ({"illuminant": "D99"}, bad_input.named("illuminant", "D99", "expected one of A, B, C")),
+    ({"illuminant": "A", "scale": "MIN"}, bad_input.named("scale", "MIN", "expected one of MAX, Y")),
+    ({"spd_csv": "/nonexistent/spectrum.csv"}, bad_input.named("spd_csv", "/nonexistent/spectrum.csv", "cannot read")),
 ]
 
 
@@ -222,8 +223,10 @@ def test_bad_diagram_calls_write_nothing(api, scene, tmp_path):
     target = tmp_path / "out.png"
     images_before = sorted(i.name for i in bpy.data.images)
     cases = [
-        ((image, target), {"color_space": "Display P3"}, "color_space must be one of sRGB; got 'Display P3'"),
-        ((image, target), {"color_space": "Linear Rec.709"}, "color_space must be one of sRGB"),
+        ((image, target), {"color_space": "Display P3"},
+         bad_input.named("color_space", "Display P3", "expected one of sRGB")),
+        ((image, target), {"color_space": "Linear Rec.709"},
+         bad_input.named("color_space", "Linear Rec.709", "expected one of sRGB")),
         ((image, tmp_path / "out.jpg"), {}, r"filepath=.*out\.jpg.*: expected a path ending in \.png"),
         ((image, tmp_path / "missing" / "out.png"), {}, "filepath=.*the folder .* does not exist"),
         ((image, ""), {}, "filepath='': expected the path of a .png file"),
@@ -290,7 +293,7 @@ def test_light_operator_reports_errors_and_changes_nothing(registered, light, tm
     before = light_state(light)
     with pytest.raises(RuntimeError, match="spd_csv=.*must be >= 0"):
         bpy.ops.shading_lab.light_color_from_spectrum(source="CSV", filepath=str(path))
-    with pytest.raises(RuntimeError, match="spd_csv must be the path of a CSV file"):
+    with pytest.raises(RuntimeError, match=bad_input.named("spd_csv", "", "expected the path of a CSV file")):
         bpy.ops.shading_lab.light_color_from_spectrum(source="CSV", filepath="")
     assert light_state(light) == before
 

@@ -1,6 +1,6 @@
 """Input checks shared by the maths modules, the API and the operators. Each returns the
-value normalised or raises ValueError naming the parameter, the value it got and what is
-allowed. No bpy import: datablocks are checked by their attributes."""
+value normalised or raises ValueError naming the parameter and the value it got, as
+``name=repr(value)``, and what is allowed. No bpy import: datablocks are checked by their attributes."""
 
 import math
 import numbers
@@ -21,8 +21,7 @@ def as_float_array(value, name: str) -> np.ndarray:
         array = None
     if array is None or array.dtype.kind not in "biuf":
         raise ValueError(
-            f"{name} must be a real number or an array of real numbers; "
-            f"got {describe(value)}"
+            f"{name}={describe(value)}: expected a real number or an array of real numbers"
         )
     return array.astype(np.float64)
 
@@ -30,7 +29,7 @@ def as_float_array(value, name: str) -> np.ndarray:
 def choice(value, name: str, allowed: tuple) -> str:
     if not isinstance(value, str) or value not in allowed:
         raise ValueError(
-            f"{name} must be one of {', '.join(allowed)}; got {describe(value)}"
+            f"{name}={describe(value)}: expected one of {', '.join(allowed)}"
         )
     return value
 
@@ -48,7 +47,7 @@ def real(value, name: str, minimum=-np.inf, maximum=np.inf, *,
     else:
         interval = f"in {'(' if above_minimum else '['}{minimum:g}, {maximum:g}]"
     raise ValueError(
-        f"{name} must be a finite real number {interval}; got {describe(value)}"
+        f"{name}={describe(value)}: expected a finite real number {interval}"
     )
 
 
@@ -57,13 +56,13 @@ def integer(value, name: str, minimum: int, maximum: int) -> int:
     if is_integer and minimum <= value <= maximum:
         return int(value)
     raise ValueError(
-        f"{name} must be an integer in [{minimum}, {maximum}]; got {describe(value)}"
+        f"{name}={describe(value)}: expected an integer in [{minimum}, {maximum}]"
     )
 
 
 def flag(value, name: str) -> bool:
     if not isinstance(value, bool):
-        raise ValueError(f"{name} must be True or False; got {describe(value)}")
+        raise ValueError(f"{name}={describe(value)}: expected True or False")
     return value
 
 
@@ -76,17 +75,17 @@ def color(value, name: str) -> tuple:
     if components is None or isinstance(value, str) or len(components) != 3 or not all(
             isinstance(c, numbers.Real) and not isinstance(c, bool) and math.isfinite(c) and c >= 0
             for c in components):
-        raise ValueError(f"{name} must be an RGB triple of 3 finite, non-negative numbers; "
-                         f"got {describe(value)}")
+        raise ValueError(f"{name}={describe(value)}: expected an RGB triple of 3 finite, "
+                         "non-negative numbers")
     return tuple(float(c) for c in components)
 
 
 def editable(datablock, name: str):
     """A datablock that can be changed: not None, not linked from a library."""
     if datablock is None:
-        raise ValueError(f"{name} must be a datablock; got None")
+        raise ValueError(f"{name}=None: expected a datablock")
     library = getattr(datablock, "library", None)
     if library is not None:
-        raise ValueError(f"{name} {datablock.name!r} is linked from library {library.filepath!r}: "
+        raise ValueError(f"{name}={datablock.name!r} is linked from library {library.filepath!r}: "
                          "make it local first")
     return datablock

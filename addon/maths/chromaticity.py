@@ -181,7 +181,7 @@ def xyz_to_xy(xyz) -> np.ndarray:
 
     xyz = as_float_array(xyz, "xyz")
     if xyz.ndim == 0 or xyz.shape[-1] != 3:
-        raise ValueError(f"xyz must have shape (..., 3); got shape {xyz.shape}")
+        raise ValueError(f"xyz has shape {xyz.shape}: expected shape (..., 3)")
     total = xyz.sum(axis=-1, keepdims=True)
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(total > 0, xyz[..., :2] / np.where(total > 0, total, 1.0), np.nan)
@@ -251,7 +251,7 @@ def linear_pixels(pixels, transfer: str) -> np.ndarray:
     transfer = choice(transfer, "transfer", TRANSFERS)
     pixels = as_float_array(pixels, "pixels")
     if pixels.ndim == 0 or pixels.shape[-1] not in (3, 4):
-        raise ValueError(f"pixels must have shape (..., 3) or (..., 4); got shape {pixels.shape}")
+        raise ValueError(f"pixels has shape {pixels.shape}: expected shape (..., 3) or (..., 4)")
     rgb = pixels[..., :3]
     return srgb_decode(rgb) if transfer == "SRGB" else rgb
 
@@ -282,13 +282,13 @@ def pixel_chromaticities(rgb, alpha=None, color_space: str = "sRGB") -> np.ndarr
     choice(color_space, "color_space", COLOR_SPACES)
     rgb = as_float_array(rgb, "rgb")
     if rgb.ndim == 0 or rgb.shape[-1] != 3:
-        raise ValueError(f"rgb must have shape (..., 3); got shape {rgb.shape}")
+        raise ValueError(f"rgb has shape {rgb.shape}: expected shape (..., 3)")
     rgb = rgb.reshape(-1, 3)
     keep = np.all(np.isfinite(rgb), axis=-1)
     if alpha is not None:
         alpha = as_float_array(alpha, "alpha").reshape(-1)
         if alpha.shape[0] != rgb.shape[0]:
-            raise ValueError(f"alpha must have one value a pixel ({rgb.shape[0]}); got {alpha.shape[0]}")
+            raise ValueError(f"alpha has {alpha.shape[0]} values: expected one a pixel ({rgb.shape[0]})")
         keep &= alpha > 0
     xy = xyz_to_xy(np.where(keep[:, None], rgb, 0.0) @ LINEAR_SRGB_TO_XYZ.T)
     keep &= np.all(np.isfinite(xy), axis=-1)

@@ -112,7 +112,7 @@ _MACHADO2009_NAMES = {
 def _check_last_axis(array: np.ndarray, name: str, size: int) -> None:
     if array.ndim == 0 or array.shape[-1] != size:
         raise ValueError(
-            f"{name} must have shape (..., {size}); got shape {array.shape}"
+            f"{name} has shape {array.shape}: expected shape (..., {size})"
         )
 
 
@@ -183,10 +183,10 @@ def rgb_to_xyz_matrix(primaries_xy, white_xy):
     white_xy = as_float_array(white_xy, "white_xy")
     if primaries_xy.shape != (3, 2):
         raise ValueError(
-            f"primaries_xy must have shape (3, 2); got shape {primaries_xy.shape}"
+            f"primaries_xy has shape {primaries_xy.shape}: expected shape (3, 2)"
         )
     if white_xy.shape != (2,):
-        raise ValueError(f"white_xy must have shape (2,); got shape {white_xy.shape}")
+        raise ValueError(f"white_xy has shape {white_xy.shape}: expected shape (2,)")
     primaries_xyz = _xyz_from_xy(primaries_xy).T
     return primaries_xyz * np.linalg.solve(primaries_xyz, _xyz_from_xy(white_xy))
 
@@ -204,13 +204,24 @@ def _check_severity(severity) -> float:
     return real(severity, "severity", 0.0, 1.0)
 
 
-def _check_deficiency(deficiency, modelled_by: str, modelled: tuple) -> str:
+def _check_deficiency(deficiency, method: str, modelled: tuple, *,
+                      method_is_a_parameter: bool = False) -> str:
+    """The deficiency, if ``method`` models it. The parameter at fault is the method when the
+    caller chose it (resolve_method), else the deficiency (a function that is one method)."""
     deficiency = choice(deficiency, "deficiency", DEFICIENCIES)
     if deficiency not in modelled:
-        use = "BRETTEL1997 or MACHADO2009" if deficiency == "TRITAN" else "AUTO"
+        if method_is_a_parameter:
+            use = ("method='BRETTEL1997', 'MACHADO2009' or 'AUTO'" if deficiency == "TRITAN"
+                   else "method='AUTO'")
+            raise ValueError(
+                f"method={method!r} does not model deficiency={deficiency!r} (it "
+                f"models {', '.join(modelled)}); use {use}"
+            )
+        use = {"TRITAN": "brettel1997_parameters or machado2009_matrix",
+               "ACHROMAT": "achromat_matrix"}[deficiency]
         raise ValueError(
-            f"deficiency {deficiency!r} is not modelled by {modelled_by}, which "
-            f"models {', '.join(modelled)}; use {use}"
+            f"deficiency={deficiency!r}: expected one of {', '.join(modelled)}, "
+            f"which {method} models; use {use}"
         )
     return deficiency
 
@@ -414,12 +425,13 @@ def resolve_method(deficiency, severity, method):
     if deficiency == "ACHROMAT":
         if method != "AUTO":
             raise ValueError(
-                f"method must be AUTO for deficiency 'ACHROMAT' (simulated by "
-                f"Rec.709 luminance); got {method!r}"
+                f"method={method!r} does not model deficiency='ACHROMAT' (simulated "
+                f"by Rec.709 luminance); use method='AUTO'"
             )
         return LUMINANCE_METHOD
     if method == "VIENOT1999":
-        _check_deficiency(deficiency, "VIENOT1999", ("PROTAN", "DEUTAN"))
+        _check_deficiency(deficiency, "VIENOT1999", ("PROTAN", "DEUTAN"),
+                          method_is_a_parameter=True)
     if method != "AUTO":
         return method
     if deficiency == "TRITAN":
@@ -544,7 +556,7 @@ def simulate_srgb8(codes, deficiency, severity=1.0, method="AUTO"):
     is_integer = array.dtype.kind in "iu"
     if not is_integer or (array.size and (array.min() < 0 or array.max() > 255)):
         raise ValueError(
-            f"codes must be integers in [0, 255]; got {describe(codes)}"
+            f"codes={describe(codes)}: expected integers in [0, 255]"
         )
     _check_last_axis(array, "codes", 3)
     linear = simulate_linear(srgb_decode(array / 255), deficiency, severity, method)

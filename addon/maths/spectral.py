@@ -185,8 +185,7 @@ def illuminant_spectrum(name: str) -> tuple[np.ndarray, np.ndarray]:
     illuminants = import_colour().SDS_ILLUMINANTS
     if not isinstance(name, str) or name not in illuminant_names():
         raise ValueError(
-            f"illuminant must be one of {', '.join(illuminant_names())}; "
-            f"got {describe(name)}"
+            f"illuminant={describe(name)}: expected one of {', '.join(illuminant_names())}"
         )
     sd = illuminants[name]
     return (np.array(sd.wavelengths, dtype=np.float64),
@@ -311,7 +310,7 @@ def read_spectrum_csv(path) -> tuple[np.ndarray, np.ndarray]:
 
     name = f"spd_csv={os.fspath(path)!r}" if isinstance(path, (str, os.PathLike)) else "spd_csv"
     if not isinstance(path, (str, os.PathLike)) or not os.fspath(path):
-        raise ValueError(f"spd_csv must be the path of a CSV file; got {describe(path)}")
+        raise ValueError(f"spd_csv={describe(path)}: expected the path of a CSV file")
     try:
         with open(path, encoding="utf-8-sig", newline="") as file:
             lines = file.read().splitlines()
@@ -429,7 +428,7 @@ def linear_rec709_from_xyz(xyz) -> np.ndarray:
 
     xyz = np.asarray(xyz, dtype=np.float64)
     if xyz.ndim == 0 or xyz.shape[-1] != 3:
-        raise ValueError(f"xyz must have shape (..., 3); got {xyz.shape}")
+        raise ValueError(f"xyz has shape {xyz.shape}: expected shape (..., 3)")
     return xyz @ XYZ_TO_LINEAR_SRGB.T
 
 
@@ -479,8 +478,10 @@ def light_color(*, illuminant=None, temperature=None, spd_csv=None, spectrum=Non
                                             ("spd_csv", spd_csv), ("spectrum", spectrum))
              if value is not None}
     if len(given) != 1:
-        got = ", ".join(f"{key}={describe(value)}" for key, value in given.items()) or "none"
-        raise ValueError(f"expected exactly one source of illuminant, temperature or spd_csv; got {got}")
+        allowed = "expected exactly one of illuminant, temperature or spd_csv"
+        if not given:
+            raise ValueError(f"{allowed}; got none")
+        raise ValueError(", ".join(f"{key}={describe(value)}" for key, value in given.items()) + f": {allowed}")
     name = "spectrum"
     if illuminant is not None:
         wavelengths, values = illuminant_spectrum(illuminant)
@@ -493,7 +494,7 @@ def light_color(*, illuminant=None, temperature=None, spd_csv=None, spectrum=Non
         name = f"spd_csv={os.fspath(spd_csv)!r}"
     else:
         if not isinstance(spectrum, (tuple, list)) or len(spectrum) != 2:
-            raise ValueError(f"spectrum must be a pair (wavelengths, values); got {describe(spectrum)}")
+            raise ValueError(f"spectrum={describe(spectrum)}: expected a pair (wavelengths, values)")
         wavelengths, values = spectrum
     rgb = np.maximum(linear_rec709_from_xyz(emitter_xyz(wavelengths, values, name)), 0.0)
     if scale == "MAX":

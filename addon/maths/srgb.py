@@ -343,10 +343,10 @@ def code8(v):
         Codes in [0, 255].
     """
 
-    v = as_float_array(v, "v")
-    if np.isnan(v).any():
-        raise ValueError(f"v must not contain NaN; got {describe(v)}")
-    codes = _round_half_up(255 * np.clip(v, 0.0, 1.0)).astype(np.int64)
+    values = as_float_array(v, "v")
+    if np.isnan(values).any():
+        raise ValueError(f"v={describe(v)}: expected no NaN")
+    codes = _round_half_up(255 * np.clip(values, 0.0, 1.0)).astype(np.int64)
     return int(codes) if codes.ndim == 0 else codes
 
 

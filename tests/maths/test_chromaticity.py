@@ -5,6 +5,7 @@ import importlib
 import numpy as np
 import pytest
 
+import bad_input
 from conftest import PACKAGE
 
 chromaticity = importlib.import_module(f"{PACKAGE}.addon.maths.chromaticity")
@@ -120,7 +121,7 @@ def test_linear_pixels_decodes_srgb_codes():
     codes = np.array([[255, 128, 0, 255], [10, 200, 30, 128]]) / 255
     np.testing.assert_array_equal(chromaticity.linear_pixels(codes, "SRGB"), srgb.srgb_decode(codes[:, :3]))
     np.testing.assert_array_equal(chromaticity.linear_pixels(codes, "LINEAR"), codes[:, :3])
-    with pytest.raises(ValueError, match="transfer must be one of SRGB, LINEAR; got 'GAMMA'"):
+    with pytest.raises(ValueError, match=bad_input.named("transfer", "GAMMA", "expected one of SRGB, LINEAR")):
         chromaticity.linear_pixels(codes, "GAMMA")
 
 
@@ -244,16 +245,16 @@ def test_bare_diagram_equals_an_image_without_chromaticities(bare):
     (chromaticity.diagram, ()), (chromaticity.gamut_triangle_xy, ()), (chromaticity.white_point_xy, ()),
 ])
 def test_only_srgb_is_supported(function, args):
-    with pytest.raises(ValueError, match="color_space must be one of sRGB; got 'Display P3'"):
+    with pytest.raises(ValueError, match=bad_input.named("color_space", "Display P3", "expected one of sRGB")):
         function(*args, color_space="Display P3")
-    with pytest.raises(ValueError, match="color_space must be one of sRGB; got 'srgb'"):
+    with pytest.raises(ValueError, match=bad_input.named("color_space", "srgb", "expected one of sRGB")):
         function(*args, color_space="srgb")
 
 
 def test_bad_pixel_arrays():
-    with pytest.raises(ValueError, match=r"rgb must have shape \(\.\.\., 3\)"):
+    with pytest.raises(ValueError, match=r"rgb has shape \(4, 2\): expected shape \(\.\.\., 3\)"):
         chromaticity.pixel_chromaticities(np.zeros((4, 2)))
-    with pytest.raises(ValueError, match="alpha must have one value a pixel"):
+    with pytest.raises(ValueError, match=r"alpha has 3 values: expected one a pixel \(4\)"):
         chromaticity.pixel_chromaticities(np.zeros((4, 3)), np.zeros(3))
-    with pytest.raises(ValueError, match="rgb must be a real number or an array"):
+    with pytest.raises(ValueError, match=bad_input.named("rgb", "red", "expected a real number or an array")):
         chromaticity.pixel_chromaticities("red")

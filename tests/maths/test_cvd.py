@@ -11,6 +11,7 @@ import importlib
 import numpy as np
 import pytest
 
+import bad_input
 from conftest import PACKAGE
 from cvd_reference import (BRETTEL_VS_DALTONLENS_0_1_5, CODES, LINEAR, TOLERANCE_CODES_BRETTEL_VS_DALTONLENS,
                            TOLERANCE_CODES_VIENOT_VS_DALTONLENS, daltonlens_linear)
@@ -268,43 +269,57 @@ def test_colour_science_is_imported_lazily_and_cleanly(colour):
                    check=True, env=environment, timeout=120)
 
 
+# (function, args, the parameter at fault, what the message says is allowed)
 BAD_INPUTS = [
-    (cvd.vienot1999_matrix, ("TRITAN",),
-     r"deficiency 'TRITAN' is not modelled by VIENOT1999.*use BRETTEL1997 or MACHADO2009"),
-    (cvd.vienot1999_matrix, ("ACHROMAT",), r"'ACHROMAT' is not modelled by VIENOT1999"),
-    (cvd.vienot1999_matrix, ("protan",),
-     r"deficiency must be one of PROTAN, DEUTAN, TRITAN, ACHROMAT; got 'protan'"),
-    (cvd.brettel1997_parameters, ("ACHROMAT",), r"'ACHROMAT' is not modelled by BRETTEL1997"),
-    (cvd.machado2009_matrix, ("PROTAN", 1.1), r"severity must be a finite real number in \[0, 1\]; got 1.1"),
-    (cvd.machado2009_matrix, ("PROTAN", -0.1), r"severity .*got -0.1"),
-    (cvd.machado2009_matrix, ("PROTAN", float("nan")), r"severity .*got nan"),
-    (cvd.machado2009_matrix, ("PROTAN", float("inf")), r"severity .*got inf"),
-    (cvd.machado2009_matrix, ("PROTAN", "0.5"), r"severity .*got '0.5'"),
-    (cvd.machado2009_matrix, ("PROTAN", None), r"severity .*got None"),
-    (cvd.machado2009_matrix, ("ACHROMAT", 0.5), r"'ACHROMAT' is not modelled by MACHADO2009"),
-    (cvd.resolve_method, ("PROTAN", 0.5, "MACHADO"),
-     r"method must be one of AUTO, VIENOT1999, BRETTEL1997, MACHADO2009; got 'MACHADO'"),
-    (cvd.resolve_method, ("TRITAN", 1.0, "VIENOT1999"), r"'TRITAN' is not modelled by VIENOT1999"),
-    (cvd.resolve_method, ("ACHROMAT", 1.0, "BRETTEL1997"),
-     r"method must be AUTO for deficiency 'ACHROMAT'.*got 'BRETTEL1997'"),
-    (cvd.resolve_method, ("ACHROMAT", 1.0, "VIENOT1999"), r"method must be AUTO"),
-    (cvd.resolve_method, (None, 1.0, "AUTO"), r"deficiency must be one of .*got None"),
-    (cvd.resolve_method, ("PROTAN", True, "AUTO"), r"severity .*got True"),
-    (cvd.simulate_linear, ([0.1, 0.2], "PROTAN"), r"rgb must have shape \(\.\.\., 3\); got shape \(2,\)"),
-    (cvd.simulate_linear, ([["a", "b", "c"]], "PROTAN"), r"rgb must be a real number"),
-    (cvd.simulate_linear, ([0.1, 0.2, 0.3], None, 2.0), r"severity .*got 2.0"),
-    (cvd.simulate_linear, ([0.1, 0.2, 0.3], None, 1.0, "FAST"), r"method must be one of"),
-    (cvd.simulate_srgb8, (CODES / 255, "PROTAN"), r"codes must be integers in \[0, 255\]"),
-    (cvd.simulate_srgb8, (np.array([[0, 256, 0]]), "PROTAN"), r"codes must be integers"),
-    (cvd.simulate_srgb8, (np.array([[0, -1, 0]]), "PROTAN"), r"codes must be integers"),
-    (cvd.simulate_srgb8, (np.zeros((2, 4), np.uint8), "PROTAN"), r"codes must have shape"),
-    (cvd.judd_vos_xy, ([0.3, 0.3, 0.3],), r"xy must have shape \(\.\.\., 2\)"),
-    (cvd.rgb_to_xyz_matrix, ([[0.64, 0.33]], [0.3127, 0.329]), r"primaries_xy must have shape \(3, 2\)"),
-    (cvd.rgb_to_xyz_matrix, (cvd.SRGB_PRIMARIES_XY, [0.3, 0.3, 0.4]), r"white_xy must have shape \(2,\)"),
+    (cvd.vienot1999_matrix, ("TRITAN",), "deficiency",
+     "expected one of PROTAN, DEUTAN, which VIENOT1999 models; use brettel1997_parameters or machado2009_matrix"),
+    (cvd.vienot1999_matrix, ("ACHROMAT",), "deficiency", "which VIENOT1999 models; use achromat_matrix"),
+    (cvd.vienot1999_matrix, ("protan",), "deficiency", "expected one of PROTAN, DEUTAN, TRITAN, ACHROMAT"),
+    (cvd.brettel1997_parameters, ("ACHROMAT",), "deficiency", "which BRETTEL1997 models; use achromat_matrix"),
+    (cvd.machado2009_matrix, ("PROTAN", 1.1), "severity", r"expected a finite real number in \[0, 1\]"),
+    (cvd.machado2009_matrix, ("PROTAN", -0.1), "severity", r"\[0, 1\]"),
+    (cvd.machado2009_matrix, ("PROTAN", float("nan")), "severity", r"\[0, 1\]"),
+    (cvd.machado2009_matrix, ("PROTAN", float("inf")), "severity", r"\[0, 1\]"),
+    (cvd.machado2009_matrix, ("PROTAN", "0.5"), "severity", r"\[0, 1\]"),
+    (cvd.machado2009_matrix, ("PROTAN", None), "severity", r"\[0, 1\]"),
+    (cvd.machado2009_matrix, ("ACHROMAT", 0.5), "deficiency", "which MACHADO2009 models; use achromat_matrix"),
+    (cvd.resolve_method, ("PROTAN", 0.5, "MACHADO"), "method",
+     "expected one of AUTO, VIENOT1999, BRETTEL1997, MACHADO2009"),
+    (cvd.resolve_method, ("TRITAN", 1.0, "VIENOT1999"), "method",
+     "does not model deficiency='TRITAN' .*; use method='BRETTEL1997', 'MACHADO2009' or 'AUTO'"),
+    (cvd.resolve_method, ("ACHROMAT", 1.0, "BRETTEL1997"), "method",
+     "does not model deficiency='ACHROMAT' .*; use method='AUTO'"),
+    (cvd.resolve_method, ("ACHROMAT", 1.0, "VIENOT1999"), "method", "use method='AUTO'"),
+    (cvd.resolve_method, (None, 1.0, "AUTO"), "deficiency", "expected one of"),
+    (cvd.resolve_method, ("PROTAN", True, "AUTO"), "severity", r"\[0, 1\]"),
+    (cvd.simulate_linear, ([["a", "b", "c"]], "PROTAN"), "rgb", "expected a real number"),
+    (cvd.simulate_linear, ([0.1, 0.2, 0.3], None, 2.0), "severity", r"\[0, 1\]"),
+    (cvd.simulate_linear, ([0.1, 0.2, 0.3], None, 1.0, "FAST"), "method", "expected one of"),
+    (cvd.simulate_srgb8, ([[0.5, 0.5, 0.5]], "PROTAN"), "codes", r"expected integers in \[0, 255\]"),
+    (cvd.simulate_srgb8, ([[0, 256, 0]], "PROTAN"), "codes", "expected integers"),
+    (cvd.simulate_srgb8, ([[0, -1, 0]], "PROTAN"), "codes", "expected integers"),
 ]
 
 
-@pytest.mark.parametrize("function, args, message", BAD_INPUTS)
-def test_bad_inputs_raise_value_errors_naming_the_parameter(function, args, message):
+@pytest.mark.parametrize("function, args, param, allowed", BAD_INPUTS)
+def test_bad_inputs_raise_value_errors_naming_the_parameter(function, args, param, allowed):
+    with pytest.raises(ValueError, match=bad_input.named_argument(function, args, {}, param, allowed)):
+        function(*args)
+
+
+# Arrays of the wrong shape: the message names the array and its shape (not its values).
+BAD_SHAPES = [
+    (cvd.simulate_linear, ([0.1, 0.2], "PROTAN"), r"rgb has shape \(2,\): expected shape \(\.\.\., 3\)"),
+    (cvd.simulate_srgb8, (np.zeros((2, 4), np.uint8), "PROTAN"), r"codes has shape \(2, 4\): expected shape"),
+    (cvd.judd_vos_xy, ([0.3, 0.3, 0.3],), r"xy has shape \(3,\): expected shape \(\.\.\., 2\)"),
+    (cvd.rgb_to_xyz_matrix, ([[0.64, 0.33]], [0.3127, 0.329]),
+     r"primaries_xy has shape \(1, 2\): expected shape \(3, 2\)"),
+    (cvd.rgb_to_xyz_matrix, (cvd.SRGB_PRIMARIES_XY, [0.3, 0.3, 0.4]),
+     r"white_xy has shape \(3,\): expected shape \(2,\)"),
+]
+
+
+@pytest.mark.parametrize("function, args, message", BAD_SHAPES)
+def test_arrays_of_the_wrong_shape_raise_value_errors_naming_the_parameter(function, args, message):
     with pytest.raises(ValueError, match=message):
         function(*args)

@@ -7,6 +7,7 @@ import warnings
 import numpy as np
 import pytest
 
+import bad_input
 from conftest import PACKAGE
 
 spectral = importlib.import_module(f"{PACKAGE}.addon.maths.spectral")
@@ -334,31 +335,47 @@ def test_missing_or_unreadable_csv(tmp_path):
     (tmp_path / "binary.csv").write_bytes(b"\xff\xfe\x00\x81\x00")
     with pytest.raises(ValueError, match="spd_csv.*cannot read"):
         spectral.read_spectrum_csv(tmp_path / "binary.csv")
-    with pytest.raises(ValueError, match="spd_csv must be the path of a CSV file"):
-        spectral.light_color(spd_csv=42)
-    with pytest.raises(ValueError, match="spd_csv must be the path of a CSV file"):
-        spectral.light_color(spd_csv="")
 
 
 # -- Bad arguments ------------------------------------------------------------------------------
-@pytest.mark.parametrize("keywords, message", [
-    ({}, "exactly one source.*got none"),
-    ({"illuminant": "A", "temperature": 4000}, "exactly one source.*illuminant='A', temperature=4000"),
-    ({"temperature": 4000, "spd_csv": "x.csv"}, "exactly one source.*temperature=4000, spd_csv='x.csv'"),
-    ({"temperature": 0}, "temperature must be a finite real number > 0; got 0"),
-    ({"temperature": -300.0}, "temperature must be .* > 0; got -300.0"),
-    ({"temperature": math.nan}, "temperature must be .* > 0; got nan"),
-    ({"temperature": math.inf}, "temperature must be .* > 0; got inf"),
-    ({"temperature": True}, "temperature must be .* > 0; got True"),
-    ({"temperature": "4000"}, "temperature must be .* > 0; got '4000'"),
-    ({"illuminant": "D66"}, "illuminant must be one of A, B, C, D50.*; got 'D66'"),
-    ({"illuminant": "a"}, "illuminant must be one of .*; got 'a'"),
-    ({"illuminant": 65}, "illuminant must be one of .*; got 65"),
-    ({"illuminant": "A", "scale": "LUMINANCE"}, "scale must be one of MAX, Y; got 'LUMINANCE'"),
-    ({"illuminant": "A", "scale": None}, "scale must be one of MAX, Y; got None"),
-    ({"spectrum": [1, 2, 3]}, "spectrum must be a pair"),
-    ({"spectrum": ([500, 400], [1, 1])}, "spectrum: wavelengths must be strictly increasing"),
-])
-def test_bad_arguments_raise_naming_the_parameter(keywords, message):
+BAD_SOURCES = [
+    ({}, "expected exactly one of illuminant, temperature or spd_csv; got none"),
+    ({"illuminant": "A", "temperature": 4000}, "illuminant='A', temperature=4000: expected exactly one of"),
+    ({"temperature": 4000, "spd_csv": "x.csv"}, "temperature=4000, spd_csv='x.csv': expected exactly one of"),
+]
+
+
+@pytest.mark.parametrize("keywords, message", BAD_SOURCES)
+def test_not_exactly_one_source_raises_naming_the_sources(keywords, message):
     with pytest.raises(ValueError, match=message):
         spectral.light_color(**keywords)
+
+
+# (keywords, the one at fault, what the message says is allowed)
+BAD_ARGUMENTS = [
+    ({"temperature": 0}, "temperature", "expected a finite real number > 0"),
+    ({"temperature": -300.0}, "temperature", "> 0"),
+    ({"temperature": math.nan}, "temperature", "> 0"),
+    ({"temperature": math.inf}, "temperature", "> 0"),
+    ({"temperature": True}, "temperature", "> 0"),
+    ({"temperature": "4000"}, "temperature", "> 0"),
+    ({"illuminant": "D66"}, "illuminant", "expected one of A, B, C, D50"),
+    ({"illuminant": "a"}, "illuminant", "expected one of"),
+    ({"illuminant": 65}, "illuminant", "expected one of"),
+    ({"illuminant": "A", "scale": "LUMINANCE"}, "scale", "expected one of MAX, Y"),
+    ({"illuminant": "A", "scale": None}, "scale", "expected one of MAX, Y"),
+    ({"spd_csv": 42}, "spd_csv", "expected the path of a CSV file"),
+    ({"spd_csv": ""}, "spd_csv", "expected the path of a CSV file"),
+    ({"spectrum": [1, 2, 3]}, "spectrum", "expected a pair"),
+]
+
+
+@pytest.mark.parametrize("keywords, param, allowed", BAD_ARGUMENTS)
+def test_bad_arguments_raise_naming_the_parameter(keywords, param, allowed):
+    with pytest.raises(ValueError, match=bad_input.named(param, keywords[param], allowed)):
+        spectral.light_color(**keywords)
+
+
+def test_a_bad_spectrum_array_is_named():
+    with pytest.raises(ValueError, match="spectrum: wavelengths must be strictly increasing; got 500 then 400 nm"):
+        spectral.light_color(spectrum=([500, 400], [1, 1]))

@@ -6,6 +6,7 @@ import importlib
 import numpy as np
 import pytest
 
+import bad_input
 from conftest import PACKAGE
 
 srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
@@ -169,37 +170,35 @@ def test_lecture_figures_on_dark_values():
     assert srgb.codes_below_lightness(8, "SRGB", lightness=100) == 255
 
 
+# (function, args, kwargs, the parameter at fault, what the message says is allowed)
 BAD_INPUTS = [
-    (srgb.srgb_encode, ("a",), {}, r"x must be a real number.*got 'a'"),
-    (srgb.srgb_decode, (None,), {}, r"v must be a real number.*got None"),
-    (srgb.gamma_encode, (0.5, 0), {}, r"gamma must be a finite real number > 0; got 0"),
-    (srgb.gamma_decode, (0.5, float("nan")), {}, r"gamma .*> 0; got nan"),
-    (srgb.gamma_encode, (0.5, "2.2"), {}, r"gamma .*> 0; got '2.2'"),
-    (srgb.quantize, (0.5, 17, "SRGB"), {}, r"bits must be an integer in \[0, 16\]; got 17"),
-    (srgb.quantize, (0.5, 8.0, "SRGB"), {}, r"bits must be an integer .*got 8.0"),
-    (srgb.quantize, (0.5, True, "SRGB"), {}, r"bits must be an integer .*got True"),
-    (srgb.quantize, (0.5, 8, "sRGB"), {},
-     r"storage_encoding must be one of LINEAR, SRGB; got 'sRGB'"),
-    (srgb.display_code, (0.5,), {"encoding": "GAMMA22"},
-     r"encoding must be one of SRGB, GAMMA, LINEAR, DOUBLE, DIFFERENCE; got 'GAMMA22'"),
-    (srgb.display_code, (0.5,), {"gamma": -2.2}, r"gamma .*> 0; got -2.2"),
-    (srgb.display_code, (0.5,), {"difference_gain": -1},
-     r"difference_gain must be a finite real number >= 0; got -1"),
-    (srgb.display_code, (0.5,), {"storage_bits": -1}, r"storage_bits must be .*got -1"),
-    (srgb.display_code, (0.5,), {"storage_encoding": "GAMMA"},
-     r"storage_encoding must be one of LINEAR, SRGB; got 'GAMMA'"),
-    (srgb.display_linear, ([0.5, "x"],), {}, r"x must be a real number"),
-    (srgb.code8, ([0.5, float("nan")],), {}, r"v must not contain NaN"),
-    (srgb.lightness_cie1976, ([[1], [1, 2]],), {}, r"y must be a real number"),
-    (srgb.codes_below_lightness, (0, "SRGB"), {}, r"bits must be an integer in \[1, 16\]"),
-    (srgb.codes_below_lightness, (8, "SRGB"), {"lightness": 0},
-     r"lightness must be a finite real number in \(0, 100\]; got 0"),
-    (srgb.max_lightness_step, (8, "LINEAR"), {"below": 101}, r"below .*\(0, 100\]; got 101"),
-    (srgb.max_lightness_step, (8, None), {}, r"storage_encoding must be one of"),
+    (srgb.srgb_encode, ("a",), {}, "x", "expected a real number"),
+    (srgb.srgb_decode, (None,), {}, "v", "expected a real number"),
+    (srgb.gamma_encode, (0.5, 0), {}, "gamma", "expected a finite real number > 0"),
+    (srgb.gamma_decode, (0.5, float("nan")), {}, "gamma", "> 0"),
+    (srgb.gamma_encode, (0.5, "2.2"), {}, "gamma", "> 0"),
+    (srgb.quantize, (0.5, 17, "SRGB"), {}, "bits", r"expected an integer in \[0, 16\]"),
+    (srgb.quantize, (0.5, 8.0, "SRGB"), {}, "bits", "expected an integer"),
+    (srgb.quantize, (0.5, True, "SRGB"), {}, "bits", "expected an integer"),
+    (srgb.quantize, (0.5, 8, "sRGB"), {}, "storage_encoding", "expected one of LINEAR, SRGB"),
+    (srgb.display_code, (0.5,), {"encoding": "GAMMA22"}, "encoding",
+     "expected one of SRGB, GAMMA, LINEAR, DOUBLE, DIFFERENCE"),
+    (srgb.display_code, (0.5,), {"gamma": -2.2}, "gamma", "> 0"),
+    (srgb.display_code, (0.5,), {"difference_gain": -1}, "difference_gain", "expected a finite real number >= 0"),
+    (srgb.display_code, (0.5,), {"storage_bits": -1}, "storage_bits", "expected an integer"),
+    (srgb.display_code, (0.5,), {"storage_encoding": "GAMMA"}, "storage_encoding", "expected one of LINEAR, SRGB"),
+    (srgb.display_linear, ([0.5, "x"],), {}, "x", "expected a real number"),
+    (srgb.code8, ([0.5, float("nan")],), {}, "v", "expected no NaN"),
+    (srgb.lightness_cie1976, ([[1], [1, 2]],), {}, "y", "expected a real number"),
+    (srgb.codes_below_lightness, (0, "SRGB"), {}, "bits", r"expected an integer in \[1, 16\]"),
+    (srgb.codes_below_lightness, (8, "SRGB"), {"lightness": 0}, "lightness",
+     r"expected a finite real number in \(0, 100\]"),
+    (srgb.max_lightness_step, (8, "LINEAR"), {"below": 101}, "below", r"\(0, 100\]"),
+    (srgb.max_lightness_step, (8, None), {}, "storage_encoding", "expected one of"),
 ]
 
 
-@pytest.mark.parametrize("function, args, kwargs, message", BAD_INPUTS)
-def test_bad_inputs_raise_value_errors_naming_the_parameter(function, args, kwargs, message):
-    with pytest.raises(ValueError, match=message):
+@pytest.mark.parametrize("function, args, kwargs, param, allowed", BAD_INPUTS)
+def test_bad_inputs_raise_value_errors_naming_the_parameter(function, args, kwargs, param, allowed):
+    with pytest.raises(ValueError, match=bad_input.named_argument(function, args, kwargs, param, allowed)):
         function(*args, **kwargs)
