@@ -14,7 +14,8 @@ def import_colour():
     """
     Import colour-science lazily, undoing what its import does to the host
     process (Blender): warnings about missing optional packages, legacy
-    numpy print options and MagicMock stand-ins registered for missing SciPy.
+    numpy print options and the MagicMock stand-ins it registers for missing
+    SciPy and Matplotlib modules.
     """
 
     if "colour" in sys.modules:
@@ -32,8 +33,9 @@ def import_colour():
         ) from error
     finally:
         np.set_printoptions(**print_options)
-    for name in ("scipy", "scipy.interpolate"):
-        stand_in = name not in modules_before and name in sys.modules
-        if stand_in and type(sys.modules[name]).__name__ == "MagicMock":
+    # colour-science registers MagicMock modules for SciPy and Matplotlib when they are
+    # missing; left there, another add-on's "import matplotlib" would get a mock.
+    for name in set(sys.modules) - modules_before:
+        if type(sys.modules[name]).__name__ == "MagicMock":
             del sys.modules[name]
     return colour

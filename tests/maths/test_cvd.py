@@ -262,7 +262,8 @@ def test_colour_science_is_imported_lazily_and_cleanly(colour):
         cvd.brettel1997_parameters("TRITAN")
         assert "colour" in sys.modules
         assert numpy.get_printoptions()["legacy"] is False
-        assert type(sys.modules.get("scipy")).__name__ != "MagicMock"
+        stand_ins = [name for name, module in sys.modules.items() if type(module).__name__ == "MagicMock"]
+        assert not stand_ins, stand_ins  # colour-science's mocks of missing SciPy and Matplotlib
     """)
     environment = {**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)}
     subprocess.run([sys.executable, "-W", "error", "-c", script],
