@@ -1,0 +1,46 @@
+"""The extension's colour-science uses in a fresh process where SciPy, Matplotlib, imageio,
+typing_extensions and pandas cannot be imported (as in Blender's own Python), the bundled
+colour-science on sys.path; prints REPORT and the results as JSON:
+
+    colour_without_optional_packages.py -- COLOUR_SITE_DIR ADDON_MATHS_DIR
+"""
+
+import importlib.abc
+import json
+import sys
+import types
+
+BLOCKED = ("scipy", "matplotlib", "imageio", "typing_extensions", "pandas")
+
+
+class Blocker(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path=None, target=None):
+        if name.split(".")[0] in BLOCKED:
+            raise ImportError(f"{name} is blocked in this test")
+        return None
+
+
+site, maths_dir = sys.argv[sys.argv.index("--") + 1:][:2]
+for name in list(sys.modules):
+    if name.split(".")[0] in BLOCKED:
+        del sys.modules[name]
+sys.meta_path.insert(0, Blocker())
+sys.path.insert(0, site)
+package = types.ModuleType("maths")  # addon/maths alone, without bpy
+package.__path__ = [maths_dir]
+sys.modules["maths"] = package
+from maths import cvd, spectral  # noqa: E402
+
+import colour  # noqa: E402  (the bundled copy, imported by the calls above)
+
+assert not [name for name in sys.modules if name.split(".")[0] in BLOCKED and sys.modules[name] is not None
+            and type(sys.modules[name]).__name__ != "MagicMock"]
+results = {
+    "colour": [colour.__version__, colour.__file__],
+    "light_colors": [spectral.light_color(illuminant=name) for name in ("A", "D65", "FL2", "LED-B3")]
+    + [spectral.light_color(temperature=4000.0)],
+    "illuminants": list(spectral.illuminant_names()),
+    "machado": [cvd.machado2009_matrix(name, 0.55).tolist() for name in ("PROTAN", "DEUTAN", "TRITAN")],
+    "brettel": [[array.tolist() for array in cvd.brettel1997_parameters(name)] for name in ("PROTAN", "TRITAN")],
+}
+print("REPORT" + json.dumps(results))

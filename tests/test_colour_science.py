@@ -1,0 +1,119 @@
+"""colour-science as the extension bundles it, on each Blender's own numpy.
+
+The bundled release (0.4.7, the only one whose declared requirements are numpy alone) declares
+numpy >= 2, while Blender 4.5 and 5.0 ship numpy 1.26 (5.2: 2.x). These tests read every
+colour-science name the extension uses, on this Blender's numpy, against published values, and
+again in a process where SciPy, Matplotlib, imageio, typing_extensions and pandas cannot be
+imported: the extension needs none of them.
+"""
+
+import importlib
+import json
+import re
+import sys
+import tomllib
+
+import bpy
+import numpy as np
+import pytest
+
+import extension_loader
+import helpers
+from conftest import PACKAGE
+
+colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+spectral = importlib.import_module(f"{PACKAGE}.addon.maths.spectral")
+cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
+
+ROOT = extension_loader.ROOT
+# Every colour-science name the extension reads (as import_colour().NAME in addon/).
+USES = ("MSDS_CMFS", "SDS_ILLUMINANTS", "blindness.CVD_MATRICES_MACHADO2010")
+# The numpy each supported Blender ships: 4.5 and 5.0 pin 1.26, 5.1+ have 2.x.
+NUMPY_MAJOR = 1 if bpy.app.version < (5, 1, 0) else 2
+
+# CIE 1931 2 degree observer, CIE 15:2004 table T.4 (1 nm); illuminants A and D65, tables
+# T.1 and T.3 (normalised to 100 at 560 nm); Machado et al. (2009), table of severity 1.0.
+CIE_1931_CMFS = {475: (0.1421, 0.1126, 1.0419), 555: (0.512050, 1.0, 0.00575), 700: (0.011359, 0.004102, 0.0)}
+ILLUMINANT_A = {300: 0.930483, 560: 100.0, 780: 241.675}
+ILLUMINANT_D65 = {300: 0.0341, 560: 100.0, 780: 63.3828}
+MACHADO_2009_SEVERITY_1 = {
+    "Protanomaly": [[0.152286, 1.052583, -0.204868], [0.114503, 0.786281, 0.099216], [-0.003882, -0.048116, 1.051998]],
+    "Deuteranomaly": [[0.367322, 0.860646, -0.227968], [0.280085, 0.672501, 0.047413], [-0.011820, 0.042940, 0.968881]],
+    "Tritanomaly": [[1.255528, -0.076749, -0.178779], [-0.078411, 0.930809, 0.147602], [0.004733, 0.691367, 0.303900]],
+}
+
+
+@pytest.fixture(scope="module")
+def colour():
+    return colour_science.import_colour()
+
+
+def bundled_wheel():
+    manifest = tomllib.loads((ROOT / "blender_manifest.toml").read_text())
+    (wheel,) = manifest["wheels"]
+    return wheel
+
+
+def test_the_extension_reads_only_the_names_tested_here():
+    found, calls = set(), 0
+    for path in (ROOT / "addon").rglob("*.py"):
+        text = path.read_text()
+        calls += text.count("import_colour()") - text.count("def import_colour()")
+        found |= set(re.findall(r"import_colour\(\)\.([\w.]+)", text))
+        if path.name != "colour_science.py":
+            assert not re.search(r"^\s*(import colour|from colour)\b", text, re.M), f"{path} imports colour itself"
+    assert calls == len(re.findall(r"import_colour\(\)\.", "".join(
+        p.read_text() for p in (ROOT / "addon").rglob("*.py")))), "every use reads a name at once"
+    assert found == set(USES)
+
+
+def test_the_bundled_copy_runs_on_this_blenders_numpy(colour):
+    version = re.fullmatch(r"\./wheels/colour_science-([\d.]+)-py3-none-any\.whl", bundled_wheel()).group(1)
+    assert colour.__version__ == version
+    assert colour.__file__.startswith(bpy.utils.user_resource("EXTENSIONS", path=".local")), colour.__file__
+    assert int(np.__version__.split(".")[0]) == NUMPY_MAJOR, np.__version__
+    print(f"Blender {bpy.app.version_string}: colour-science {colour.__version__} on numpy {np.__version__}")
+
+
+def test_cmfs(colour):
+    cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
+    assert (cmfs.shape.start, cmfs.shape.end, cmfs.shape.interval) == (360, 830, 1)
+    assert cmfs.values.shape == (471, 3) and cmfs.values.dtype == np.float64
+    for wavelength, row in CIE_1931_CMFS.items():
+        np.testing.assert_allclose(cmfs.values[cmfs.wavelengths == wavelength][0], row, rtol=0, atol=5e-7)
+        # cmfs[wavelength] (what addon/maths/cvd.py reads) interpolates: the table's value, measured
+        # within 6.7e-16 of it
+        np.testing.assert_allclose(cmfs[wavelength], row, rtol=0, atol=5e-7)
+
+
+def test_illuminants(colour):
+    illuminants = colour.SDS_ILLUMINANTS
+    assert {"A", "D65", "D50", "FL2", "FL11", "LED-B3"} <= set(illuminants)
+    for name, table in (("A", ILLUMINANT_A), ("D65", ILLUMINANT_D65)):
+        sd = illuminants[name]
+        assert (sd.shape.start, sd.shape.end, sd.shape.interval) == (300, 780, 5)
+        for wavelength, value in table.items():
+            assert sd.values[sd.wavelengths == wavelength][0] == pytest.approx(value, abs=5e-7)
+
+
+def test_machado_2009_table(colour):
+    tables = colour.blindness.CVD_MATRICES_MACHADO2010
+    for name, published in MACHADO_2009_SEVERITY_1.items():
+        assert sorted(tables[name]) == pytest.approx([i / 10 for i in range(11)])
+        np.testing.assert_array_equal(tables[name][1.0], published)
+        np.testing.assert_array_equal(tables[name][0.0], np.eye(3))
+
+
+def test_the_same_results_without_scipy_and_other_optional_packages(colour):
+    site = colour.__file__.rsplit("/colour/", 1)[0]
+    result = helpers.run_blender("colour_without_optional_packages.py", site, ROOT / "addon" / "maths")
+    report = json.loads(result.stdout.split("REPORT", 1)[1].splitlines()[0])
+    assert report["colour"] == [colour.__version__, colour.__file__]
+    assert report["illuminants"] == list(spectral.illuminant_names())
+    # The same arithmetic on the same numpy: equal to the last bit.
+    light_colors = [spectral.light_color(illuminant=name) for name in ("A", "D65", "FL2", "LED-B3")]
+    assert report["light_colors"] == [list(rgb) for rgb in light_colors + [spectral.light_color(temperature=4000.0)]]
+    assert report["machado"] == [cvd.machado2009_matrix(name, 0.55).tolist()
+                                 for name in ("PROTAN", "DEUTAN", "TRITAN")]
+    assert report["brettel"] == [[array.tolist() for array in cvd.brettel1997_parameters(name)]
+                                 for name in ("PROTAN", "TRITAN")]
