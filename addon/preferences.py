@@ -67,9 +67,11 @@ class SHADING_LAB_AddonPreferences(bpy.types.AddonPreferences):
                              soft_max=256.0, default=materials.DEFAULTS["shininess"])
     specular_model: EnumProperty(name="Specular Model", items=SPECULAR_MODEL_ITEMS, default="BLINN_PHONG")
     units: EnumProperty(name="Light Units", items=UNITS_ITEMS, default="CLASSIC")
-    gate_specular: BoolProperty(name="Gate Specular", description="No highlight where n·l <= 0", default=False)
-    normalize: BoolProperty(name="Energy Normalization", description="Energy-normalized specular lobe",
-                            default=False)
+    gate_specular: BoolProperty(name="Gate Specular", description="No highlight where n·l <= 0 (OpenGL)",
+                                default=False)
+    normalize: BoolProperty(name="Energy Normalization", default=False,
+                            description="Multiply the specular term by (p + 8) / (8π) for Blinn-Phong, "
+                                        "(p + 2) / (2π) for Phong")
 
     encoding: EnumProperty(name="Encoding", items=ENCODING_ITEMS, default=color_pass.DEFAULTS["encoding"])
     gamma: FloatProperty(name="Gamma", min=0.1, soft_max=4.0, default=color_pass.DEFAULTS["gamma"])
