@@ -115,7 +115,7 @@ def test_cmfs_are_colour_cie_1931_2_degree(cmfs):
 
 
 # -- Integration and conversion ----------------------------------------------------------------
-@pytest.mark.parametrize("name", ILLUMINANTS)
+@pytest.mark.parametrize("name", spectral.illuminant_names())  # every one, on its own grid (5 or 10 nm)
 def test_illuminant_xyz_matches_colour_science(colour, cmfs, name):
     ours = spectral.emitter_xyz(*spectral.illuminant_spectrum(name))
     theirs = colour_emitter_xyz(colour, cmfs, colour.SDS_ILLUMINANTS[name])
