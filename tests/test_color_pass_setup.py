@@ -172,7 +172,7 @@ def test_unmodelled_method_and_unsupported_view_are_refused(api, scene):
                                                          ".*; use method='AUTO'")):
         api.color_pass(scene, deficiency="ACHROMAT", method="MACHADO2009")
     scene.display_settings.display_device = "Display P3" if compat.IS_5 else "Display P3"
-    with pytest.raises(ValueError, match="display device"):
+    with pytest.raises(ValueError, match=bad_input.named("scene", scene.name, "display device 'Display P3'")):
         api.color_pass(scene)
     scene.display_settings.display_device = "sRGB"
     assert helpers.dump_compositing(scene) == before
@@ -186,5 +186,5 @@ def test_linked_scene_is_refused(api, scene, tmp_path):
     with bpy.data.libraries.load(str(library), link=True) as (source, target):
         target.scenes = [source.scenes[0]]
     linked = next(s for s in bpy.data.scenes if s.library is not None)
-    with pytest.raises(ValueError, match="scene.*linked"):
+    with pytest.raises(ValueError, match=bad_input.named("scene", linked.name, "is linked from library")):
         api.color_pass(linked)

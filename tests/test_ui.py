@@ -9,6 +9,7 @@ import types
 import bpy
 import pytest
 
+import bad_input
 import helpers
 from conftest import PACKAGE
 
@@ -357,15 +358,15 @@ def test_convert_and_restore_material_are_exact(api, scene):
     active_outputs = [n for n in tree.nodes if n.bl_idname == "ShaderNodeOutputMaterial" and n.is_active_output]
     assert active_outputs == [node.outputs["Shader"].links[0].to_node]
     assert all(n.target == "ALL" for n in tree.nodes if n.bl_idname == "ShaderNodeOutputMaterial")
-    with pytest.raises(ValueError, match="already"):
+    with pytest.raises(ValueError, match=bad_input.named("material", material.name, "is already")):
         api.convert_material(material)
     api.restore_material(material)
     assert helpers.dump_tree(material.node_tree) == before
     assert {n.name: n.parent.name if n.parent else None for n in material.node_tree.nodes} == parents
     assert material.node_tree.nodes.active.name == "Emission"
-    with pytest.raises(ValueError, match="not converted"):
+    with pytest.raises(ValueError, match=bad_input.named("material", material.name, "was not converted")):
         api.restore_material(material)
-    with pytest.raises(ValueError, match="shininess"):
+    with pytest.raises(ValueError, match=bad_input.named("shininess", -1.0, "expected")):
         api.convert_material(material, shininess=-1.0)
     assert materials.group_node(material) is None and not materials.is_converted(material)
 

@@ -330,10 +330,10 @@ def test_bad_csv_raises_naming_spd_csv(tmp_path, case):
 
 
 def test_missing_or_unreadable_csv(tmp_path):
-    with pytest.raises(ValueError, match=r"spd_csv=.*nowhere\.csv.*cannot read"):
+    with pytest.raises(ValueError, match=bad_input.named("spd_csv", str(tmp_path / "nowhere.csv"), "cannot read")):
         spectral.read_spectrum_csv(tmp_path / "nowhere.csv")
     (tmp_path / "binary.csv").write_bytes(b"\xff\xfe\x00\x81\x00")
-    with pytest.raises(ValueError, match="spd_csv.*cannot read"):
+    with pytest.raises(ValueError, match=bad_input.named("spd_csv", str(tmp_path / "binary.csv"), "cannot read")):
         spectral.read_spectrum_csv(tmp_path / "binary.csv")
 
 
