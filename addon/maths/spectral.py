@@ -19,20 +19,31 @@ power in any unit (only the shape of the distribution matters).
 
 Integration
 -----------
-The distribution is used at its own wavelengths within the range of the
-*CIE 1931 2 Degree Standard Observer* (360 - 830 nm); nothing is assumed
-outside the wavelengths it gives (no extrapolation). The colour matching
-functions are taken from colour-science's 1 nm table at those wavelengths
-(exact for integer wavelengths, linearly interpolated between table entries
-otherwise) and
+As *CIE 15:2004* (section 7) computes tristimulus values, by summation at
+the colour matching functions' 1 nm interval: the distribution is first
+interpolated linearly (``numpy.interp``) onto the 1 nm wavelengths of the
+*CIE 1931 2 Degree Standard Observer* (360 - 830 nm) that lie within its own
+range, and
 
-    XYZ = sum_i S(l_i) [x(l_i), y(l_i), z(l_i)] w_i,
+    XYZ = sum_l S(l) [x(l), y(l), z(l)],   l = the whole nanometres from
+          max(360, ceil(first wavelength)) to min(830, floor(last)),
 
-with w_i = (l_{i+1} - l_{i-1}) / 2 (``numpy.gradient``): for uniformly
-spaced data this is colour-science's ``sd_to_XYZ(..., method="Integration")``
-of the distribution as an emitter (under illuminant *E*, normalised by *Y*),
-which the tests check. ``colour.sd_to_XYZ`` treats its argument as a
-reflectance by default, which is why it is not called directly.
+normalised to *Y* = 1. Data on any grid (irregular, 10 or 20 nm, denser than
+1 nm) is integrated the same way, the tabulated illuminants (5 nm) and
+blackbodies (1 nm, where the interpolation changes nothing) too. Nothing is
+assumed outside the wavelengths the data gives (no extrapolation).
+*CIE 15:2004* asks for coarser data to be interpolated but does not make it
+linear; linear interpolation is used because it needs no SciPy and never
+leaves the range of the data: Sprague's interpolation (colour-science's
+default for uniform data) gives negative spectral power beside the lines of
+FL11 sampled at 10 nm and of LED-B3 at 20 nm, and light colours up to 1.2e-2
+away from linear's for a 20 nm FL2 (which of the two is nearer the true
+spectrum depends on what happened between the samples).
+The result is colour-science's ``sd_to_XYZ(..., method="Integration")`` of
+the distribution interpolated with ``LinearInterpolator`` to 1 nm, as an
+emitter (under illuminant *E*, normalised by *Y*), which the tests check.
+``colour.sd_to_XYZ`` treats its argument as a reflectance by default, which
+is why it is not called directly.
 
 Linear Rec.709 values come from *XYZ* with the lecture's (and *IEC
 61966-2-1*'s) 4-decimal *XYZ* to sRGB matrix, without chromatic adaptation:
@@ -84,13 +95,14 @@ __all__ = [
     "blackbody_spectrum",
     "read_spectrum_csv",
     "check_spectrum",
+    "observer_wavelengths",
     "emitter_xyz",
     "linear_rec709_from_xyz",
     "light_color",
 ]
 
 CMFS_NAME = "CIE 1931 2 Degree Standard Observer"
-CMFS_RANGE = (360.0, 830.0)
+CMFS_RANGE = (360.0, 830.0)  # at 1 nm, the interval the spectra are summed at
 SCALES = ("MAX", "Y")
 
 # First and second radiation constants as CIE 15:2004 and colour-science use
@@ -173,8 +185,7 @@ def illuminant_spectrum(name: str) -> tuple[np.ndarray, np.ndarray]:
     illuminants = import_colour().SDS_ILLUMINANTS
     if not isinstance(name, str) or name not in illuminant_names():
         raise ValueError(
-            f"illuminant must be one of {', '.join(illuminant_names())}; "
-            f"got {describe(name)}"
+            f"illuminant={describe(name)}: expected one of {', '.join(illuminant_names())}"
         )
     sd = illuminants[name]
     return (np.array(sd.wavelengths, dtype=np.float64),
@@ -234,8 +245,8 @@ def check_spectrum(wavelengths, values, name: str = "spectrum") -> tuple[np.ndar
     ------
     ValueError
         Naming ``name`` if the arrays are not 1-D of the same length >= 2,
-        not finite, the wavelengths not strictly increasing or not
-        overlapping 360 - 830 nm, or any value negative.
+        not finite, the wavelengths not strictly increasing or not spanning
+        at least 2 whole nanometres of 360 - 830 nm, or any value negative.
     """
 
     try:
@@ -257,11 +268,18 @@ def check_spectrum(wavelengths, values, name: str = "spectrum") -> tuple[np.ndar
         at = int(np.argmax(values < 0))
         raise ValueError(f"{name}: values must be >= 0 (spectral power); got {values[at]:g} at "
                          f"{wavelengths[at]:g} nm")
-    inside = (wavelengths >= CMFS_RANGE[0]) & (wavelengths <= CMFS_RANGE[1])
-    if inside.sum() < 2:
-        raise ValueError(f"{name}: needs at least 2 wavelengths (in nm) within {CMFS_RANGE[0]:g} - "
-                         f"{CMFS_RANGE[1]:g} nm; got {wavelengths[0]:g} - {wavelengths[-1]:g}")
+    if len(observer_wavelengths(wavelengths)) < 2:
+        raise ValueError(f"{name}: needs wavelengths (in nm) spanning at least 2 whole nanometres within "
+                         f"{CMFS_RANGE[0]:g} - {CMFS_RANGE[1]:g} nm; got {wavelengths[0]:g} - {wavelengths[-1]:g}")
     return wavelengths, values
+
+
+def observer_wavelengths(wavelengths) -> np.ndarray:
+    """The observer's 1 nm wavelengths within the range of ``wavelengths`` (increasing):
+    where a spectrum is summed (module docstring, "Integration")."""
+    first = max(CMFS_RANGE[0], np.ceil(wavelengths[0]))
+    last = min(CMFS_RANGE[1], np.floor(wavelengths[-1]))
+    return np.arange(first, last + 0.5, 1.0)
 
 
 def read_spectrum_csv(path) -> tuple[np.ndarray, np.ndarray]:
@@ -292,7 +310,7 @@ def read_spectrum_csv(path) -> tuple[np.ndarray, np.ndarray]:
 
     name = f"spd_csv={os.fspath(path)!r}" if isinstance(path, (str, os.PathLike)) else "spd_csv"
     if not isinstance(path, (str, os.PathLike)) or not os.fspath(path):
-        raise ValueError(f"spd_csv must be the path of a CSV file; got {describe(path)}")
+        raise ValueError(f"spd_csv={describe(path)}: expected the path of a CSV file")
     try:
         with open(path, encoding="utf-8-sig", newline="") as file:
             lines = file.read().splitlines()
@@ -356,25 +374,27 @@ def emitter_xyz(wavelengths, values, name: str = "spectrum") -> np.ndarray:
 
     Notes
     -----
-    The sum of the module docstring ("Integration"); the relative values of
-    *XYZ* (and so the chromaticity) do not depend on the spectrum's unit.
+    The spectrum is interpolated linearly onto the observer's 1 nm
+    wavelengths within its range and summed there (module docstring,
+    "Integration"); the relative values of *XYZ* (and so the chromaticity) do
+    not depend on the spectrum's unit.
 
     References
     ----------
-    :cite:`CIE2004` (section 7.1)
+    :cite:`CIE2004` (section 7: summation at 1 nm after interpolating coarser
+    data)
 
     Examples
     --------
     >>> emitter_xyz(*illuminant_spectrum("D65")).round(4)
-    array([0.9505, 1.    , 1.089 ])
+    array([0.9505, 1.    , 1.0888])
     """
 
     wavelengths, values = check_spectrum(wavelengths, values, name)
-    inside = (wavelengths >= CMFS_RANGE[0]) & (wavelengths <= CMFS_RANGE[1])
-    wavelengths, values = wavelengths[inside], values[inside]
     table_wavelengths, table = cmfs_cie1931()
-    xyz_bar = np.stack([np.interp(wavelengths, table_wavelengths, table[:, i]) for i in range(3)], axis=-1)
-    xyz = (values * np.gradient(wavelengths)) @ xyz_bar
+    summed = observer_wavelengths(wavelengths)
+    rows = np.searchsorted(table_wavelengths, summed)
+    xyz = np.interp(summed, wavelengths, values) @ table[rows]
     if not xyz[1] > 0:
         raise ValueError(f"{name}: emits nothing within 360 - 830 nm (Y = 0)")
     return xyz / xyz[1]
@@ -408,7 +428,7 @@ def linear_rec709_from_xyz(xyz) -> np.ndarray:
 
     xyz = np.asarray(xyz, dtype=np.float64)
     if xyz.ndim == 0 or xyz.shape[-1] != 3:
-        raise ValueError(f"xyz must have shape (..., 3); got {xyz.shape}")
+        raise ValueError(f"xyz has shape {xyz.shape}: expected shape (..., 3)")
     return xyz @ XYZ_TO_LINEAR_SRGB.T
 
 
@@ -458,8 +478,10 @@ def light_color(*, illuminant=None, temperature=None, spd_csv=None, spectrum=Non
                                             ("spd_csv", spd_csv), ("spectrum", spectrum))
              if value is not None}
     if len(given) != 1:
-        got = ", ".join(f"{key}={describe(value)}" for key, value in given.items()) or "none"
-        raise ValueError(f"expected exactly one source of illuminant, temperature or spd_csv; got {got}")
+        allowed = "expected exactly one of illuminant, temperature or spd_csv"
+        if not given:
+            raise ValueError(f"{allowed}; got none")
+        raise ValueError(", ".join(f"{key}={describe(value)}" for key, value in given.items()) + f": {allowed}")
     name = "spectrum"
     if illuminant is not None:
         wavelengths, values = illuminant_spectrum(illuminant)
@@ -472,7 +494,7 @@ def light_color(*, illuminant=None, temperature=None, spd_csv=None, spectrum=Non
         name = f"spd_csv={os.fspath(spd_csv)!r}"
     else:
         if not isinstance(spectrum, (tuple, list)) or len(spectrum) != 2:
-            raise ValueError(f"spectrum must be a pair (wavelengths, values); got {describe(spectrum)}")
+            raise ValueError(f"spectrum={describe(spectrum)}: expected a pair (wavelengths, values)")
         wavelengths, values = spectrum
     rgb = np.maximum(linear_rec709_from_xyz(emitter_xyz(wavelengths, values, name)), 0.0)
     if scale == "MAX":
