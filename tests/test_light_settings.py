@@ -9,9 +9,9 @@ import pytest
 import helpers
 from helpers import LIGHT_TYPES, assert_matches_reference, make, stage
 
-TINT_RATIO_TOLERANCE = 1e-5
+TINT_RATIO_TOLERANCE = 2e-6
 """|tinted / untinted - tint| on lit pixels: float32 rounding of the two renders (measured on
-5.0.1: below 1e-6)."""
+5.0.1: 3.6e-7)."""
 LIT = 1e-3
 WARM, COLD = 3200.0, 12000.0
 NO_AMBIENT = dict(ambient=(0.0, 0.0, 0.0))
