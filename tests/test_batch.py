@@ -263,6 +263,57 @@ def test_changed_settings_are_new_variants(split_grid):
     assert code == 1 and "6 of 6 variants are not rendered yet" in err, err
 
 
+# -- parts that do not divide the grid evenly ------------------------------------------------------
+SEVEN = ("--vary", "shininess=1,2,4,8,16,32,64", "--resolution", "16x16", "--samples", "1")
+
+
+@pytest.fixture(scope="module")
+def seven_in_three(tmp_path_factory):
+    """7 variants rendered as --part 1/3, 2/3 and 3/3, then the empty part 8/8 (more parts than
+    variants) and --sheet-only."""
+    out = tmp_path_factory.mktemp("seven")
+    arguments = ("render", "--demo", "--out", out, *SEVEN)
+    errs = {k: run_ok(*arguments, "--part", f"{k}/3") for k in (1, 2, 3)}
+    errs["empty"] = run_ok(*arguments, "--part", "8/8")
+    run_ok(*arguments, "--sheet-only")
+    return out, errs
+
+
+def test_uneven_parts_render_every_variant_exactly_once(seven_in_three):
+    out, errs = seven_in_three
+    whole = json.loads((out / "manifest.json").read_text())
+    shares = {}
+    for k in (1, 2, 3):
+        part = json.loads((out / f"manifest-part-{k}-of-3.json").read_text())
+        assert part["part"] == [k, 3] and all(v["status"] == "done" for v in part["variants"])
+        shares[k] = [v["id"] for v in part["variants"]]
+        assert len(progress_lines(errs[k])) == len(shares[k]), errs[k]
+    assert sorted(sum(shares.values(), [])) == sorted(v["id"] for v in whole["variants"])
+    assert len(set(sum(shares.values(), []))) == whole["total"] == 7
+    sizes = [len(share) for share in shares.values()]
+    assert sizes == [3, 2, 2] and max(sizes) - min(sizes) <= 1
+    assert len(pngs(out)) == 7 and not partials(out)
+
+
+def test_a_part_beyond_the_grid_is_empty_and_still_valid(seven_in_three):
+    out, errs = seven_in_three
+    assert "7 variants in the grid, 0 in this run (part 8/8)" in errs["empty"], errs["empty"]
+    assert not progress_lines(errs["empty"])
+    empty = json.loads((out / "manifest-part-8-of-8.json").read_text())
+    full = json.loads((out / "manifest-part-1-of-3.json").read_text())
+    assert set(empty) == set(full) and empty["format"] == full["format"]
+    assert empty["part"] == [8, 8] and empty["variants"] == [] and empty["axes"] == full["axes"]
+
+
+@pytest.mark.parametrize("token", ["0/3", "4/3", "0/0", "1/0", "1/3/2", "a/3", "3"])
+def test_part_out_of_range_is_refused_naming_it(api, capsys, tmp_path, token):
+    out = tmp_path / "out"
+    assert api.batch(["render", "--demo", "--out", str(out), *SEVEN, "--part", token]) == 2
+    error = capsys.readouterr().err
+    assert f"argument --part: {token!r}: expected K/N with 1 <= K <= N" in error, error
+    assert not out.exists(), "nothing may be written for bad arguments"
+
+
 # -- interrupts ------------------------------------------------------------------------------
 @pytest.mark.parametrize("signal_name", ["SIGINT", "SIGTERM"])
 def test_interrupted_run_leaves_only_finished_files(tmp_path, signal_name):
@@ -296,11 +347,90 @@ def test_interrupted_run_leaves_only_finished_files(tmp_path, signal_name):
     blends = sorted(p.name for p in out.glob("*.blend"))
     for name in done:
         assert codes(out / name).shape == (36, 64, 3)
-    assert len(blends) in (len(done), len(done) - 1)  # the last png's blend may not be saved yet
+    assert len(blends) == len(done), "a variant stops after its .blend is saved"
     if signal_name == "SIGINT":
         resumed = run_ok(*arguments)
         assert f"{len(blends)} already done" in resumed
         assert len(pngs(out)) == 8 and (out / "sheet.png").exists() and not partials(out)
+
+
+SLOW_SAMPLES = 30000
+"""A 16x16 render of slow_blend at this many samples (adaptive sampling off) takes about 2.5 s
+on 5.0.1 here: time to send signals in the middle of one."""
+IN_RENDER_DELAY = 0.5
+"""Seconds after a variant's progress line (its .blend saved) when the next one is rendering."""
+
+
+@pytest.fixture
+def slow_blend(api, scene, tmp_path):
+    helpers.exact_cycles(scene, 16, 16)
+    helpers.add_camera(scene, (0.0, 0.0, 6.0), ortho_scale=4.0)
+    helpers.add_sphere(scene, api.blinn_phong_material("Ball", scene=scene))
+    helpers.add_light(scene, "SUN", rotation=(0.3, 0.2, 0.0))
+    path = tmp_path / "slow.blend"
+    bpy.ops.wm.save_as_mainfile(filepath=str(path), copy=True)
+    return path
+
+
+def assert_variant_blend(path, png):
+    """The .blend opens, is the variant its name says, farm-ready, and its PNG is whole."""
+    shininess = float(path.name.split("-")[1])
+    bpy.ops.wm.open_mainfile(filepath=str(path), load_ui=False)
+    scene = bpy.context.scene
+    node = next(n for n in bpy.data.materials["Ball"].node_tree.nodes if n.bl_idname == "ShaderNodeGroup")
+    assert node.inputs["Shininess"].default_value == shininess
+    assert scene.frame_start == scene.frame_end == scene.frame_current
+    assert scene.render.filepath == "//" + path.stem and scene.cycles.samples == SLOW_SAMPLES
+    assert codes(png).shape == (16, 16, 3)
+
+
+@pytest.mark.parametrize("signal_names", [("SIGINT",), ("SIGINT", "SIGTERM")], ids=["SIGINT", "SIGINT-then-SIGTERM"])
+def test_signals_during_a_save_blend_run(slow_blend, tmp_path, signal_names):
+    """Signals sent while the second of three variants renders. One: that render finishes and is
+    kept with its .blend, then the run stops with 128 + its number. A second: the run stops as
+    soon as the render returns (Blender runs no Python during one), the render in progress
+    discarded, with 128 + the second's number. Either way every file left under a final name
+    is whole (each .blend opens and is its variant), nothing else is left (no temporary, no
+    sheet, no manifest), and the same command renders the rest without redoing any."""
+    out = tmp_path / "out"
+    arguments = ("render", "--blend", slow_blend, "--out", out, "--vary", "shininess=4,16,64",
+                 "--samples", SLOW_SAMPLES, "--save-blend")
+    stderr_path = tmp_path / "stderr"
+    with open(tmp_path / "stdout", "w") as stdout, open(stderr_path, "w") as stderr:
+        process = subprocess.Popen(helpers.blender_command("batch_run.py", *arguments), stdout=stdout,
+                                   stderr=stderr, env=fresh_env())
+        try:
+            deadline = time.monotonic() + 120
+            while not progress_lines(stderr_path.read_text()) and process.poll() is None \
+                    and time.monotonic() < deadline:
+                time.sleep(0.02)
+            assert process.poll() is None, "the run ended before the first variant was done"
+            time.sleep(IN_RENDER_DELAY)
+            for name in signal_names:
+                process.send_signal(getattr(signal, name))
+            code = process.wait(timeout=120)
+        finally:
+            if process.poll() is None:
+                process.kill()
+    err = stderr_path.read_text()
+    assert code == 128 + getattr(signal, signal_names[-1]), f"exit {code}\n{err[-3000:]}"
+    finished = 2 if len(signal_names) == 1 else 1
+    assert len(progress_lines(err)) == finished, err
+    if len(signal_names) == 2:
+        assert "SIGTERM again: stopping now" in err, err
+    done = pngs(out)
+    blends = sorted(p.name for p in out.glob("*.blend"))
+    assert len(done) == finished and [name[:-4] for name in done] == [name[:-6] for name in blends]
+    assert sorted(p.name for p in out.iterdir()) == sorted(done + blends), "only finished files may be left"
+    stamps = {name: os.stat(out / name).st_mtime_ns for name in done + blends}
+    for name in blends:
+        assert_variant_blend(out / name, out / (name[:-6] + ".png"))
+
+    resumed = run_ok(*arguments)
+    assert f"{finished} already done" in resumed and len(progress_lines(resumed)) == 3 - finished, resumed
+    assert len(pngs(out)) == 3 and len(list(out.glob("*.blend"))) == 3 and not partials(out)
+    assert {name: os.stat(out / name).st_mtime_ns for name in stamps} == stamps
+    assert (out / "sheet.png").exists() and (out / "manifest.json").exists()
 
 
 # -- sources, materials, frames, farm files ------------------------------------------------------
