@@ -109,9 +109,9 @@ def test_farm_script_moves_a_light(api, scene, tmp_path, kind):
 @pytest.mark.parametrize("units", ["CLASSIC", "PHYSICAL"])
 @pytest.mark.parametrize("kind", LIGHT_TYPES)
 def test_farm_renders_another_frame_of_an_animated_light(api, scene, tmp_path, kind, units):
-    """Location, rotation, colour, temperature, energy and the classic intensity keyed at
-    frames 1 and ANIMATION_END; the file is saved at frame 1 and the farm's first act after
-    opening it is scene.frame_set(FARM_FRAME)."""
+    """Location, rotation, colour, temperature, energy, the classic intensity, the Diffuse and
+    Specular factors (and a spot's size and blend) keyed at frames 1 and ANIMATION_END; the file
+    is saved at frame 1 and the farm's first act after opening it is scene.frame_set(FARM_FRAME)."""
     keywords = dict(KEYWORDS, units=units)
     stage(scene)
     make(api, scene, **keywords)
@@ -119,16 +119,23 @@ def test_farm_renders_another_frame_of_an_animated_light(api, scene, tmp_path, k
     data = light.data
     data.use_temperature = True
     power = 3.0 if kind == "SUN" else 400.0  # PHYSICAL: about the classic brightness on the stage
-    start = dict(color=(1.0, 1.0, 1.0), temperature=6500.0, energy=power, intensity=1.0)
-    end = dict(color=(1.0, 0.6, 0.3), temperature=3000.0, energy=2.5 * power, intensity=2.0)
-    for frame, values, placement in ((1, start, helpers.STAGE_LIGHTS[kind]), (ANIMATION_END, end, mirrored(kind))):
+    start = dict(color=(1.0, 1.0, 1.0), temperature=6500.0, energy=power, diffuse_factor=1.0, specular_factor=1.0)
+    end = dict(color=(1.0, 0.6, 0.3), temperature=3000.0, energy=2.5 * power, diffuse_factor=0.6,
+               specular_factor=1.5)
+    if kind == "SPOT":  # float32 error at the cone's edge grows as 1 / ((1 - cos(size / 2)) blend):
+        start.update(spot_size=data.spot_size, spot_blend=data.spot_blend)  # no sharper than the stage's
+        end.update(spot_size=0.9 * data.spot_size, spot_blend=0.7)
+    for frame, values, placement, intensity in ((1, start, helpers.STAGE_LIGHTS[kind], 1.0),
+                                                (ANIMATION_END, end, mirrored(kind), 2.0)):
         light.location = placement.get("location", (0.0, 0.0, 0.0))
-        light.rotation_euler = placement["rotation"] if "rotation" in placement else (0.0, 0.0, 0.0)
-        data.color, data.temperature, data.energy = values["color"], values["temperature"], values["energy"]
-        api.set_classic_light(light, intensity=values["intensity"])
-        for owner, path in ((light, "location"), (light, "rotation_euler"), (data, "color"), (data, "temperature"),
-                            (data, "energy"), (data, '["shading_lab_intensity"]')):
-            owner.keyframe_insert(path, frame=frame)
+        light.rotation_euler = placement.get("rotation", (0.0, 0.0, 0.0))
+        light.keyframe_insert("location", frame=frame)
+        light.keyframe_insert("rotation_euler", frame=frame)
+        api.set_classic_light(light, intensity=intensity)
+        data.keyframe_insert('["shading_lab_intensity"]', frame=frame)
+        for key, value in values.items():
+            setattr(data, key, value)
+            data.keyframe_insert(key, frame=frame)
     scene.frame_set(1)
     saved, _, _ = assert_matches_reference(scene, keywords, f"farm-{kind}-{units}-frame-1")
     blend = save(tmp_path)
