@@ -1,7 +1,12 @@
 """The README's main job: examples/lecture_figures.py writes every figure, the contact sheet and
-index.html, and the figures show what the model says (key pixels checked)."""
+index.html, and each figure shows what the lecture's formulas say. Every figure is compared
+with an expectation derived here, independently of the add-on's code: the spheres with the
+shading formula in closed form for the figure's geometry, the colour pass's panels with the
+sRGB formulas, the colour-vision panels with DaltonLens, the light colours with the CIE
+observer's tables, the chromaticity diagram with the xy of the render's own pixels."""
 
 import importlib
+import math
 import pathlib
 import sys
 
@@ -9,8 +14,39 @@ import numpy as np
 import pytest
 from PIL import Image
 
+import cvd_reference
+from conftest import PACKAGE
+
 EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / "examples"
+sheet = importlib.import_module(f"{PACKAGE}.addon.sheet")
+comparison = importlib.import_module(f"{PACKAGE}.addon.comparison")
+colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+
+# Flat emission patches at 1 sample: the code is exact up to rounding.
 TOLERANCE_CODES = 1
+# Shaded spheres (8-16 samples spread over each pixel) against the closed form at the pixel
+# centre, away from the silhouette: measured at most 4 codes (at the terminator, where sRGB's
+# slope is steepest) and 0.16 codes on average; a wrong term, exponent or colour moves the mean
+# by far more (see tests/README.md for the mutations tried).
+TOLERANCE_SPHERE_MAX_CODES = 4
+TOLERANCE_SPHERE_MEAN_CODES = 0.25
+# The exponent figure's highlight radius at quarter maximum against the closed form: measured
+# at most 0.22 pixel (8 samples a pixel); p and p / 1.5 differ by 1.75 pixels or more.
+TOLERANCE_HIGHLIGHT_RADIUS_PIXELS = 0.5
+# Colour-vision panels against DaltonLens (its Vienot, its Machado table) applied to the
+# normal-vision panel's 8-bit codes: cvd_reference's 2 codes (measured 2 for Vienot protan,
+# 1 elsewhere: the input is the 8-bit normal panel, not the render's float values).
+TOLERANCE_CVD_CODES = cvd_reference.TOLERANCE_CODES_VIENOT_VS_DALTONLENS
+# Brettel 1997 (tritan) differs from DaltonLens 0.1.5 near its separation plane (cvd_reference's
+# measured share within 2 codes on the RGB cube: 0.93); on the demo render measured 0.9995.
+SHARE_TRITAN_WITHIN_TOLERANCE = 0.99
+# A light's colour from its spectrum (summed at 1 nm here, colour-science's integration in the
+# add-on): measured 0 codes on all five; 1 allows rounding a value that falls between codes.
+TOLERANCE_SPECTRUM_CODES = 1
+# Chromaticity diagram: share of the render's pixels whose xy falls on a drawn point (measured
+# 0.9989, the rest under the gamut's lines); shifted by 0.02 in x only 0.15 would.
+SHARE_POINTS_ON_DIAGRAM = 0.995
+POINT_MIN_CODE = 150  # a plotted point: white over the dim fill, every channel at least this
 
 
 @pytest.fixture(scope="module")
@@ -38,18 +74,102 @@ def panel(module, image, index, columns, size=None):
     return image[y:y + height, x:x + width]
 
 
+def srgb_encode(linear):
+    linear = np.clip(np.asarray(linear, dtype=float), 0.0, 1.0)
+    return np.where(linear <= 0.0031308, 12.92 * linear, 1.055 * linear ** (1 / 2.4) - 0.055)
+
+
+def srgb_decode(encoded):
+    encoded = np.asarray(encoded, dtype=float)
+    return np.where(encoded <= 0.04045, encoded / 12.92, ((encoded + 0.055) / 1.055) ** 2.4)
+
+
 def srgb_code(linear):
-    return np.floor(255 * np.where(linear <= 0.0031308, 12.92 * linear, 1.055 * linear ** (1 / 2.4) - 0.055) + 0.5)
+    return np.floor(255 * srgb_encode(linear) + 0.5)
+
+
+def codes_to_linear(codes):
+    return srgb_decode(np.asarray(codes) / 255)
+
+
+# -- the lecture's model in closed form, for the figures' spheres -------------------------------------
+def unit(vector):
+    vector = np.asarray(vector, dtype=float)
+    return vector / np.linalg.norm(vector, axis=-1, keepdims=True)
+
+
+def sun_direction(rotation_degrees):
+    """The unit vector toward a sun with this XYZ Euler rotation: its local +Z in the world."""
+    a, b, _ = (math.radians(angle) for angle in rotation_degrees)
+    z = np.array([0.0, 0.0, 1.0])
+    about_x = np.array([z[0], z[1] * math.cos(a) - z[2] * math.sin(a), z[1] * math.sin(a) + z[2] * math.cos(a)])
+    return np.array([about_x[0] * math.cos(b) + about_x[2] * math.sin(b), about_x[1],
+                     -about_x[0] * math.sin(b) + about_x[2] * math.cos(b)])
+
+
+SUN_FROM_RIGHT = (0.0, 80.0, 0.0)  # lecture_figures.sun_from_right
+
+
+def unit_sphere_seen_from_above(width, height, ortho_scale):
+    """Normals of the unit sphere at each pixel centre of an orthographic camera looking down -Z
+    (v = (0, 0, 1)), and a mask of pixels well inside the silhouette."""
+    column = (np.arange(width) + 0.5 - width / 2) / max(width, height) * ortho_scale
+    row = (height / 2 - np.arange(height) - 0.5) / max(width, height) * ortho_scale
+    x, y = np.meshgrid(column, row)
+    r2 = x * x + y * y
+    normals = np.stack([x, y, np.sqrt(np.clip(1.0 - r2, 0.0, None))], axis=-1)
+    return normals, r2 < 0.95 ** 2
+
+
+def lecture_model(normals, views, lights, *, ambient=(0.1,) * 3, ambient_light=(1.0,) * 3, diffuse=(0.8,) * 3,
+                  specular=(0.5,) * 3, shininess=32.0, terms=("AMBIENT", "DIFFUSE", "SPECULAR"), phong=False):
+    """L = ka Ia + sum_i [kd I_i max(0, n.l_i) + ks I_i max(0, n.h_i)^p] (or (r.v)^p), the
+    blinn_phong_material defaults; lights: [(l, I)], l a unit vector or an array of them."""
+    radiance = np.zeros(normals.shape)
+    if "AMBIENT" in terms:
+        radiance += np.multiply(ambient, ambient_light)
+    for to_light, intensity in lights:
+        n_dot_l = np.sum(normals * to_light, axis=-1)
+        if "DIFFUSE" in terms:
+            radiance += np.multiply(diffuse, intensity) * np.clip(n_dot_l, 0.0, None)[..., None]
+        if "SPECULAR" in terms:
+            if phong:
+                mirror = 2 * n_dot_l[..., None] * normals - to_light
+                cosine = np.sum(mirror * views, axis=-1)
+            else:
+                cosine = np.sum(normals * unit(views + to_light), axis=-1)
+            lobe = np.clip(cosine, 0.0, None) ** shininess
+            radiance += np.multiply(specular, intensity) * lobe[..., None]
+    return radiance
+
+
+def lecture_sphere_expected(**material):
+    """The linear radiance of lecture_figures.lecture_sphere (unit sphere, ortho scale 2.4, a
+    white sun from the right) at every pixel centre, and the pixels to compare."""
+    normals, inside = unit_sphere_seen_from_above(*PANEL_SIZE, 2.4)
+    lights = [(sun_direction(SUN_FROM_RIGHT), (1.0, 1.0, 1.0))]
+    return lecture_model(normals, np.array([0.0, 0.0, 1.0]), lights, **material), inside
+
+
+PANEL_SIZE = (256, 256)
+
+
+def assert_matches_closed_form(codes, expected_codes, inside, what):
+    error = np.abs(codes - expected_codes)[inside]
+    assert error.max() <= TOLERANCE_SPHERE_MAX_CODES, (what, error.max())
+    assert error.mean() <= TOLERANCE_SPHERE_MEAN_CODES, (what, error.mean())
 
 
 def test_every_figure_sheet_and_index_are_written(figures):
     module, out = figures
+    assert module.PANEL == PANEL_SIZE
     index = (out / "index.html").read_text()
     for name, _make in module.FIGURES:
-        image = load(out, name)
-        assert image.std() > 10, f"{name} looks blank"
+        assert (out / f"{name}.png").exists(), name
         assert f'src="{name}.png"' in index
-    assert load(out, "contact_sheet").shape[0] > 1000
+    sheet_image = load(out, "contact_sheet")
+    assert sheet_image.shape[1] == 1400
+    assert sheet_image.shape[0] > 1000
 
 
 def test_ambient_figure_unlit_side_is_ka_ia(figures):
@@ -60,8 +180,160 @@ def test_ambient_figure_unlit_side_is_ka_ia(figures):
     without, with_ambient = (panel(module, image, i, 2) for i in (0, 1))
     assert np.all(without[unlit] == 0)
     assert np.all(np.abs(with_ambient[unlit] - srgb_code(0.1 * 1.0)) <= TOLERANCE_CODES)  # ka = 0.1, Ia = 1
-    lit = (centre, centre + 80)
-    assert with_ambient[lit][0] > with_ambient[unlit][0] + 50
+    for index, terms in enumerate((("DIFFUSE",), ("AMBIENT", "DIFFUSE"))):
+        expected, inside = lecture_sphere_expected(terms=terms)
+        assert_matches_closed_form(panel(module, image, index, 2), srgb_code(expected), inside, terms)
+
+
+def test_terms_figure_panels_are_each_term_and_their_sum(figures):
+    module, out = figures
+    image = load(out, "terms")
+    ambient = (0.15, 0.15, 0.2)
+    for index, terms in enumerate((("AMBIENT",), ("DIFFUSE",), ("SPECULAR",), ("AMBIENT", "DIFFUSE", "SPECULAR"))):
+        expected, inside = lecture_sphere_expected(terms=terms, ambient=ambient)
+        assert_matches_closed_form(panel(module, image, index, 4), srgb_code(expected), inside, terms)
+    # the ambient panel is flat ka Ia everywhere on the sphere
+    flat = panel(module, image, 0, 4)[lecture_sphere_expected()[1]]
+    assert np.all(np.abs(flat - srgb_code(np.array(ambient))) <= TOLERANCE_CODES)
+
+
+EXPONENTS = (1, 8, 32, 128, 512)
+QUARTER = 0.25  # the lobe's level measured: its half maximum is hidden where the sum clips at 255
+
+
+def highlight_quarter_radius_closed_form(p, x):
+    """On the image column at x, the height y above the highlight's peak where (n.h)^p = 1/4,
+    for the sun from the right (h at 40 degrees from the view axis, in the XZ plane)."""
+    h = unit(np.array([0.0, 0.0, 1.0]) + sun_direction(SUN_FROM_RIGHT))
+    z = (QUARTER ** (1 / p) - x * h[0]) / h[2]  # n.h = x h_x + z h_z
+    return math.sqrt(1.0 - x * x - z * z)
+
+
+def test_exponent_figure_highlight_shrinks_as_the_formula_says(figures):
+    module, out = figures
+    image = load(out, "exponent")
+    normals, _inside = unit_sphere_seen_from_above(*PANEL_SIZE, 2.4)
+    h = unit(np.array([0.0, 0.0, 1.0]) + sun_direction(SUN_FROM_RIGHT))
+    column = int(h[0] / 2.4 * PANEL_SIZE[0] + PANEL_SIZE[0] / 2)  # through the highlight's peak
+    x = normals[0, column, 0]
+    pixel = 2.4 / PANEL_SIZE[0]
+    for index, p in enumerate(EXPONENTS):
+        codes = panel(module, image, index, 5)
+        expected, inside = lecture_sphere_expected(shininess=float(p), specular=(0.8,) * 3)
+        assert_matches_closed_form(codes, srgb_code(expected), inside, f"p = {p}")
+        if p == 1:
+            continue  # (n.h)^1 = 1/4 lies beyond the visible hemisphere on that column
+        # the lobe (n.h)^p read back: the decoded red channel less ambient and diffuse, over ks
+        without_lobe = lecture_sphere_expected(terms=("AMBIENT", "DIFFUSE"))[0][:, column, 0]
+        lobe = (codes_to_linear(codes[:, column, 0]) - without_lobe) / 0.8
+        peak = PANEL_SIZE[1] // 2  # the peak is at y = 0: h lies in the XZ plane
+        above = np.nonzero(lobe[:peak] < QUARTER)[0][-1]  # the last row above the peak below 1/4
+        fraction = (QUARTER - lobe[above]) / (lobe[above + 1] - lobe[above])
+        assert codes[above, column, 0] < 255 and codes[above + 1, column, 0] < 255, p
+        measured_y = normals[above, column, 1] - fraction * pixel
+        expected_y = highlight_quarter_radius_closed_form(p, x)
+        assert abs(measured_y - expected_y) / pixel <= TOLERANCE_HIGHLIGHT_RADIUS_PIXELS, (p, measured_y, expected_y)
+
+
+def test_coloured_lights_figure_adds_three_suns_per_channel(figures):
+    module, out = figures
+    image = load(out, "coloured_lights")
+    codes = panel(module, image, 0, 1, (384, 256))
+    normals, inside = unit_sphere_seen_from_above(384, 256, 2.6)
+    lights = [(sun_direction((0.0, 60.0, 0.0)), (1.0, 0.25, 0.2)), (sun_direction((0.0, -60.0, 0.0)), (0.2, 0.35, 1.0)),
+              (sun_direction((-55.0, 0.0, 0.0)), (0.25, 1.0, 0.3))]
+    expected = lecture_model(normals, np.array([0.0, 0.0, 1.0]), lights, specular=(0.6,) * 3)
+    assert_matches_closed_form(codes, srgb_code(expected), inside, "three suns")
+
+
+def test_phong_figure_has_the_phong_and_blinn_phong_lobes(figures):
+    module, out = figures
+    image = load(out, "phong_vs_blinn_phong")
+    for index, material in enumerate((dict(phong=True, shininess=16.0), dict(shininess=64.0))):
+        expected, inside = lecture_sphere_expected(**material)
+        assert_matches_closed_form(panel(module, image, index, 2), srgb_code(expected), inside, material)
+
+
+def test_gamma_shading_figure_shades_encoded_colours_and_shows_them_unencoded(figures):
+    module, out = figures
+    image = load(out, "linear_vs_gamma_shading")
+    diffuse = (0.6, 0.3, 0.1)
+    expected, inside = lecture_sphere_expected(diffuse=diffuse)
+    assert_matches_closed_form(panel(module, image, 0, 2), srgb_code(expected), inside, "linear")
+    # README: "every colour c replaced by srgb(c), the result shown as if encoded"
+    normals, inside = unit_sphere_seen_from_above(*PANEL_SIZE, 2.4)
+    lights = [(sun_direction(SUN_FROM_RIGHT), srgb_encode((1.0, 1.0, 1.0)))]
+    gamma = lecture_model(normals, np.array([0.0, 0.0, 1.0]), lights, ambient=srgb_encode((0.1,) * 3),
+                          ambient_light=srgb_encode((1.0,) * 3), diffuse=srgb_encode(diffuse),
+                          specular=srgb_encode((0.5,) * 3))
+    assert_matches_closed_form(panel(module, image, 1, 2), np.floor(255 * np.clip(gamma, 0.0, 1.0) + 0.5), inside,
+                               "gamma")
+
+
+# -- the local-model figure: a perspective view of a sphere on a floor, one point light --------------
+def local_model_expected():
+    """Closed form of the figure's Blinn-Phong panel (no shadows), what each pixel sees, and
+    the pixels away from every silhouette and edge."""
+    width, height = 384, 256
+    camera = np.array([0.0, -6.5, 2.2])
+    tilt = math.radians(75)
+    forward = np.array([0.0, math.sin(tilt), -math.cos(tilt)])
+    up = np.array([0.0, math.cos(tilt), math.sin(tilt)])
+    sensor = 36.0  # Blender's default sensor width, fitted to the wider side; lens 40 mm
+    u = (np.arange(width) + 0.5 - width / 2) / width * sensor
+    v = (height / 2 - np.arange(height) - 0.5) / width * sensor
+    u, v = np.meshgrid(u, v)
+    rays = unit(forward * 40.0 + np.array([1.0, 0.0, 0.0]) * u[..., None] + up * v[..., None])
+    b = rays @ camera
+    discriminant = b * b - (camera @ camera - 1.0)
+    t_sphere = np.where(discriminant > 0, -b - np.sqrt(np.clip(discriminant, 0.0, None)), np.inf)
+    t_floor = (-1.0 - camera[2]) / rays[..., 2]
+    floor_point = camera + t_floor[..., None] * rays
+    on_floor = (t_floor > 0) & np.all(np.abs(floor_point[..., :2]) < 6.0, axis=-1)
+    on_sphere = t_sphere < t_floor
+    points = np.where(on_sphere[..., None], camera + t_sphere[..., None] * rays, floor_point)
+    normals = np.where(on_sphere[..., None], points, np.array([0.0, 0.0, 1.0]))
+    to_light = np.array([2.5, -1.5, 3.0]) - points
+    distance = np.linalg.norm(to_light, axis=-1)
+    intensity = 12.0 / (1.0 + distance ** 2)  # set_classic_light(intensity=12, quadratic=1)
+    views = unit(camera - points)
+    lit = [(to_light / distance[..., None], intensity[..., None] * np.ones(3))]
+    sphere = lecture_model(normals, views, lit, diffuse=(0.7, 0.35, 0.2))
+    floor = lecture_model(normals, views, lit, diffuse=(0.6,) * 3, specular=(0.0,) * 3)
+    radiance = np.where(on_sphere[..., None], sphere, np.where(on_floor[..., None], floor, 0.0))
+    seen = on_sphere.astype(int) + on_floor
+    steady = np.ones_like(on_sphere)
+    for shift_row in range(-2, 3):
+        for shift_column in range(-2, 3):
+            moved = np.roll(np.roll(seen, shift_row, 0), shift_column, 1)
+            steady &= moved == seen
+    return radiance, on_sphere, on_floor & ~on_sphere, steady, points
+
+
+def test_local_model_figure_has_no_shadow_where_path_tracing_has_one(figures):
+    module, out = figures
+    image = load(out, "local_model")
+    ours, cycles = (panel(module, image, index, 2, (384, 256)) for index in (0, 1))
+    radiance, on_sphere, on_floor, steady, points = local_model_expected()
+    assert_matches_closed_form(ours, srgb_code(radiance), steady, "Blinn-Phong panel")
+    # The sphere's shadow on the floor: the point light's ray through the sphere's centre
+    # meets z = -1 at (-5/6, 1/2); 0.6 toward the camera (inside the shadow's 1-unit half
+    # width) it is in view.
+    light = np.array([2.5, -1.5, 3.0])
+    shadow = light + (np.zeros(3) - light) * (4.0 / 3.0) + np.array([-0.514, -0.857, 0.0]) * 0.6
+    distance = np.linalg.norm(points - shadow, axis=-1) + np.where(on_floor & steady, 0.0, np.inf)
+    row, column = np.unravel_index(np.argmin(distance), distance.shape)
+    assert distance[row, column] < 0.05
+    # Path tracing: the shadow has only bounced light; unshadowed floor has the direct light,
+    # in proportion to the local model's diffuse term (kd I n.l).
+    direct = radiance[..., 0] - 0.1
+    ratio = codes_to_linear(cycles[..., 0]) / np.maximum(direct, 1e-6)
+    lit_floor = np.median(ratio[on_floor & steady & (direct > 0.05)])
+    assert ratio[row, column] < 0.1 * lit_floor, (ratio[row, column], lit_floor)  # measured 0.011 / 1.78
+    # the Principled sphere keeps its base colour's proportions where it is lit but not glossy
+    matte = on_sphere & steady & (direct > 0.2) & (ours[..., 0] < 250)
+    proportions = np.median(codes_to_linear(cycles[matte]) / codes_to_linear(cycles[matte])[:, :1], axis=0)
+    assert np.allclose(proportions, (1.0, 0.5, 0.2 / 0.7), atol=0.08), proportions
 
 
 def test_grey_ramp_rows_are_the_linear_and_encoded_codes(figures):
@@ -76,12 +348,184 @@ def test_grey_ramp_rows_are_the_linear_and_encoded_codes(figures):
     assert np.all(np.abs(encoded[row, centres, 0] - srgb_code(values)) <= TOLERANCE_CODES)
 
 
-def test_light_colour_swatches_are_the_computed_colours(figures):
+def ramp_values(module, top):
+    """lecture_figures.smooth_ramp_scene: one linear value per column, 0 ... top."""
+    return np.linspace(0.0, top, module.RAMP_SIZE[0])
+
+
+def test_banding_figure_rows_are_the_5_bit_codes(figures):
+    module, out = figures
+    image = load(out, "banding")
+    values = ramp_values(module, 0.25)
+    levels = 2 ** 5 - 1
+    stored_linear = np.floor(values * levels + 0.5) / levels
+    stored_srgb = srgb_decode(np.floor(srgb_encode(values) * levels + 0.5) / levels)
+    for index, stored in enumerate((stored_linear, stored_srgb)):
+        rows = panel(module, image, index, 1, module.RAMP_SIZE)
+        assert np.all(np.abs(rows - srgb_code(stored)[None, :, None]) <= TOLERANCE_CODES), index
+    # the point of the figure: 5-bit linear storage has 9 levels in 0 ... 0.25, sRGB storage 18
+    assert len(np.unique(stored_linear)) == 9 and len(np.unique(stored_srgb)) == 18
+
+
+def test_difference_figure_row_is_srgb_less_gamma_amplified(figures):
+    module, out = figures
+    image = load(out, "srgb_vs_gamma")
+    values = ramp_values(module, 1.0)
+    difference = np.clip(np.abs(srgb_encode(values) - values ** (1 / 2.2)) * 10.0, 0.0, 1.0)
+    rows = panel(module, image, 0, 1, module.RAMP_SIZE)
+    assert np.all(np.abs(rows - np.floor(255 * difference + 0.5)[None, :, None]) <= TOLERANCE_CODES)
+
+
+def test_split_figure_is_the_render_left_and_its_linear_values_right(figures):
+    module, out = figures
+    image = load(out, "split_comparison")
+    codes = panel(module, image, 0, 1, (448, 252))
+    plain = module.render(module.demo_scene()).astype(int)  # no colour pass: Standard's sRGB
+    # The Split node's boundary lands in column 224 or 225 depending on the row (5.0, its
+    # rotated split line): the columns next to the middle are left out.
+    left, right = slice(0, 448 // 2 - 1), slice(448 // 2 + 2, 448)
+    assert np.all(np.abs(codes[:, left] - plain[:, left]) <= TOLERANCE_CODES)
+    unencoded = np.floor(255 * codes_to_linear(plain[:, right]) + 0.5)
+    # one more code: the linear value is read back from the 8-bit sRGB code (up to 2.3 linear codes a step)
+    assert np.all(np.abs(codes[:, right] - unencoded) <= TOLERANCE_CODES + 1)
+
+
+def sheet_tiles(image, module, deficiencies, severity, tile_size):
+    """The tiles of api.cvd_sheet pasted as the figure's only panel."""
+    pad, _label_h, caption_h = module.LAYOUT
+    labels = [comparison.label(deficiency, severity, "AUTO") for deficiency in deficiencies]
+    _width, _height, tile_xy, _text_xy = sheet.layout(tile_size, labels, len(labels), 2)
+    width, height = tile_size
+    return [image[caption_h + y:caption_h + y + height, pad + x:pad + x + width] for x, y in tile_xy]
+
+
+def daltonlens_codes(normal_codes, simulator_name, deficiency, severity=1.0):
+    from daltonlens import simulate
+
+    simulator = getattr(simulate, simulator_name)()
+    linear = codes_to_linear(normal_codes).astype(np.float32)
+    simulated = simulator._simulate_cvd_linear_rgb(linear, simulate.Deficiency[deficiency], severity)
+    return srgb_code(simulated)
+
+
+def test_colour_blindness_figure_panels_are_the_simulations_of_the_normal_panel(figures):
+    module, out = figures
+    image = load(out, "colour_blindness")
+    normal, deutan, tritan = sheet_tiles(image, module, (None, "DEUTAN", "TRITAN"), 1.0, (320, 180))
+    assert np.abs(deutan - normal).max() > 50  # the panels differ
+    assert np.abs(deutan - daltonlens_codes(normal, "Simulator_Vienot1999", "DEUTAN")).max() <= TOLERANCE_CVD_CODES
+    tritan_error = np.abs(tritan - daltonlens_codes(normal, "Simulator_Brettel1997", "TRITAN")).max(axis=-1)
+    assert np.mean(tritan_error <= TOLERANCE_CVD_CODES) >= SHARE_TRITAN_WITHIN_TOLERANCE
+
+
+SEVERITIES = (0.0, 0.25, 0.5, 0.75, 1.0)
+
+
+def machado_codes(normal_codes, deficiency, severity):
+    """Machado 2009's published table (as DaltonLens holds it, steps 0.0, 0.1 ... 1.0),
+    interpolated linearly between its two neighbouring steps. DaltonLens 0.1.5's own
+    interpolation weighs the upper step by (severity - step) instead of 10 (severity - step):
+    at 0.25 it is 7 codes off on the demo render, so it is not used."""
+    from daltonlens import simulate
+
+    table = simulate.machado_2009_matrices[simulate.Deficiency[deficiency]]
+    lower = min(int(math.floor(severity * 10)), 9)
+    weight = severity * 10 - lower
+    matrix = (1 - weight) * np.asarray(table[lower]) + weight * np.asarray(table[lower + 1])
+    return srgb_code(codes_to_linear(normal_codes) @ matrix.T)
+
+
+def test_severity_figure_panels_are_machado_then_vienot(figures):
+    module, out = figures
+    image = load(out, "severity")
+    size = (192, 108)
+    normal = panel(module, image, 0, 5, size)
+    for row, deficiency in enumerate(("PROTAN", "DEUTAN")):
+        for column, severity in enumerate(SEVERITIES):
+            codes = panel(module, image, row * 5 + column, 5, size)
+            expected = (daltonlens_codes(normal, "Simulator_Vienot1999", deficiency) if severity == 1.0
+                        else machado_codes(normal, deficiency, severity))
+            assert np.abs(codes - expected).max() <= TOLERANCE_CVD_CODES, (deficiency, severity)
+
+
+# -- light colours from spectra ------------------------------------------------------------------------
+def planck(wavelengths_nm, temperature):
+    metres = wavelengths_nm * 1e-9
+    c2 = 1.4387769e-2  # h c / k in m K
+    return 1.0 / (metres ** 5 * (np.exp(c2 / (metres * temperature)) - 1.0))
+
+
+XYZ_TO_LINEAR_SRGB = np.array([[3.2406, -1.5372, -0.4986], [-0.9689, 1.8758, 0.0415], [0.0557, -0.2040, 1.0570]])
+
+
+def light_colour_codes(source):
+    """A spectrum summed against the CIE 1931 2-degree tables at 1 nm, no adaptation, negative
+    components clipped, the largest made 1, as 8-bit sRGB codes."""
+    colour = colour_science.import_colour()
+    cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
+    wavelengths = np.arange(380.0, 781.0)
+    tables = np.stack([np.interp(wavelengths, cmfs.wavelengths, cmfs.values[:, i]) for i in range(3)], axis=-1)
+    if "temperature" in source:
+        spectrum = planck(wavelengths, source["temperature"])
+    else:
+        sd = colour.SDS_ILLUMINANTS[source["illuminant"]]
+        spectrum = np.interp(wavelengths, sd.wavelengths, sd.values)
+    linear = np.clip(XYZ_TO_LINEAR_SRGB @ (spectrum @ tables), 0.0, None)
+    return srgb_code(linear / linear.max())
+
+
+def test_light_colour_swatches_are_the_spectra_colours(figures):
     module, out = figures
     image = load(out, "light_spectra")
     swatches = panel(module, image, 1, 1, size=(560, 300))
-    expected = {"Illuminant A (incandescent)": (255, 178, 100), "Blackbody 4000 K": (255, 211, 165),
-                "Blackbody 4500 K": (255, 222, 188)}
-    for index, (label, _source) in enumerate(module.LIGHT_SOURCES):
-        if label in expected:
-            assert tuple(swatches[6 + index * 28 + 11, 30]) == expected[label], label
+    sources = list(module.LIGHT_SOURCES) + [("The lecture's incandescent RGB", None)]
+    for index, (label, source) in enumerate(sources):
+        swatch = swatches[6 + index * 28 + 2:6 + index * 28 + 21, 10:59].reshape(-1, 3)
+        assert np.all(swatch == swatch[0]), label
+        expected = np.array((255, 220, 160)) if source is None else light_colour_codes(source)
+        assert np.abs(swatch[0] - expected).max() <= TOLERANCE_SPECTRUM_CODES, (label, swatch[0], expected)
+    # the caption's point: incandescent light (A) is redder than the lecture's (255, 220, 160)
+    assert light_colour_codes({"illuminant": "A"})[2] < 160 - 40
+
+
+# -- the chromaticity diagram --------------------------------------------------------------------------
+LINEAR_SRGB_TO_XYZ = np.array([[0.4124, 0.3576, 0.1805], [0.2126, 0.7152, 0.0722], [0.0193, 0.1192, 0.9505]])
+AXES_CODE, LOCUS_CODE = 140, 230  # the diagram's axes (0.55) and spectral locus (0.9)
+
+
+def diagram_mapping(diagram):
+    """(column of x = 0, row of y = 0, pixels per unit) read off the drawn axes and grid."""
+    axes = np.all(diagram == AXES_CODE, axis=-1)
+    column0 = int(np.nonzero(axes.sum(axis=0) > diagram.shape[0] // 2)[0][0])
+    row0 = int(np.nonzero(axes.sum(axis=1) > diagram.shape[1] // 2)[0][-1])
+    grid = np.nonzero(np.all(diagram[row0 - 5] == 51, axis=-1))[0]  # the grid's x = 0.1, 0.2 ...
+    return column0, row0, (grid[0] - column0) / 0.1
+
+
+def test_chromaticity_figure_plots_the_render_pixels_at_their_xy(figures):
+    module, out = figures
+    image = load(out, "chromaticity")
+    pad, label_h, caption_h = module.LAYOUT
+    width = (image.shape[1] - 3 * pad) // 2
+    height = image.shape[0] - caption_h - label_h - 2 * pad
+    render = panel(module, image, 0, 2, (width, height))[:180, :320]
+    diagram = panel(module, image, 1, 2, (width, height))
+    column0, row0, scale = diagram_mapping(diagram)
+    assert scale == 560.0
+
+    def at(x, y):
+        return diagram[int(round(row0 - y * scale)), int(round(column0 + x * scale))]
+
+    assert np.all(at(0.3127, 0.3290) == 255)  # D65's white disc
+    for primary in ((0.64, 0.33), (0.30, 0.60), (0.15, 0.06)):  # the sRGB gamut's black corners
+        assert np.all(at(*primary) == 0), primary
+    assert np.all(at(0.0743, 0.8338) == LOCUS_CODE)  # the locus at 520 nm (CIE 1931 tables)
+    assert np.all(at(0.7347, 0.2653) == LOCUS_CODE)  # and at 700 nm
+    xyz = codes_to_linear(render.reshape(-1, 3)) @ LINEAR_SRGB_TO_XYZ.T
+    total = xyz.sum(axis=1)
+    xy = xyz[total > 0, :2] / total[total > 0, None]
+    columns = column0 + xy[:, 0] * scale
+    rows = row0 - xy[:, 1] * scale
+    clear_of_white_point = np.hypot(columns - (column0 + 0.3127 * scale), rows - (row0 - 0.3290 * scale)) > 6
+    drawn = diagram[np.round(rows).astype(int), np.round(columns).astype(int)].min(axis=-1)[clear_of_white_point]
+    assert np.mean(drawn >= POINT_MIN_CODE) >= SHARE_POINTS_ON_DIAGRAM
