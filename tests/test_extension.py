@@ -2,11 +2,13 @@
 and a clean register/unregister cycle."""
 
 import json
+import math
 import os
 import re
 import subprocess
 import zipfile
 
+import numpy as np
 import pytest
 
 import helpers
@@ -14,6 +16,9 @@ from tools import build_extension
 
 PLATFORMS = ("linux_x64", "windows_x64", "macos_arm64", "macos_x64")
 PYTHONS = ("cp311", "cp313", "cp314")  # 4.5/5.0, official 5.1+ builds, Debian's 5.2
+# The installed extension's render (a 32-bit EXR) against the closed form: measured 4.3e-8
+# (float32 rounding in Cycles' node maths, values near 0.5 whose ULP is 6e-8).
+TOLERANCE_INSTALLED_RENDER = 1e-6
 
 
 @pytest.fixture(scope="module")
@@ -63,7 +68,16 @@ def test_installed_zip_works_with_its_bundled_colour_science(zips, tmp_path):
     report = json.loads(result.stdout.split("REPORT", 1)[1].splitlines()[0])
     assert report["module"] == "bl_ext.user_default.shading_lab"
     assert report["colour_file"].startswith(str(tmp_path / "user")), report
-    assert report["pixel"][0] > 0.1
+    # tests/scripts/install_and_use.py: a plane (n = z) seen by an orthographic camera (v = z),
+    # one sun turned 60 degrees about X (n.l = cos 60, n.h = cos 30); L = ka Ia + kd I n.l +
+    # ks I (n.h)^p + emission on every pixel.
+    ka, ia, kd, ks, emission = (np.array(c) for c in ((0.1, 0.2, 0.3), (1.0, 0.9, 0.8), (0.5, 0.4, 0.3),
+                                                        (0.2, 0.3, 0.4), (0.05, 0.0, 0.1)))
+    sun = np.array((1.0, 0.8, 0.6))
+    expected = ka * ia + kd * sun * math.cos(math.radians(60)) + ks * sun * math.cos(math.radians(30)) ** 8 + emission
+    pixels = np.array(report["pixels"])
+    assert pixels.shape == (8, 8, 3)
+    assert np.abs(pixels - expected).max() <= TOLERANCE_INSTALLED_RENDER, (np.abs(pixels - expected).max(), expected)
 
 
 def test_enable_disable_cycle_leaves_nothing_behind():

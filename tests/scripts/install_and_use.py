@@ -26,9 +26,14 @@ colour = sys.modules["colour"]
 bpy.ops.wm.read_homefile(use_factory_startup=True, use_empty=True)
 scene = bpy.context.scene
 helpers.exact_cycles(scene, 8, 8)
-helpers.add_camera(scene, (0.0, 0.0, 5.0))
-helpers.add_sphere(scene, api.blinn_phong_material(scene=scene), radius=1.5)
-helpers.add_light(scene, "SUN")
+# A plane facing an orthographic camera, lit by one sun turned 60 degrees about X: every pixel
+# sees the same n.l and n.h (the test knows them in closed form).
+helpers.add_camera(scene, (0.0, 0.0, 5.0), ortho_scale=2.0)
+material = api.blinn_phong_material(scene=scene, ambient=(0.1, 0.2, 0.3), ambient_light=(1.0, 0.9, 0.8),
+                                    diffuse=(0.5, 0.4, 0.3), specular=(0.2, 0.3, 0.4), shininess=8.0,
+                                    emission=(0.05, 0.0, 0.1))
+helpers.add_plane(scene, material, size=4.0)
+helpers.add_light(scene, "SUN", rotation=(helpers.radians(60.0), 0.0, 0.0), color=(1.0, 0.8, 0.6))
 pixels, _ = helpers.render(scene, pathlib.Path(output).stem)
 print("REPORT" + json.dumps({"module": api.__name__.rsplit(".", 1)[0], "colour_file": colour.__file__,
-                             "pixel": pixels[4, 4].tolist()}))
+                             "pixels": pixels[..., :3].tolist()}))
