@@ -199,40 +199,48 @@ def test_terms_figure_panels_are_each_term_and_their_sum(figures):
 
 EXPONENTS = (1, 8, 32, 128, 512)
 QUARTER = 0.25  # the lobe's level measured: its half maximum is hidden where the sum clips at 255
+HALF_VECTOR = unit(np.array([0.0, 0.0, 1.0]) + sun_direction(SUN_FROM_RIGHT))  # 40 degrees, in XZ
+PEAK_COLUMN = int(HALF_VECTOR[0] / 2.4 * PANEL_SIZE[0] + PANEL_SIZE[0] / 2)  # where n = h (and r = v)
+PIXEL = 2.4 / PANEL_SIZE[0]
 
 
-def highlight_quarter_radius_closed_form(p, x):
-    """On the image column at x, the height y above the highlight's peak where (n.h)^p = 1/4,
-    for the sun from the right (h at 40 degrees from the view axis, in the XZ plane)."""
-    h = unit(np.array([0.0, 0.0, 1.0]) + sun_direction(SUN_FROM_RIGHT))
-    z = (QUARTER ** (1 / p) - x * h[0]) / h[2]  # n.h = x h_x + z h_z
+def quarter_radius_closed_form(p, phong=False):
+    """On the image column PEAK_COLUMN (at x), the height y above the highlight's peak where
+    the lobe is 1/4: (n.h)^p with n.h = x h_x + z h_z, or (r.v)^p with r.v = 2 (n.l) z - l_z."""
+    x = unit_sphere_seen_from_above(*PANEL_SIZE, 2.4)[0][0, PEAK_COLUMN, 0]
+    cosine = QUARTER ** (1 / p)
+    if phong:  # 2 (x l_x + z l_z) z - l_z = cosine: a quadratic in z
+        lx, _, lz = sun_direction(SUN_FROM_RIGHT)
+        z = (-2 * x * lx + math.sqrt(4 * x * x * lx * lx + 8 * lz * (lz + cosine))) / (4 * lz)
+    else:
+        z = (cosine - x * HALF_VECTOR[0]) / HALF_VECTOR[2]
     return math.sqrt(1.0 - x * x - z * z)
+
+
+def quarter_radius_measured(codes, specular):
+    """The same height read off a panel: the lobe is the decoded red channel less the closed
+    form's ambient and diffuse, over ks, interpolated between the two rows around 1/4."""
+    normals = unit_sphere_seen_from_above(*PANEL_SIZE, 2.4)[0]
+    without_lobe = lecture_sphere_expected(terms=("AMBIENT", "DIFFUSE"))[0][:, PEAK_COLUMN, 0]
+    lobe = (codes_to_linear(codes[:, PEAK_COLUMN, 0]) - without_lobe) / specular
+    peak = PANEL_SIZE[1] // 2  # the peak is at y = 0: h lies in the XZ plane
+    above = np.nonzero(lobe[:peak] < QUARTER)[0][-1]  # the last row above the peak below 1/4
+    assert codes[above, PEAK_COLUMN, 0] < 255 and codes[above + 1, PEAK_COLUMN, 0] < 255, "clipped"
+    fraction = (QUARTER - lobe[above]) / (lobe[above + 1] - lobe[above])
+    return normals[above, PEAK_COLUMN, 1] - fraction * PIXEL
 
 
 def test_exponent_figure_highlight_shrinks_as_the_formula_says(figures):
     module, out = figures
     image = load(out, "exponent")
-    normals, _inside = unit_sphere_seen_from_above(*PANEL_SIZE, 2.4)
-    h = unit(np.array([0.0, 0.0, 1.0]) + sun_direction(SUN_FROM_RIGHT))
-    column = int(h[0] / 2.4 * PANEL_SIZE[0] + PANEL_SIZE[0] / 2)  # through the highlight's peak
-    x = normals[0, column, 0]
-    pixel = 2.4 / PANEL_SIZE[0]
     for index, p in enumerate(EXPONENTS):
         codes = panel(module, image, index, 5)
         expected, inside = lecture_sphere_expected(shininess=float(p), specular=(0.8,) * 3)
         assert_matches_closed_form(codes, srgb_code(expected), inside, f"p = {p}")
         if p == 1:
             continue  # (n.h)^1 = 1/4 lies beyond the visible hemisphere on that column
-        # the lobe (n.h)^p read back: the decoded red channel less ambient and diffuse, over ks
-        without_lobe = lecture_sphere_expected(terms=("AMBIENT", "DIFFUSE"))[0][:, column, 0]
-        lobe = (codes_to_linear(codes[:, column, 0]) - without_lobe) / 0.8
-        peak = PANEL_SIZE[1] // 2  # the peak is at y = 0: h lies in the XZ plane
-        above = np.nonzero(lobe[:peak] < QUARTER)[0][-1]  # the last row above the peak below 1/4
-        fraction = (QUARTER - lobe[above]) / (lobe[above + 1] - lobe[above])
-        assert codes[above, column, 0] < 255 and codes[above + 1, column, 0] < 255, p
-        measured_y = normals[above, column, 1] - fraction * pixel
-        expected_y = highlight_quarter_radius_closed_form(p, x)
-        assert abs(measured_y - expected_y) / pixel <= TOLERANCE_HIGHLIGHT_RADIUS_PIXELS, (p, measured_y, expected_y)
+        error = (quarter_radius_measured(codes, 0.8) - quarter_radius_closed_form(p)) / PIXEL
+        assert abs(error) <= TOLERANCE_HIGHLIGHT_RADIUS_PIXELS, (p, error)
 
 
 def test_coloured_lights_figure_adds_three_suns_per_channel(figures):
@@ -250,8 +258,12 @@ def test_phong_figure_has_the_phong_and_blinn_phong_lobes(figures):
     module, out = figures
     image = load(out, "phong_vs_blinn_phong")
     for index, material in enumerate((dict(phong=True, shininess=16.0), dict(shininess=64.0))):
+        codes = panel(module, image, index, 2)
         expected, inside = lecture_sphere_expected(**material)
-        assert_matches_closed_form(panel(module, image, index, 2), srgb_code(expected), inside, material)
+        assert_matches_closed_form(codes, srgb_code(expected), inside, material)
+        error = (quarter_radius_measured(codes, 0.5) - quarter_radius_closed_form(material["shininess"],
+                                                                                  material.get("phong", False))) / PIXEL
+        assert abs(error) <= TOLERANCE_HIGHLIGHT_RADIUS_PIXELS, (material, error)
 
 
 def test_gamma_shading_figure_shades_encoded_colours_and_shows_them_unencoded(figures):
@@ -474,11 +486,17 @@ def light_colour_codes(source):
     return srgb_code(linear / linear.max())
 
 
+LIGHT_SOURCES = (("Illuminant A (incandescent)", dict(illuminant="A")), ("Blackbody 4000 K", dict(temperature=4000)),
+                 ("Blackbody 4500 K", dict(temperature=4500)), ("FL2 (fluorescent)", dict(illuminant="FL2")),
+                 ("D65 (daylight)", dict(illuminant="D65")))  # what each swatch's label says it is
+
+
 def test_light_colour_swatches_are_the_spectra_colours(figures):
     module, out = figures
     image = load(out, "light_spectra")
     swatches = panel(module, image, 1, 1, size=(560, 300))
-    sources = list(module.LIGHT_SOURCES) + [("The lecture's incandescent RGB", None)]
+    assert [label for label, _source in module.LIGHT_SOURCES] == [label for label, _source in LIGHT_SOURCES]
+    sources = list(LIGHT_SOURCES) + [("The lecture's incandescent RGB", None)]
     for index, (label, source) in enumerate(sources):
         swatch = swatches[6 + index * 28 + 2:6 + index * 28 + 21, 10:59].reshape(-1, 3)
         assert np.all(swatch == swatch[0]), label
