@@ -26,8 +26,8 @@ colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science"
 TOLERANCE_CODES = 1
 # Shaded spheres (8-16 samples spread over each pixel) against the closed form at the pixel
 # centre, away from the silhouette: measured at most 4 codes (at the terminator, where sRGB's
-# slope is steepest) and 0.16 codes on average; a wrong term, exponent or colour moves the mean
-# by far more (see tests/README.md for the mutations tried).
+# slope is steepest) and 0.16 codes on average. A wrong constant in the figure script fails
+# it: e.g. the terms figure's ka (0.15, 0.15, 0.25) gives 13 codes, p = 384 for 512 13 codes.
 TOLERANCE_SPHERE_MAX_CODES = 4
 TOLERANCE_SPHERE_MEAN_CODES = 0.25
 # The exponent figure's highlight radius at quarter maximum against the closed form: measured
