@@ -6,9 +6,15 @@ windowed Blender with tests/gui/drive_ui.py, which drives the UI and writes out/
 out/ui/report.json; the test asserts that report. On the bpy modules the same file holds
 `test_gui_is_run_by_make_test`, which fails if `make test` stopped running the 5.2 suite (so
 the GUI cannot silently drop out of CI); nothing is skipped.
+
+The screenshots are checked by their pixels: colour swatches against the sRGB codes of the
+values they show, sliders and selected buttons (Blender's default theme colours) by how far
+they are filled, the viewport's highlight against where the lecture's model puts it before and
+after the light moves, and the panel after Switch Back and Remove against the panel before.
 """
 
 import json
+import math
 import os
 import pathlib
 import shutil
@@ -16,6 +22,7 @@ import subprocess
 import time
 
 import bpy
+import numpy as np
 import pytest
 from scratch import scratch_dir
 
@@ -79,9 +86,180 @@ if IS_BINARY:
 
 
     def test_gui_screenshots_are_kept(gui_report):
+        """Every screenshot the README shows was written (04 and 09 are text: what they show
+        is checked through the data in the report, not their pixels)."""
+        assert set(gui_report["screenshots"]) >= set(SCREENSHOTS)
         for name in SCREENSHOTS:
-            path = OUT / f"{name}.png"
-            assert path.exists() and path.stat().st_size > 5000, path
+            assert screenshot_codes(name).shape[0] > 200, name
+
+
+    def test_gui_material_panels_show_the_material_values(gui_report):
+        """The user's Principled material before converting; after Convert and for a New
+        Blinn-Phong material, the Shading Lab panel's coefficients (the API's defaults), its
+        three terms on, Blinn-Phong and Classic units selected."""
+        before = screenshot_codes("00-material-before")
+        assert any(np.abs(np.array(colour) - srgb_codes(USER_BASE_COLOR)).max() <= TOLERANCE_SWATCH_CODES
+                   for colour in swatch_colours(before)), swatch_colours(before)
+        for name in ("01-material-panel", "10-new-material-panel"):
+            codes = screenshot_codes(name)
+            colours = swatch_colours(codes)
+            expected = [srgb_codes(value) for value in DEFAULT_COEFFICIENTS]
+            assert contains_in_order(colours, expected), (name, colours)
+            fills = widget_fills(codes)[-3:]  # Terms, Specular Model, Light Units: the panel's last rows
+            assert np.abs(np.array(fills) - (1.0, 0.5, 0.5)).max() <= TOLERANCE_FILL, (name, fills)
+
+
+    def test_gui_viewport_highlight_follows_the_moved_light(gui_report):
+        """The key light's highlight where the lecture's model puts it (n = h on the sphere),
+        before and after the light moves; the sphere itself stays where it was."""
+        before, after = (screenshot_codes(name) for name in ("02-viewport", "03-viewport-light-moved"))
+        sphere = red_sphere(before)
+        assert np.mean(sphere ^ red_sphere(after)) < SHARE_SILHOUETTE_CHANGED
+        rows, columns = np.nonzero(sphere)
+        centre = np.array([(columns.min() + columns.max() + 1) / 2, (rows.min() + rows.max() + 1) / 2])
+        radius = (columns.max() - columns.min() + rows.max() - rows.min() + 2) / 4
+        whiteness = after.min(axis=-1) - before.min(axis=-1)  # a highlight adds white
+        for sign, key in ((-1, "viewport_geometry_before"), (1, "viewport_geometry_after")):
+            change = sign * whiteness
+            highlight = sphere & (change > change[sphere].max() / 2)
+            rows, columns = np.nonzero(highlight)
+            measured = np.array([(columns.mean() - centre[0]) / radius, (centre[1] - rows.mean()) / radius])
+            expected = highlight_on_image(gui_report[key])
+            assert np.abs(measured - expected).max() <= TOLERANCE_HIGHLIGHT_RADII, (key, measured, expected)
+
+
+    def test_gui_color_pass_panels_show_its_settings(gui_report):
+        """Before the pass: no slider on the Render tab; with it, in the Render tab and the
+        compositor's sidebar: Severity full (Deuteranopia at 1.0), Split Position at 0.5."""
+        assert widget_fills(screenshot_codes("05-render-before")) == []
+        for name in ("06-color-pass-panel", "07-compositor-sidebar"):
+            fills = widget_fills(screenshot_codes(name))[-2:]  # the lowest: the pass's two sliders
+            assert np.abs(np.array(fills) - (1.0, 0.5)).max() <= TOLERANCE_FILL, (name, fills)
+
+
+    def test_gui_put_back_panel_equals_the_panel_before(gui_report):
+        """After Switch Back to Original and Remove Color Pass the Material tab is the one
+        before Convert, pixel for pixel, but for the material's preview icon (re-rendered)."""
+        before, put_back = (screenshot_codes(name) for name in ("00-material-before", "12-put-back"))
+        assert before.shape == put_back.shape
+        rows, columns = np.nonzero(np.any(before != put_back, axis=-1))
+        if len(rows):
+            assert rows.max() - rows.min() < ICON_PIXELS and columns.max() - columns.min() < ICON_PIXELS, (
+                rows.min(), rows.max(), columns.min(), columns.max())
+
+
+# -- reading the screenshots ---------------------------------------------------------------------------
+# Blender's default theme (5.2): a slider's fill and a selected button ("item", #4772B3) and a
+# slider's or unselected button's inside ("inner", #545454).
+THEME_ITEM = (71, 114, 179)
+THEME_INNER = (84, 84, 84)
+USER_BASE_COLOR = (0.2, 0.4, 0.8)  # drive_ui.build_scene's Principled material
+DEFAULT_COEFFICIENTS = ((0.1, 0.1, 0.1), (1.0, 1.0, 1.0), (0.8, 0.8, 0.8), (0.5, 0.5, 0.5), (0.0, 0.0, 0.0))
+# Colour swatches are drawn as the piecewise sRGB codes of their values: measured 0 codes.
+TOLERANCE_SWATCH_CODES = 1
+# A slider's or a two-button row's fill against its value: the fill's rounded end leaves it up
+# to 2.5 pixels short of half of 225 (measured 0.489-0.493 for 0.5).
+TOLERANCE_FILL = 0.015
+SWATCH_MIN_ROWS = 15  # a swatch is 19 rows tall at the default UI scale
+ICON_PIXELS = 20  # a list row's preview icon: 16 x 16 at the default UI scale
+# The viewport's key-light highlight (the centroid of where it adds or takes away white) against
+# the closed form, in sphere radii: measured 0.014 (the viewport's 2 samples, AgX).
+TOLERANCE_HIGHLIGHT_RADII = 0.05
+SHARE_SILHOUETTE_CHANGED = 0.01  # the sphere's outline in the two shots (measured 0.003: noise)
+
+
+def screenshot_codes(name):
+    """A screenshot's 8-bit codes (H, W, 3), row 0 at the top."""
+    image = bpy.data.images.load(str(OUT / f"{name}.png"), check_existing=False)
+    try:
+        width, height = image.size
+        pixels = np.empty(width * height * image.channels, dtype=np.float32)
+        image.pixels.foreach_get(pixels)
+    finally:
+        bpy.data.images.remove(image)
+    return np.round(pixels.reshape(height, width, -1)[::-1, :, :3] * 255).astype(int)
+
+
+def srgb_codes(linear):
+    linear = np.asarray(linear, dtype=float)
+    encoded = np.where(linear <= 0.0031308, 12.92 * linear, 1.055 * linear ** (1 / 2.4) - 0.055)
+    return np.floor(255 * encoded + 0.5)
+
+
+def swatch_colours(codes):
+    """Colours of the value column's flat fields top to bottom (runs of at least
+    SWATCH_MIN_ROWS identical pixels down the column two thirds across the editor)."""
+    column = codes[:, codes.shape[1] * 2 // 3]
+    colours, start = [], 0
+    for row in range(1, len(column) + 1):
+        if row == len(column) or np.any(column[row] != column[start]):
+            if row - start >= SWATCH_MIN_ROWS:
+                colours.append(tuple(int(c) for c in column[start]))
+            start = row
+    return colours
+
+
+def contains_in_order(colours, expected):
+    """Whether the expected colours appear among colours, consecutively and in this order."""
+    for first in range(len(colours) - len(expected) + 1):
+        if all(np.abs(np.array(colours[first + i]) - wanted).max() <= TOLERANCE_SWATCH_CODES
+               for i, wanted in enumerate(expected)):
+            return True
+    return False
+
+
+def widget_fills(codes):
+    """For each row of widgets holding the theme's item colour (a slider's fill, a selected
+    button), top to bottom: how much of the widget is filled, read two rows below the band's
+    top (above the text): the fill's width over the fill's and the inner part's after it."""
+    item = np.all(codes == THEME_ITEM, axis=-1)
+    inner = np.all(codes == THEME_INNER, axis=-1)
+    rows = np.nonzero(item.sum(axis=1) > 20)[0]
+    fills = []
+    for band in np.split(rows, np.nonzero(np.diff(rows) > 1)[0] + 1) if len(rows) else []:
+        row = band[0] + 2
+        filled = np.nonzero(item[row])[0]
+        start, end = filled.min(), filled.max()
+        rest = np.nonzero(inner[row, end + 1:])[0]
+        # the inner part must follow the fill (allowing the fill's anti-aliased edge)
+        widget_end = end + 1 + rest.max() if len(rest) and rest.min() <= 3 else end
+        fills.append((end - start + 1) / (widget_end - start + 1))
+    return fills
+
+
+def red_sphere(codes):
+    """The viewport's red Plastic sphere (Rendered shading), without the header and toolbar."""
+    mask = (codes[..., 0] > 25) & (codes[..., 0] > codes[..., 1] + 15)
+    mask[:70] = False
+    mask[:, :70] = False
+    return mask
+
+
+def highlight_on_image(geometry):
+    """Where (n.h)^p peaks on the sphere seen by the camera, relative to the sphere's image
+    centre in sphere image radii (x right, y up): n = h = normalize(v + l), found by iterating."""
+    matrix = np.array(geometry["camera"])
+    camera, right, up, backward = matrix[:3, 3], matrix[:3, 0], matrix[:3, 1], matrix[:3, 2]
+    centre, radius = np.array(geometry["sphere_centre"]), geometry["sphere_radius"]
+    light = np.array(geometry["key_light"])
+    normal = unit(camera - centre)
+    for _ in range(100):
+        point = centre + radius * normal
+        normal = unit(unit(camera - point) + unit(light - point))
+    point = centre + radius * normal
+
+    def image_plane(position):
+        offset = position - camera
+        depth = -offset @ backward
+        return np.array([offset @ right, offset @ up]) / depth
+
+    distance = np.linalg.norm(centre - camera)
+    radius_on_plane = radius / math.sqrt(distance ** 2 - radius ** 2)  # the silhouette's
+    return (image_plane(point) - image_plane(centre)) / radius_on_plane
+
+
+def unit(vector):
+    return vector / np.linalg.norm(vector)
 
 
 def test_gui_is_run_by_make_test():

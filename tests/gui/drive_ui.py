@@ -245,8 +245,19 @@ def step_preset():
                   menu_idname="SHADING_LAB_MT_material_presets")
 
 
+def viewport_geometry():
+    """What the viewport's camera view shows, for the test's closed-form highlight: the
+    camera's world matrix, the key light's position and the sphere's centre and radius."""
+    scene = bpy.context.scene
+    sphere = bpy.data.objects["Sphere"]
+    return {"camera": [list(row) for row in scene.camera.matrix_world],
+            "key_light": list(bpy.data.objects["Key Light"].matrix_world.translation),
+            "sphere_centre": list(sphere.matrix_world.translation), "sphere_radius": max(sphere.dimensions) / 2}
+
+
 def step_viewport_before_move():
     REPORT["viewport_before"] = str(screenshot("02-viewport", "VIEW_3D"))
+    REPORT["viewport_geometry_before"] = viewport_geometry()
 
 
 def step_move_light():
@@ -257,6 +268,7 @@ def step_move_light():
 
 def step_viewport_after_move():
     path = screenshot("03-viewport-light-moved", "VIEW_3D")
+    REPORT["viewport_geometry_after"] = viewport_geometry()
     check("The material follows the moved light (the viewport changed)",
           image_differs(path, REPORT["viewport_before"]) > 500)
 
