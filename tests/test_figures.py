@@ -25,10 +25,11 @@ colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science"
 # Flat emission patches at 1 sample: the code is exact up to rounding.
 TOLERANCE_CODES = 1
 # Shaded spheres (8-16 samples spread over each pixel) against the closed form at the pixel
-# centre, away from the silhouette: measured at most 4 codes (at the terminator, where sRGB's
-# slope is steepest) and 0.16 codes on average. A wrong constant in the figure script fails
-# it: e.g. the terms figure's ka (0.15, 0.15, 0.25) gives 13 codes, p = 384 for 512 13 codes.
-TOLERANCE_SPHERE_MAX_CODES = 4
+# centre, away from the silhouette: measured at most 4 codes on 5.0 and 5 on 4.5 (on the
+# diffuse panels' terminator, where sRGB's slope is 13x its mid-grey slope) and 0.16 codes on
+# average. A wrong constant in the figure script fails it: e.g. the terms figure's ka
+# (0.15, 0.15, 0.25) gives 13 codes, p = 384 for 512 13 codes.
+TOLERANCE_SPHERE_MAX_CODES = 5
 TOLERANCE_SPHERE_MEAN_CODES = 0.25
 # The exponent figure's highlight radius at quarter maximum against the closed form: measured
 # at most 0.22 pixel (8 samples a pixel); p and p / 1.5 differ by 1.75 pixels or more.
