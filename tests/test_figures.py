@@ -109,6 +109,7 @@ def sun_direction(rotation_degrees):
 
 
 SUN_FROM_RIGHT = (0.0, 80.0, 0.0)  # lecture_figures.sun_from_right
+PANEL_SIZE = (256, 256)  # lecture_figures.PANEL
 
 
 def unit_sphere_seen_from_above(width, height, ortho_scale):
@@ -152,8 +153,6 @@ def lecture_sphere_expected(**material):
     return lecture_model(normals, np.array([0.0, 0.0, 1.0]), lights, **material), inside
 
 
-PANEL_SIZE = (256, 256)
-
 
 def assert_matches_closed_form(codes, expected_codes, inside, what):
     error = np.abs(codes - expected_codes)[inside]
@@ -162,15 +161,21 @@ def assert_matches_closed_form(codes, expected_codes, inside, what):
 
 
 def test_every_figure_sheet_and_index_are_written(figures):
+    """index.html shows every figure; the contact sheet is every figure stacked, as written
+    (none is wider than the sheet's 1400 pixels, so none is scaled)."""
     module, out = figures
     assert module.PANEL == PANEL_SIZE
     index = (out / "index.html").read_text()
+    contact_sheet = load(out, "contact_sheet")
+    assert contact_sheet.shape[1] == 1400
+    top = 0
     for name, _make in module.FIGURES:
-        assert (out / f"{name}.png").exists(), name
         assert f'src="{name}.png"' in index
-    sheet_image = load(out, "contact_sheet")
-    assert sheet_image.shape[1] == 1400
-    assert sheet_image.shape[0] > 1000
+        image = load(out, name)
+        height, width = image.shape[:2]
+        assert width <= 1400 and np.array_equal(contact_sheet[top:top + height, :width], image), name
+        top += height
+    assert top == contact_sheet.shape[0]
 
 
 def test_ambient_figure_unlit_side_is_ka_ia(figures):
