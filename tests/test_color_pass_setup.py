@@ -17,8 +17,9 @@ from conftest import PACKAGE
 compat = importlib.import_module(f"{PACKAGE}.addon.compat")
 
 
-def user_compositor(scene):
-    """A compositor set up by the user: Render Layers -> Glare -> Color Balance -> output."""
+def user_compositor(scene, *, effects=True):
+    """A compositor set up by the user: Render Layers -> Glare -> Color Balance -> output
+    (effects=False: Render Layers -> output)."""
     if compat.IS_5:
         tree = bpy.data.node_groups.new("My Compositor", "CompositorNodeTree")
         tree.interface.new_socket("Image", in_out="OUTPUT", socket_type="NodeSocketColor")
@@ -30,6 +31,9 @@ def user_compositor(scene):
         tree.nodes.clear()
         output = tree.nodes.new("CompositorNodeComposite")
     layers = tree.nodes.new("CompositorNodeRLayers")
+    if not effects:
+        tree.links.new(layers.outputs["Image"], output.inputs[0])
+        return tree
     glare = tree.nodes.new("CompositorNodeGlare")
     balance = tree.nodes.new("CompositorNodeColorBalance")
     glare.location, balance.location, output.location = (200, 0), (400, 0), (600, 0)
