@@ -13,6 +13,9 @@ colour = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science").import
 compat = importlib.import_module(f"{PACKAGE}.addon.compat")
 
 TOLERANCE_CODES = 1
+"""The pass's 8-bit codes against the contract in float64: measured 1 code at a few channel values
+(at most 3 of 1536) in half the modes, 0 in the rest, on 4.5.17, 5.0.1 and 5.2.2: the compositor
+evaluates in float32, which moves values within about 1e-6 of a half code to the other side."""
 WIDTH, HEIGHT = 32, 16
 
 

@@ -17,7 +17,11 @@ srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
 colour = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science").import_colour()
 
 TOLERANCE_CODES = 1
-TOLERANCE_LINEAR = 1e-5
+"""8-bit codes against a float64 model: measured 1 code at up to 9 of 4352 colours (float32 in the
+compositor at half-code boundaries), 0 on the greys, on 4.5.17, 5.0.1 and 5.2.2."""
+TOLERANCE_LINEAR = 1e-6
+"""EXR values against the float64 numpy model: measured 1.8e-7 (4.5.17, 5.0.1) and 2.4e-7
+(5.2.2), a few float32 rounding steps of the 3x3 products."""
 WIDTH, HEIGHT = 68, 64  # 4096 cube colours + 256 greys
 MACHADO_NAMES = {"PROTAN": "Protanomaly", "DEUTAN": "Deuteranomaly", "TRITAN": "Tritanomaly"}
 
