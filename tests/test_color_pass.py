@@ -112,11 +112,15 @@ def api_defaults():
     return dict(encoding="SRGB", storage_bits=0, storage_encoding="SRGB")
 
 
+SPLIT = 0.25
+"""Off the middle, so a split mirrored left to right shows."""
+
+
 def test_split_comparison(api, scene):
     rgb = helpers.known_colors_scene(scene, known_linear_colors())
-    api.color_pass(scene, encoding="LINEAR", compare=0.5)
+    api.color_pass(scene, encoding="LINEAR", compare=SPLIT)
     codes, _ = helpers.render_codes(scene, "split")
-    margin = 2  # the split line's own pixels
-    left, right = slice(0, WIDTH // 2 - margin), slice(WIDTH // 2 + margin, WIDTH)
+    margin, line = 2, round(WIDTH * SPLIT)  # margin: the split line's own pixels
+    left, right = slice(0, line - margin), slice(line + margin, WIDTH)
     assert_codes(codes[:, left], contract(rgb[:, left]), "left of the split: without the pass")
     assert_codes(codes[:, right], contract(rgb[:, right], encoding="LINEAR"), "right: with the pass")
