@@ -25,8 +25,8 @@ SRGB_DISPLAY_VIEWS = ("Standard", "Khronos PBR Neutral", "AgX", "Filmic", "Filmi
 REPRODUCED_VIEWS = SRGB_DISPLAY_VIEWS if compat.IS_5 else ("Standard", "AgX", "Filmic", "Khronos PBR Neutral")
 """README: "Blender 4.5 can reproduce only the Standard, AgX, Filmic and Khronos PBR Neutral views
 without looks in the compositor; anything else is refused"; 5.x's Convert to Display does every view."""
-A_LOOK = {"AgX": "AgX - Punchy", "False Color": "False Color - Punchy", "ACES 1.3": "ACES 1.3 - Reference Gamut Compression",
-          "ACES 2.0": "ACES 2.0 - Reference Gamut Compression"}
+A_LOOK = {"AgX": "AgX - Punchy", "False Color": "False Color - Punchy",
+          "ACES 1.3": "ACES 1.3 - Reference Gamut Compression", "ACES 2.0": "ACES 2.0 - Reference Gamut Compression"}
 """A look of each view (the others offer the shared contrast looks)."""
 SHARED_LOOK = "High Contrast"
 
@@ -36,11 +36,13 @@ and gamma differ)."""
 VIEW_SETTINGS = [(0.0, 1.0), (1.0, 1.8), (-0.5, 0.6)]
 
 TOLERANCE_FORMULA_CODES = 1
-"""Blender's own Standard view with exposure and gamma against the formula in float64:
-measured 1 code (float32 rounding in OCIO at a few half-code boundaries)."""
+"""Blender's own Standard view with exposure and gamma against the formula in float64: measured
+1 code at up to 9 of 1536 channel values (exposure -0.5, gamma 0.6), the same on 4.5.17, 5.0.1 and
+5.2.2: OCIO's float32 moves values within about 1e-6 of a half code to the other side."""
 TOLERANCE_VIEW_CODES = 1
-"""The pass (SRGB mode) against Blender's own view: measured 1 code (the pass decodes the view's
-display values to linear and the Standard view encodes them again, in float32)."""
+"""The pass against Blender's own view: measured 1 code at up to 9 of 1536 channel values, 0 on
+most views (the pass decodes the view's display values to linear and the Standard view encodes
+them again, in float32)."""
 TOLERANCE_FALSE_COLOR_CODES = 4
 """False Color's heat map is a 1D LUT of luminance with steep band edges, where the float32
 differences between Blender's display processor and the pass's Convert to Display move a few
