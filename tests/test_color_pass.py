@@ -13,6 +13,9 @@ colour = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science").import
 compat = importlib.import_module(f"{PACKAGE}.addon.compat")
 
 TOLERANCE_CODES = 1
+"""The pass's 8-bit codes against the contract in float64: measured 1 code at a few channel values
+(at most 3 of 1536) in half the modes, 0 in the rest, on 4.5.17, 5.0.1 and 5.2.2: the compositor
+evaluates in float32, which moves values within about 1e-6 of a half code to the other side."""
 WIDTH, HEIGHT = 32, 16
 
 
@@ -109,11 +112,15 @@ def api_defaults():
     return dict(encoding="SRGB", storage_bits=0, storage_encoding="SRGB")
 
 
+SPLIT = 0.25
+"""Off the middle, so a split mirrored left to right shows."""
+
+
 def test_split_comparison(api, scene):
     rgb = helpers.known_colors_scene(scene, known_linear_colors())
-    api.color_pass(scene, encoding="LINEAR", compare=0.5)
+    api.color_pass(scene, encoding="LINEAR", compare=SPLIT)
     codes, _ = helpers.render_codes(scene, "split")
-    margin = 2  # the split line's own pixels
-    left, right = slice(0, WIDTH // 2 - margin), slice(WIDTH // 2 + margin, WIDTH)
+    margin, line = 2, round(WIDTH * SPLIT)  # margin: the split line's own pixels
+    left, right = slice(0, line - margin), slice(line + margin, WIDTH)
     assert_codes(codes[:, left], contract(rgb[:, left]), "left of the split: without the pass")
     assert_codes(codes[:, right], contract(rgb[:, right], encoding="LINEAR"), "right: with the pass")
