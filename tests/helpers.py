@@ -125,6 +125,40 @@ def add_stage_light(scene, kind, **overrides):
     return add_light(scene, kind, **{**STAGE_LIGHTS[kind], **overrides})
 
 
+COLOURED_LIGHTS_MATERIAL = dict(ambient=(0.05, 0.02, 0.08), ambient_light=(0.9, 1.0, 0.6),
+                                diffuse=(0.7, 0.3, 0.2), specular=(0.3, 0.6, 0.9), shininess=20.0)
+"""The material the coloured-lights scenes use (every term visible, no channel saturated)."""
+
+COLOURED_LIGHTS = {
+    "SUN": dict(rotation=(0.5, -0.6, 0.0), color=(1.0, 0.8, 0.6), diffuse_factor=0.7),
+    "POINT": dict(location=(-2.0, 1.5, 2.0), color=(0.3, 0.5, 1.0), specular_factor=1.8),
+    "SPOT": dict(location=(1.0, -1.0, 3.0), rotation=(0.3, 0.2, 0.0), color=(0.2, 1.0, 0.4),
+                 spot_size=math.radians(50), spot_blend=0.2, diffuse_factor=1.3, specular_factor=0.4),
+    "AREA": dict(location=(-0.4, -1.6, 2.2), rotation=(0.7, -0.3, 0.0), color=(1.0, 0.45, 0.8),
+                 shape="RECTANGLE", size=0.8, size_y=0.3, diffuse_factor=0.9, specular_factor=1.2),
+}
+"""One light of each type, each its own colour and per-light factors; the area light's lobe
+edge (its plane) crosses the back plane."""
+assert set(COLOURED_LIGHTS) == set(LIGHT_TYPES)
+
+COLOURED_LIGHTS_CLASSIC = {
+    "POINT": dict(intensity=2.0, quadratic=0.1),
+    "SPOT": dict(intensity=1.5, linear=0.2),
+    "AREA": dict(intensity=1.8, constant=0.8, linear=0.1, quadratic=0.05),
+}
+"""Classic intensity and attenuation of the coloured lights (a sun has no attenuation)."""
+
+
+def add_coloured_lights(api, scene):
+    """One light of every type (COLOURED_LIGHTS, with COLOURED_LIGHTS_CLASSIC); {type: object}."""
+    lights = {}
+    for kind in LIGHT_TYPES:
+        lights[kind] = add_light(scene, kind, **COLOURED_LIGHTS[kind])
+        if kind in COLOURED_LIGHTS_CLASSIC:
+            api.set_classic_light(lights[kind], **COLOURED_LIGHTS_CLASSIC[kind])
+    return lights
+
+
 def add_light_ring(api, scene, count):
     """count lights on a ring above the stage, points and spots by turns, coloured around the
     hue circle; their classic intensities add up to 3.2."""

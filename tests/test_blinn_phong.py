@@ -14,19 +14,14 @@ import pytest
 import helpers
 from helpers import TOLERANCE_FLOAT32, TOLERANCE_HIGH_EXPONENT, assert_matches_reference, make, stage
 
-def test_one_sun(api, scene):
+@pytest.mark.parametrize("kind", helpers.LIGHT_TYPES)
+def test_one_light_of_each_type(api, scene, kind):
     stage(scene)
     make(api, scene)
-    helpers.add_light(scene, "SUN", rotation=(0.4, 0.7, 0.0))
-    assert_matches_reference(scene, {}, "sun")
-
-
-def test_point_light_with_attenuation(api, scene):
-    stage(scene)
-    make(api, scene)
-    light = helpers.add_light(scene, "POINT", location=(2.0, 1.0, 2.5))
-    api.set_classic_light(light, intensity=3.0, constant=0.5, linear=0.25, quadratic=0.125)
-    assert_matches_reference(scene, {}, "point")
+    light = helpers.add_stage_light(scene, kind)
+    if kind != "SUN":
+        api.set_classic_light(light, intensity=3.0, constant=0.5, linear=0.25, quadratic=0.125)
+    assert_matches_reference(scene, {}, f"one-{kind.lower()}")
 
 
 def test_spot_with_blend(api, scene):
@@ -38,27 +33,14 @@ def test_spot_with_blend(api, scene):
     assert (lit > 0.5).any() and (lit < 0.35).any(), "the cone edge should cross the frame"
 
 
-THREE_LIGHTS_MATERIAL = dict(ambient=(0.05, 0.02, 0.08), ambient_light=(0.9, 1.0, 0.6),
-                             diffuse=(0.7, 0.3, 0.2), specular=(0.3, 0.6, 0.9), shininess=20.0)
+COLOURED = helpers.COLOURED_LIGHTS_MATERIAL
 
 
-def three_lights(scene):
-    sun = helpers.add_light(scene, "SUN", rotation=(0.5, -0.6, 0.0), color=(1.0, 0.8, 0.6), diffuse_factor=0.7)
-    point = helpers.add_light(scene, "POINT", location=(-2.0, 1.5, 2.0), color=(0.3, 0.5, 1.0),
-                              specular_factor=1.8)
-    spot = helpers.add_light(scene, "SPOT", location=(1.0, -1.0, 3.0), rotation=(0.3, 0.2, 0.0),
-                             color=(0.2, 1.0, 0.4), spot_size=math.radians(50), spot_blend=0.2,
-                             diffuse_factor=1.3, specular_factor=0.4)
-    return sun, point, spot
-
-
-def test_three_coloured_lights_and_factors(api, scene):
+def test_coloured_lights_of_every_type_and_factors(api, scene):
     stage(scene)
-    make(api, scene, **THREE_LIGHTS_MATERIAL)
-    _sun, point, spot = three_lights(scene)
-    api.set_classic_light(point, intensity=2.0, quadratic=0.1)
-    api.set_classic_light(spot, intensity=1.5, linear=0.2)
-    assert_matches_reference(scene, THREE_LIGHTS_MATERIAL, "three-lights")
+    make(api, scene, **COLOURED)
+    helpers.add_coloured_lights(api, scene)
+    assert_matches_reference(scene, COLOURED, "coloured-lights")
 
 
 def test_parented_light(api, scene):
@@ -77,16 +59,16 @@ def test_parented_light(api, scene):
 def test_orthographic_camera(api, scene):
     stage(scene, ortho=True)
     make(api, scene)
-    three_lights(scene)
+    helpers.add_coloured_lights(api, scene)
     assert_matches_reference(scene, {}, "ortho")
 
 
 @pytest.mark.parametrize("terms", [("AMBIENT",), ("DIFFUSE",), ("SPECULAR",), ("AMBIENT", "SPECULAR")])
 def test_each_term(api, scene, terms):
     stage(scene)
-    keywords = dict(THREE_LIGHTS_MATERIAL, terms=terms)
+    keywords = dict(COLOURED, terms=terms)
     make(api, scene, **keywords)
-    three_lights(scene)
+    helpers.add_coloured_lights(api, scene)
     assert_matches_reference(scene, keywords, "terms-" + "-".join(terms))
 
 
@@ -106,9 +88,9 @@ SWITCHES = [
 @pytest.mark.parametrize("switch", SWITCHES, ids=lambda s: "-".join(f"{k}={v}" for k, v in s.items()))
 def test_every_switch(api, scene, switch):
     stage(scene)
-    keywords = dict(THREE_LIGHTS_MATERIAL, **switch)
+    keywords = dict(COLOURED, **switch)
     make(api, scene, **keywords)
-    three_lights(scene)
+    helpers.add_coloured_lights(api, scene)
     if switch.get("units") == "PHYSICAL":
         for light in scene.objects:
             if light.type == "LIGHT":
@@ -118,10 +100,12 @@ def test_every_switch(api, scene, switch):
 
 @pytest.mark.parametrize("shininess", [0.0, 1.0, 8.0, 32.0, 128.0, 1000.0])
 def test_shininess(api, scene, shininess):
+    """Every light type at once: each one's highlight at each exponent, in one render."""
     stage(scene)
     keywords = dict(shininess=shininess, specular=(0.9, 0.9, 0.9), diffuse=(0.2, 0.2, 0.2))
     make(api, scene, **keywords)
-    helpers.add_light(scene, "POINT", location=(1.5, 1.0, 3.0))
+    for kind in helpers.LIGHT_TYPES:
+        helpers.add_stage_light(scene, kind)
     tolerance = TOLERANCE_FLOAT32 if shininess <= 32 else TOLERANCE_HIGH_EXPONENT
     assert_matches_reference(scene, keywords, f"shininess-{shininess:g}", tolerance=tolerance)
 
@@ -129,8 +113,8 @@ def test_shininess(api, scene, shininess):
 @pytest.mark.parametrize("output", ["Ambient", "Diffuse", "Specular", "Color"])
 def test_term_outputs(api, scene, output):
     stage(scene)
-    material = make(api, scene, **THREE_LIGHTS_MATERIAL)
-    three_lights(scene)
+    material = make(api, scene, **COLOURED)
+    helpers.add_coloured_lights(api, scene)
     tree = material.node_tree
     group_node = next(node for node in tree.nodes if node.bl_idname == "ShaderNodeGroup")
     emission = tree.nodes.new("ShaderNodeEmission")
@@ -140,7 +124,7 @@ def test_term_outputs(api, scene, output):
     pixels, _ = helpers.render(scene, f"term-output-{output}")
     probes = helpers.probe(scene, f"term-output-{output}")
     bp = helpers.reference_model()
-    reference_material, options = helpers.reference_options(scene, THREE_LIGHTS_MATERIAL)
+    reference_material, options = helpers.reference_options(scene, COLOURED)
     reference = bp.shade(probes["Position"], probes["Normal"], probes["Incoming"], probes["Backfacing"],
                          [helpers.reference_light(o) for o in scene.objects if o.type == "LIGHT"],
                          reference_material, options)[output.lower()]

@@ -133,3 +133,21 @@ def test_linked_texture_and_normal_map(api, scene):
     assert error.max() <= TOLERANCE_FLOAT32 * max(1.0, np.abs(reference[hit]).max())
     assert np.ptp(kd[hit], axis=0).max() > 0.5, "the texture should vary across the sphere"
     assert np.abs(normal - probes["Normal"])[hit].max() > 0.05, "the bump should change the normal"
+
+
+def test_light_type_codes_are_what_blender_reports_for_every_type(api, scene):
+    """LIGHT_TYPE_CODES against Blender itself: the Light.type enum's values (its DNA values,
+    with a gap where the removed Hemi light was), and what the lights group's drivers put on
+    each light node's Type socket. Every type Blender offers is in helpers.LIGHT_TYPES."""
+    enum_values = {item.identifier: item.value for item in bpy.types.Light.bl_rna.properties["type"].enum_items}
+    assert set(enum_values) == set(helpers.LIGHT_TYPES) == set(bp_spec.LIGHT_TYPE_CODES)
+    for kind in helpers.LIGHT_TYPES:
+        helpers.add_stage_light(scene, kind, name=f"{kind} light")
+    material = api.blinn_phong_material(scene=scene)
+    helpers.add_sphere(scene, material)
+    scene.frame_set(scene.frame_current)  # evaluates the drivers
+    lights_tree = bpy.data.node_groups[bp_spec.LIGHTS_NAME]
+    driven = {node.label: node.inputs["Type"].default_value for node in lights_tree.nodes
+              if node.bl_idname == "ShaderNodeGroup"}
+    assert driven == {f"{kind} light": bp_spec.LIGHT_TYPE_CODES[kind] for kind in helpers.LIGHT_TYPES}
+    assert {kind: float(enum_values[kind]) for kind in helpers.LIGHT_TYPES} == bp_spec.LIGHT_TYPE_CODES
