@@ -31,12 +31,18 @@ def test_move_rename_recolour_add_hide_delete_exclude(api, scene):
     assert_matches_reference(scene, {}, "live-renamed")
 
     fill = helpers.add_light(scene, "SUN", name="Fill", rotation=(0.6, -0.3, 0.0), color=(0.3, 0.4, 1.0))
+    panel = helpers.add_stage_light(scene, "AREA", name="Panel", color=(1.0, 0.8, 0.3))
     assert_matches_reference(scene, {}, "live-added")
 
+    panel.rotation_euler = (0.6, -0.5, 0.0)  # the lobe follows the light's axis
+    panel.scale = (2.0, 0.5, 1.0)
+    assert_matches_reference(scene, {}, "live-area-turned")
+
     key.hide_render = True
-    assert_matches_reference(scene, {}, "live-hidden", lights=[fill])
+    assert_matches_reference(scene, {}, "live-hidden", lights=[fill, panel])
 
     bpy.data.objects.remove(key)
+    bpy.data.objects.remove(panel)
     assert_matches_reference(scene, {}, "live-deleted", lights=[fill])
 
     side = bpy.data.collections.new("Side lights")
@@ -51,14 +57,21 @@ def test_move_rename_recolour_add_hide_delete_exclude(api, scene):
     assert_matches_reference(scene, {}, "live-excluded", lights=[fill])
 
 
+TYPE_SEQUENCE = ("POINT", "SPOT", "AREA", "SUN", "POINT", "AREA", "POINT")
+"""The light's type, changed between renders: into every type and out of it again (AREA from
+and back to POINT, as the add-on's sync before each render must follow)."""
+assert set(TYPE_SEQUENCE) == set(helpers.LIGHT_TYPES)
+
+
 def test_type_change_and_animation(api, scene):
     stage(scene)
     make(api, scene)
-    light = helpers.add_light(scene, "POINT", location=(1.0, 1.0, 3.0))
-    assert_matches_reference(scene, {}, "type-point")
-    light.data.type = "SPOT"
-    light.data.spot_size = math.radians(60)
-    assert_matches_reference(scene, {}, "type-spot")
+    light = helpers.add_light(scene, "POINT", location=(1.0, 1.0, 3.0), rotation=(0.4, 0.3, 0.0))
+    for index, kind in enumerate(TYPE_SEQUENCE):
+        light.data.type = kind
+        if kind == "SPOT":
+            light.data.spot_size = math.radians(60)
+        assert_matches_reference(scene, {}, f"type-{index}-{kind.lower()}")
 
     light.location = (1.0, 1.0, 3.0)
     light.keyframe_insert("location", frame=1)
