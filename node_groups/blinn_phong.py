@@ -26,7 +26,9 @@ LA_SUN 1, LA_SPOT 2, LA_AREA 4; 3 was the removed Hemi light), not the enum's po
 # BSDF (colour kd) under the same light: sun c S cos / pi; point and spot c P cos / (4 pi^2 d^2).
 PHYSICAL_SCALE_SUN = 1.0 / math.pi
 PHYSICAL_SCALE_LOCAL = 1.0 / (4.0 * math.pi**2)
-# An area light of power P as a point source with a Lambertian (cosine) emission lobe.
+# Area: Cycles gives an area light of power P and area A the uniform radiance P / (pi A)
+# (kernel/light/area.h, eval_fac = invarea / pi), so from afar it is a point of intensity
+# P cos(theta) / pi: c P cos(theta) cos / (pi^2 d^2), whatever its shape, size or scale.
 PHYSICAL_SCALE_AREA = 1.0 / math.pi**2
 
 SHININESS_UI_MAX = 1024.0

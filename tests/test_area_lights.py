@@ -28,10 +28,10 @@ from test_physical_units import COLOR, diffuse_bsdf_material
 SHAPES = ("SQUARE", "RECTANGLE", "DISK", "ELLIPSE")
 
 AREA_LIGHTS = {
-    "SQUARE": dict(location=(1.6, 0.9, 2.6), rotation=(-0.3, 0.5, 0.2), size=0.25),
-    "RECTANGLE": dict(location=(-1.8, 0.4, 2.2), rotation=(0.2, -0.7, 0.0), size=2.0, size_y=0.4,
+    "SQUARE": dict(location=(2.0, 0.6, 0.4), rotation=(-0.3, 1.3, 0.2), size=0.25),
+    "RECTANGLE": dict(location=(-2.0, 0.3, 0.6), rotation=(0.2, -1.2, 0.0), size=2.0, size_y=0.4,
                       scale=(0.5, 3.0, 1.0)),
-    "DISK": dict(location=(0.2, -1.9, 2.0), rotation=(0.9, 0.1, 0.0), size=1.0, scale=(2.0, 2.0, 2.0)),
+    "DISK": dict(location=(0.2, -2.0, 0.5), rotation=(1.3, 0.1, 0.0), size=1.0, scale=(2.0, 2.0, 2.0)),
     "ELLIPSE": dict(location=(0.4, 1.8, 1.6), rotation=(-1.1, 0.0, 0.4), size=0.6, size_y=1.5,
                     scale=(1.0, 0.5, 4.0), parent_scale=(1.5, 0.6, 1.0)),
 }
@@ -86,13 +86,16 @@ def test_every_shape_size_rotation_and_scale_matches_the_model(api, scene, units
     probes = helpers.probe(scene, f"area-shapes-{units.lower()}-points")
     material, options = helpers.reference_options(scene, keywords)
     bare_points = []
+    bp = helpers.reference_model()
     for light in lights:
         description = helpers.reference_light(light)
+        lobe = bp.light_intensity(description, description.location - probes["Position"][hit], options)
+        assert (lobe > 0).any() and (lobe == 0).any(), f"{light.name}: its lobe's edge should cross the stage"
         description.kind = "POINT"
         if units == "PHYSICAL":  # a bare point of the same on-axis intensity P / pi^2
             description.power *= 4.0
         bare_points.append(description)
-    without_lobe = helpers.reference_model().shade(probes["Position"], probes["Normal"], probes["Incoming"],
+    without_lobe = bp.shade(probes["Position"], probes["Normal"], probes["Incoming"],
                                                    probes["Backfacing"], bare_points, material, options)["color"]
     assert np.abs(without_lobe - reference)[hit].max() > LOBE_VISIBLE, "the scene should show the lobes"
 

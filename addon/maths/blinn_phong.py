@@ -24,7 +24,9 @@ import numpy as np
 # light of power P radiates P / (4 pi) per steradian, so E = P cos / (4 pi d^2).
 SUN_RADIANCE_PER_STRENGTH = 1.0 / np.pi
 POINT_RADIANCE_PER_WATT = 1.0 / (4.0 * np.pi * np.pi)
-# An area light of power P approximated by a point source with a cosine lobe (P cos / pi per sr).
+# An area light of power P and area A is a uniform Lambertian emitter of radiance P / (pi A) in
+# Cycles; as a point source it has the intensity P cos(theta) / pi (theta from its -Z axis), so
+# E = P cos(theta) cos / (pi d^2). Exact from afar; tests/test_area_lights.py measures how near.
 AREA_RADIANCE_PER_WATT = 1.0 / (np.pi * np.pi)
 
 
