@@ -11,7 +11,10 @@ the PHYSICAL scale 1 / pi^2 (the node group's PHYSICAL_SCALE_AREA). Nearer, the 
 matters: the exact irradiance of a uniform polygon is Lambert's formula
 E = L / 2 sum_i gamma_i n.g_i (the angle each edge subtends at the point, times the cosine of
 its plane's normal g_i with the receiver's normal n), with which
-POINT_APPROXIMATION_ERROR below was measured. Spread: Cycles narrows the lobe for a spread below
+POINT_APPROXIMATION_ERROR below was measured: under a square of side s at height d the point
+model is off by at most 7.9% at d = 2 s, 3.5% at 3 s, 1.3% at 5 s, 0.31% at 10 s, 0.079% at
+20 s, about 0.31 (s / d)^2, so within 1% from d = 5.6 s on (and Cycles' render averages to the
+exact irradiance, test_cycles_diffuse_bsdf_is_the_exact_extended_light). Spread: Cycles narrows the lobe for a spread below
 180 degrees (``area_light_spread_attenuation``); the model ignores spread.
 """
 

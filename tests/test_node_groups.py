@@ -99,8 +99,8 @@ def test_linked_texture_and_normal_map(api, scene):
     material = make(api, scene, back_plane=False)
     sphere = next(obj for obj in scene.objects if obj.type == "MESH")
     sphere.data.uv_layers.new(name="UVMap")
-    helpers.add_light(scene, "SUN", rotation=(0.4, 0.6, 0.0))
-    helpers.add_light(scene, "POINT", location=(-2.0, 1.0, 3.0), color=(0.4, 0.6, 1.0))
+    for kind in helpers.LIGHT_TYPES:
+        helpers.add_stage_light(scene, kind)
     tree = material.node_tree
     group_node = next(node for node in tree.nodes if node.bl_idname == "ShaderNodeGroup")
     checker = tree.nodes.new("ShaderNodeTexChecker")
