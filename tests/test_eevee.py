@@ -8,7 +8,9 @@ silhouette are left out: there the two engines may cover a pixel by different su
 
 Where the difference comes from (docs/eevee.md): EEVEE's film is half float and, on Mesa
 llvmpipe, rounds toward zero (relative error up to 2^-10), and its positions and normals differ
-from Cycles' by about 1e-4. The measured worst case is below 2e-3 (p <= 32, L up to 2.5).
+from Cycles' by about 1e-4. So the test allows the film's one half ulp relative plus
+TOLERANCE_BEYOND_FILM: what the measured positions and normals add to it, which losing High
+Quality Normals exceeds in every case.
 """
 
 import importlib
@@ -24,11 +26,15 @@ import helpers
 sys.path.insert(0, str(helpers.SCRIPTS))
 import eevee_render  # noqa: E402
 
-TOLERANCE_EEVEE = 1e-2
-"""max |EEVEE - Cycles| on pixels away from silhouettes, for p <= 32 (the issue's requirement)."""
-
 HALF_FILM_RELATIVE = 2.0**-10
 """What the film alone may cost: one half-float ulp relative (llvmpipe rounds toward zero)."""
+
+TOLERANCE_BEYOND_FILM = 2.5e-4
+"""max over the compared pixels of |EEVEE - Cycles| - HALF_FILM_RELATIVE |Cycles|, every case
+(p <= 32, L up to 4.3): what EEVEE's positions and normals add to its film. Measured at most
+1.2e-4 (coloured-lights, the same on 4.5.17, 5.0.1 and 5.2.2; each case in docs/eevee.md), so
+a 2x margin. With High Quality Normals off it measures 5.3e-4 (many-lights) to 7.3e-3: that
+loss fails every case."""
 
 SILHOUETTE_JUMP = 0.3
 """A neighbour whose Cycles position is further than this (world units) is across an edge."""
@@ -118,10 +124,11 @@ def test_eevee_matches_cycles(api, scene, eevee_renders, report, record_property
     relative = float((error / np.maximum(np.abs(reference), 0.05)).max())
     film_bound = float((error - HALF_FILM_RELATIVE * np.abs(reference)).max())
     record_property("eevee_max_error", worst)
+    record_property("eevee_beyond_film", film_bound)
     report.append(f"{case:20s} max |EEVEE - Cycles| {worst:.2e}  (relative {relative:.1e}, beyond one "
                   f"half ulp {max(film_bound, 0.0):.1e}; {compared.sum()} pixels, Cycles max "
                   f"{reference.max():.2f}, EEVEE render {result['times'][case]:.1f} s)")
     assert reference.max() > 0.05, "the Cycles render should not be black"
-    assert worst <= TOLERANCE_EEVEE, (
-        f"{case}: max |EEVEE - Cycles| = {worst:.3g} > {TOLERANCE_EEVEE} on {compared.sum()} pixels "
-        f"away from silhouettes")
+    assert film_bound <= TOLERANCE_BEYOND_FILM, (
+        f"{case}: max |EEVEE - Cycles| - one half ulp = {film_bound:.3g} > {TOLERANCE_BEYOND_FILM} on "
+        f"{compared.sum()} pixels away from silhouettes (max |EEVEE - Cycles| {worst:.3g})")

@@ -12,8 +12,8 @@ scene linear) and OUT_DIR/report.json (Blender version, engine id, render times)
 a coarse and a fine part (CASE-probe-Normal-hi.exr, -lo.exr) so that the half-float film does
 not round them: value + OFFSET = (hi + lo / SPLIT) with hi a multiple of 1 / SPLIT.
 
---bench renders one scene once (sun + point + spot, perspective) with the named material and
-reports the time of that first render, shader compilation included (run it in a fresh process
+--bench renders one scene once (BENCH_CASE: sun + point + spot, perspective) with the named
+material and reports the time of that first render, shader compilation included (run it in a fresh process
 with Mesa's shader disk cache disabled for a cold figure).
 """
 
@@ -33,26 +33,30 @@ import helpers  # noqa: E402
 
 # -- The cases: the same scene for Cycles (in the test's process) and EEVEE (here) ----------------
 SPECULAR_MATERIAL = dict(specular=(0.9, 0.9, 0.9), diffuse=(0.2, 0.2, 0.2))
-THREE_LIGHTS_MATERIAL = dict(ambient=(0.05, 0.02, 0.08), ambient_light=(0.9, 1.0, 0.6),
-                             diffuse=(0.7, 0.3, 0.2), specular=(0.3, 0.6, 0.9), shininess=20.0)
+COLOURED = helpers.COLOURED_LIGHTS_MATERIAL
 
 CASES = {
     "sun-point": dict(lights="sun-point", material=dict(shininess=32.0)),
     "sun-point-ortho": dict(lights="sun-point", material=dict(shininess=32.0), ortho=True),
-    "three-lights": dict(lights="three", material=THREE_LIGHTS_MATERIAL),
-    "three-lights-ortho": dict(lights="three", material=THREE_LIGHTS_MATERIAL, ortho=True),
-    "shininess-1": dict(lights="point", material=dict(SPECULAR_MATERIAL, shininess=1.0)),
-    "shininess-8": dict(lights="point", material=dict(SPECULAR_MATERIAL, shininess=8.0)),
-    "shininess-32": dict(lights="point", material=dict(SPECULAR_MATERIAL, shininess=32.0)),
-    "shininess-32-ortho": dict(lights="point", material=dict(SPECULAR_MATERIAL, shininess=32.0), ortho=True),
+    "coloured-lights": dict(lights="coloured", material=COLOURED),
+    "coloured-lights-ortho": dict(lights="coloured", material=COLOURED, ortho=True),
+    "shininess-1": dict(lights="stage", material=dict(SPECULAR_MATERIAL, shininess=1.0)),
+    "shininess-8": dict(lights="stage", material=dict(SPECULAR_MATERIAL, shininess=8.0)),
+    "shininess-32": dict(lights="stage", material=dict(SPECULAR_MATERIAL, shininess=32.0)),
+    "shininess-32-ortho": dict(lights="stage", material=dict(SPECULAR_MATERIAL, shininess=32.0), ortho=True),
     "many-lights": dict(lights="many", material=dict(shininess=16.0)),
 }
+"""Every light type is in the coloured-lights and shininess cases (one light of each at once)."""
+
+BENCH_CASE = dict(lights="sun-point-spot", material=COLOURED)
+"""The benchmark's scene (bench/bench_eevee.py): the coloured lights without the area light."""
 
 
 def add_lights(api, scene, kind):
     """The lights of a case (the ones of tests/test_blinn_phong.py)."""
-    if kind == "point":
-        helpers.add_light(scene, "POINT", location=(1.5, 1.0, 3.0))
+    if kind == "stage":
+        for light_type in helpers.LIGHT_TYPES:
+            helpers.add_stage_light(scene, light_type)
         return
     if kind == "sun-point":
         helpers.add_light(scene, "SUN", rotation=(0.4, 0.7, 0.0), color=(1.0, 0.9, 0.8))
@@ -62,21 +66,21 @@ def add_lights(api, scene, kind):
     if kind == "many":  # 32 points and spots: as many Emission shaders and cones for EEVEE
         helpers.add_light_ring(api, scene, 32)
         return
-    assert kind == "three", kind
-    helpers.add_light(scene, "SUN", rotation=(0.5, -0.6, 0.0), color=(1.0, 0.8, 0.6), diffuse_factor=0.7)
-    point = helpers.add_light(scene, "POINT", location=(-2.0, 1.5, 2.0), color=(0.3, 0.5, 1.0),
-                              specular_factor=1.8)
-    spot = helpers.add_light(scene, "SPOT", location=(1.0, -1.0, 3.0), rotation=(0.3, 0.2, 0.0),
-                             color=(0.2, 1.0, 0.4), spot_size=math.radians(50), spot_blend=0.2,
-                             diffuse_factor=1.3, specular_factor=0.4)
-    api.set_classic_light(point, intensity=2.0, quadratic=0.1)
-    api.set_classic_light(spot, intensity=1.5, linear=0.2)
+    if kind == "coloured":
+        helpers.add_coloured_lights(api, scene)
+        return
+    assert kind == "sun-point-spot", kind
+    for light_type in ("SUN", "POINT", "SPOT"):
+        light = helpers.add_light(scene, light_type, **helpers.COLOURED_LIGHTS[light_type])
+        if light_type in helpers.COLOURED_LIGHTS_CLASSIC:
+            api.set_classic_light(light, **helpers.COLOURED_LIGHTS_CLASSIC[light_type])
 
 
 def build(api, scene, case, material=None):
-    """Build CASE (a key of CASES) in an empty scene with exact Cycles settings; return the
-    material keywords. material: a Material to use instead of a Blinn-Phong one (benchmarks)."""
-    spec = CASES[case]
+    """Build CASE (a key of CASES, or BENCH_CASE itself) in an empty scene with exact Cycles
+    settings; return the material keywords. material: a Material to use instead of a
+    Blinn-Phong one (benchmarks)."""
+    spec = case if isinstance(case, dict) else CASES[case]
     helpers.stage(scene, ortho=spec.get("ortho", False))
     add_lights(api, scene, spec["lights"])
     if material is None:
@@ -197,7 +201,7 @@ def bench(api, engine, out_dir, which):
         tree.links.new(emission.outputs[0], tree.nodes.new("ShaderNodeOutputMaterial").inputs["Surface"])
     else:
         assert which == "blinn_phong", which
-    build(api, scene, "three-lights", material)
+    build(api, scene, BENCH_CASE, material)
     exact_eevee(scene, engine)
     first = render_exr(scene, out_dir / f"bench-{which}.exr")
     second = render_exr(scene, out_dir / f"bench-{which}-again.exr")
