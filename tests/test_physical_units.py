@@ -5,9 +5,10 @@ every light type.
 
 An area light is extended, and Cycles samples one point of it per sample: its render is the
 mean of AREA_SEEDS renders at one sample per pixel, and only pixels with n.l > AREA_HORIZON
-are compared. Measured max relative difference for the area light: 3.7e-3 (5.0.1), nearly all
-of it sampling noise (the point model's own error at distance / size 53 is about 1e-4;
-tests/test_area_lights.py measures where the point model stops holding).
+are compared. Measured max relative difference for the area light: 3.7e-3 (5.0.1), 2.3e-3
+(4.5.17, 5.2.2), nearly all of it sampling noise (the point model's own error at distance /
+size 53 is about 1e-4; tests/test_area_lights.py measures where the point model stops
+holding). Point, spot: 2.9e-4 or less; sun: 1.5e-5 or less.
 
 Cycles ignores Blender's per-light Diffuse factor (an EEVEE setting); Shading Lab applies it in
 both units, as OpenGL's per-light diffuse colour. So with a factor f the reference is f times
