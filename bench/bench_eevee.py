@@ -39,7 +39,7 @@ def run(quick=False):
     second = {k: common.median([t["second"] for t in v]) for k, v in times.items()}
     ratio = first["blinn_phong"] / first["principled"]
     return {
-        "settings": {"scene": "tests/scripts/eevee_render.py three-lights (48x48, one TAA sample)",
+        "settings": {"scene": "tests/scripts/eevee_render.py --bench (BENCH_CASE: sun + point + spot, 48x48, one TAA sample)",
                      "repeats": repeats, "mesa_shader_cache": "disabled", "process": "fresh per render"},
         "first_render_seconds": first,
         "second_render_seconds": second,

@@ -253,9 +253,12 @@ MATERIAL_INPUTS = (
     Socket("Gamma Space", "BOOL", False, panel="Options",
            description="The classic mistake: shade sRGB-encoded colours and show the result as if encoded"),
     Socket("Infinite Viewer", "BOOL", False, panel="Options",
-           description="v is the camera's view axis instead of the direction to the camera"),
+           description="v is the scene camera's +Z axis, the same at every point, instead of the direction "
+                       "from each point to the camera"),
     Socket("Two-Sided", "BOOL", True, panel="Options",
-           description="Shade back faces with the normal that faces the viewer"),
+           description="On: back faces are shaded with the normal facing the viewer. Off: OpenGL's one-sided "
+                       "lighting: back faces are shaded with the front face's normal, so lights on the far side "
+                       "light them"),
 )
 
 
@@ -330,7 +333,7 @@ def _blinn_phong_graph(g, lights_tree_name: str):
 BLINN_PHONG = GroupSpec(
     id="blinn_phong",
     name=BLINN_PHONG_NAME,
-    version=4,
+    version=5,
     tree_type="ShaderNodeTree",
     inputs=MATERIAL_INPUTS,
     outputs=(
