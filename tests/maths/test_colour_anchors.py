@@ -29,9 +29,10 @@ TOLERANCE_FLOAT64_POINT = 1e-15
 TOLERANCE_MACHADO_PRINTED = 5e-7
 # CIE 15:2004's locus is printed with 6 decimals; measured difference 7e-8.
 TOLERANCE_LOCUS_PRINTED = 5e-7
-# CIE 15:2004 prints illuminant chromaticities with 5 decimals, summed from 5 nm tables; the
-# 1 nm summation here differs by up to 1.2e-5 (D65's y: 0.329008 against 0.32902).
-TOLERANCE_ILLUMINANT_XY = 2e-5
+# CIE 15:2004 prints illuminant chromaticities with 5 decimals, summed from the 5 nm tables; the
+# module interpolates them linearly to 1 nm and sums there: measured 1.8e-5 (A), 1.3e-5 (D50),
+# 1.6e-5 (D65) and 5.9e-5 (C).
+TOLERANCE_ILLUMINANT_XY = {"A": 2e-5, "C": 7e-5, "D50": 2e-5, "D65": 2e-5}
 # The module's c1 = 3.741771e-16 W m^2 (CIE, 7 digits) against 2 pi h c^2 from CODATA 2018
 # (3.741771852e-16): measured relative difference 2.3e-7 at every point.
 TOLERANCE_PLANCK_RELATIVE = 5e-7
@@ -101,7 +102,8 @@ def test_spectral_locus_is_cie_15s(wavelength):
 @pytest.mark.parametrize("name", list(ILLUMINANT_XY))
 def test_illuminant_chromaticities_are_cie_15s(name):
     xyz = spectral.emitter_xyz(*spectral.illuminant_spectrum(name))
-    np.testing.assert_allclose(chromaticity.xyz_to_xy(xyz), ILLUMINANT_XY[name], rtol=0, atol=TOLERANCE_ILLUMINANT_XY)
+    np.testing.assert_allclose(chromaticity.xyz_to_xy(xyz), ILLUMINANT_XY[name], rtol=0,
+                               atol=TOLERANCE_ILLUMINANT_XY[name])
 
 
 def test_xyz_to_xy_by_hand():
