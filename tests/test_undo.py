@@ -1,24 +1,59 @@
-"""Undo in bpy: after each operator, run as a button runs it (with an undo step), Ctrl+Z's
-ed.undo puts back the exact prior state: a dump of the material's nodes, the compositor and
-the light's settings. (The real GUI run, tests/test_gui.py on 5.2, checks the same in the
-application.) bpy's background window has an undo stack: ed.undo_push and ed.undo work."""
+"""Undo in bpy: after each operator, run as a button runs it (with an undo step), and after each
+colour-pass setting changed in the panel, Ctrl+Z's ed.undo puts back the exact prior state (a
+dump of the materials' nodes, the compositor and the pass record, the lights' settings, the
+images, the selection) and Ctrl+Shift+Z's ed.redo the exact state after it. (The real GUI
+run, tests/test_gui.py on 5.2, checks the same in the application.) bpy's background window
+has an undo stack: ed.undo_push and ed.undo work."""
+
+import importlib
+import json
+import os
+import re
 
 import bpy
+import numpy as np
 import pytest
 
 import helpers
+from conftest import PACKAGE
+
+color_pass = importlib.import_module(f"{PACKAGE}.addon.color_pass")
+operators = importlib.import_module(f"{PACKAGE}.addon.operators")
+
+
+DRIVEN_INPUT = re.compile(r'nodes\["(?P<node>.+)"\]\.inputs\[(?P<index>\d+)\]\.default_value')
+
+
+def dump_group(group):
+    """A node group's dump with each driven input's driver in place of its value: a driven value
+    is a cache that Blender refreshes when it evaluates (renders do), not the user's data."""
+    dump = helpers.dump_tree(group)
+    for curve in group.animation_data.drivers if group.animation_data else ():
+        found = DRIVEN_INPUT.fullmatch(curve.data_path)
+        assert found, curve.data_path
+        socket = dump["nodes"][found["node"]]["inputs"][int(found["index"])]
+        socket["default_value"] = (curve.driver.expression, [
+            (variable.name, variable.type, [(target.id.name if target.id else None, target.data_path,
+                                             target.transform_type) for target in variable.targets])
+            for variable in curve.driver.variables])
+    return dump
 
 
 def snapshot():
     scene = bpy.data.scenes[0]
+    view_layer = bpy.context.view_layer
     return {
         "materials": {m.name: (helpers.dump_tree(m.node_tree), sorted(m.keys())) for m in bpy.data.materials},
         "slots": {o.name: [s.material.name if s.material else None for s in o.material_slots]
                   for o in bpy.data.objects},
         "compositing": helpers.dump_compositing(scene),
-        "lights": {o.name: sorted((k, o.data[k]) for k in o.data.keys()) for o in bpy.data.objects
-                   if o.type == "LIGHT"},
-        "active": bpy.context.view_layer.objects.active.name if bpy.context.view_layer.objects.active else None,
+        "node groups": {group.name: dump_group(group) for group in bpy.data.node_groups},
+        "pass": json.dumps(color_pass.state(scene), sort_keys=True),
+        "lights": {o.name: (helpers.dump_rna(o.data), sorted((k, o.data[k]) for k in o.data.keys()))
+                   for o in bpy.data.objects if o.type == "LIGHT"},
+        "images": sorted((image.name, image.filepath) for image in bpy.data.images),
+        "active": view_layer.objects.active.name if view_layer.objects.active else None,
+        "selected": sorted(o.name for o in view_layer.objects.selected),
     }
 
 
@@ -34,22 +69,35 @@ def stage(api, scene):
     return scene
 
 
-CASES = [  # (operator path, properties, active object)
-    ("material_convert", {}, "Cube"),
-    ("material_new", {}, "Cube"),
-    ("light_classic_settings", {"intensity": 3.0, "linear": 0.5}, "Point"),
-    ("light_select", {"name": "Point"}, "Cube"),
-    ("color_pass_add", {}, "Cube"),
-]
+def largest_area():
+    window = bpy.context.window_manager.windows[0]
+    return window, max(window.screen.areas, key=lambda a: a.width * a.height)
 
 
-@pytest.mark.parametrize("name, properties, active", CASES, ids=[case[0] for case in CASES])
-def test_undo_restores_the_exact_prior_state(stage, name, properties, active):
-    bpy.context.view_layer.objects.active = bpy.data.objects[active]
-    bpy.ops.ed.undo_push(message="active")
+@pytest.fixture
+def editor():
+    """editor(kind, **space settings): context members for the window's largest area turned
+    into that editor (turned back afterwards; editors are not undone)."""
+    window, area = largest_area()
+    kind = area.type
+
+    def open_editor(new_kind, **settings):
+        area.type = new_kind
+        space = area.spaces.active
+        for key, value in settings.items():
+            setattr(space, key, value)
+        region = next(r for r in area.regions if r.type == "WINDOW")
+        return dict(window=window, area=area, region=region, space_data=space)
+
+    yield open_editor
+    area.type = kind
+
+
+def assert_undo_and_redo(run):
+    """run() changes the data and pushes an undo step; undo gives back the state before it
+    exactly, redo the state after it."""
     before = snapshot()
-    operator = getattr(bpy.ops.shading_lab, name)
-    assert operator("EXEC_DEFAULT", True, **properties) == {"FINISHED"}  # True: push undo, as a button does
+    run()
     after = snapshot()
     assert after != before
     bpy.ops.ed.undo()
@@ -58,12 +106,114 @@ def test_undo_restores_the_exact_prior_state(stage, name, properties, active):
     assert snapshot() == after
 
 
-def test_undo_after_switch_back_and_remove(stage):
-    bpy.ops.shading_lab.material_convert("EXEC_DEFAULT", True)
-    bpy.ops.shading_lab.color_pass_add("EXEC_DEFAULT", True)
+def button(operator, /, **properties):
+    """Run an operator as a button runs it: True pushes an undo step (a Python call pushes none)."""
+    assert getattr(bpy.ops.shading_lab, operator)("EXEC_DEFAULT", True, **properties) == {"FINISHED"}
+
+
+PLASTIC = os.path.join(operators.PRESETS_ROOT, "presets", operators.PRESET_SUBDIR, "Plastic.py")
+CASES = [  # (operator path, properties, active object)
+    ("material_convert", {}, "Cube"),
+    ("material_new", {}, "Cube"),
+    ("material_preset_apply", {"filepath": PLASTIC}, "Sphere"),
+    ("light_classic_settings", {"intensity": 3.0, "linear": 0.5}, "Point"),
+    ("light_select", {"name": "Point"}, "Cube"),
+    ("light_color_from_spectrum", {"source": "TEMPERATURE", "temperature": 3000.0}, "Point"),
+    ("light_color_from_spectrum", {"source": "ILLUMINANT", "illuminant": "FL2", "scale": "Y"}, "Point"),
+    ("color_pass_add", {}, "Cube"),
+]
+
+
+@pytest.mark.parametrize("name, properties, active", CASES, ids=[f"{case[0]}-{i}" for i, case in enumerate(CASES)])
+def test_undo_restores_the_exact_prior_state(stage, name, properties, active):
+    bpy.context.view_layer.objects.active = bpy.data.objects[active]
+    if name == "light_color_from_spectrum" and hasattr(bpy.data.lights["Point"], "use_temperature"):
+        bpy.data.lights["Point"].use_temperature = True  # the operator switches it off: undo must put it back
+    bpy.ops.ed.undo_push(message="active")
+    assert_undo_and_redo(lambda: button(name, **properties))
+
+
+@pytest.mark.parametrize("group, tree", [("BLINN_PHONG", "material"), ("SRGB_ENCODE", "material"),
+                                         ("COLOR_PASS", "compositor")])
+def test_undo_of_a_node_group_added_from_the_add_menu(stage, editor, group, tree):
+    if tree == "material":
+        edited = bpy.data.materials["User"].node_tree
+        context = editor("NODE_EDITOR", tree_type="ShaderNodeTree")
+        context["space_data"].node_tree = edited
+    else:
+        edited = bpy.data.node_groups.new("My Compositor", "CompositorNodeTree")
+        context = editor("NODE_EDITOR", tree_type="CompositorNodeTree")
+        context["space_data"].node_tree = edited
+    bpy.ops.ed.undo_push(message="editor")
+    count = len(edited.nodes)
+
+    def add():
+        with bpy.context.temp_override(**context):
+            button("node_group_add", group=group)
+
+    assert_undo_and_redo(add)
+    edited = bpy.data.materials["User"].node_tree if tree == "material" else bpy.data.node_groups["My Compositor"]
+    assert len(edited.nodes) == count + 1
+
+
+def test_undo_of_the_chromaticity_diagram(stage, editor, tmp_path):
+    photo = bpy.data.images.new("Photo", 4, 4)
+    photo.pixels.foreach_set(np.tile([0.8, 0.2, 0.1, 1.0], 16).astype(np.float32))
+    photo.filepath_raw = str(tmp_path / "photo.png")
+    photo.file_format = "PNG"
+    photo.save()
+    context = editor("IMAGE_EDITOR", image=photo)
+    bpy.ops.ed.undo_push(message="image")
+
+    def diagram():
+        # Its undo step is pushed after it, outside the editor's context, as the application's
+        # operator wrapper does: in background mode an operator that reports, run with an undo
+        # step and an area in the context, crashes Blender (4.5.17, 5.0.1).
+        with bpy.context.temp_override(**context):
+            assert bpy.ops.shading_lab.chromaticity_diagram() == {"FINISHED"}
+        bpy.ops.ed.undo_push(message="Chromaticity Diagram")
+
+    assert_undo_and_redo(diagram)
+    assert (tmp_path / "photo_chromaticity.png").is_file()
+
+
+@pytest.fixture
+def stage_with_pass(api, stage):
+    api.color_pass(stage, encoding="SRGB", storage_bits=4, deficiency="PROTAN", severity=1.0, compare=0.5)
+    bpy.ops.ed.undo_push(message="pass")
+    return stage
+
+
+PANEL_EDITS = [  # every setting the Color Pass panel shows, changed as the panel changes it
+    ("encoding", "GAMMA"), ("gamma", 1.8), ("difference_gain", 25.0), ("storage_bits", 6),
+    ("storage_encoding", "LINEAR"), ("deficiency", "TRITAN"), ("severity", 0.4), ("method", "BRETTEL1997"),
+    ("use_compare", False), ("compare", 0.3),
+]
+
+
+def test_the_panel_edits_cover_every_setting_it_draws():
+    settings = bpy.types.Scene.bl_rna.properties["shading_lab_pass_settings"].fixed_type.properties
+    drawn = set(settings.keys()) - {"rna_type", "name"}
+    assert {name for name, _value in PANEL_EDITS} == drawn
+
+
+@pytest.mark.parametrize("setting, value", PANEL_EDITS, ids=[edit[0] for edit in PANEL_EDITS])
+def test_undo_of_a_color_pass_setting_changed_in_the_panel(stage_with_pass, setting, value):
+    def panel_value():  # undo replaces the scene: no reference to it is kept
+        return getattr(bpy.context.scene.shading_lab_pass_settings, setting)
+
+    def edit():
+        setattr(bpy.context.scene.shading_lab_pass_settings, setting, value)
+        bpy.ops.ed.undo_push(message=setting)  # what the UI does after a property changes
+
+    assert_undo_and_redo(edit)
+    assert panel_value() == pytest.approx(value)
+    bpy.ops.ed.undo()
+    assert panel_value() != pytest.approx(value)
+
+
+def test_undo_and_redo_after_switch_back_and_remove(stage):
+    button("material_convert")
+    button("color_pass_add")
     for name in ("material_restore", "color_pass_remove"):
-        before = snapshot()
-        assert getattr(bpy.ops.shading_lab, name)("EXEC_DEFAULT", True) == {"FINISHED"}
-        bpy.ops.ed.undo()
-        assert snapshot() == before
-        bpy.ops.ed.redo()
+        assert_undo_and_redo(lambda: button(name))
