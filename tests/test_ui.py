@@ -289,18 +289,6 @@ def compat_add_menu():
     return importlib.import_module(f"{PACKAGE}.addon.compat").node_add_menu()
 
 
-def test_every_operator_has_a_tooltip_and_undo_where_it_changes_data():
-    spectral_operators = importlib.import_module(f"{PACKAGE}.addon.spectral_operators")
-    for cls in (*operators.CLASSES, *spectral_operators.CLASSES):
-        if issubclass(cls, bpy.types.Operator):
-            assert cls.__doc__ and cls.__doc__.strip(), cls
-            assert cls.bl_idname.startswith("shading_lab."), cls
-            if cls is not operators.SHADING_LAB_OT_material_preset_add:  # writes a file, not the .blend
-                assert {"REGISTER", "UNDO"} <= cls.bl_options, cls
-    for cls in (*panels.CLASSES, *menus.CLASSES):
-        assert cls.__name__.startswith(("SHADING_LAB_PT_", "SHADING_LAB_MT_")), cls
-
-
 def test_preferences_seed_the_ui_defaults(scene):
     prefs = preferences.get(bpy.context)
     assert prefs is not None

@@ -39,6 +39,11 @@ def dump_group(group):
     return dump
 
 
+def custom_properties(datablock):
+    """Its custom properties as plain values (4.5 keeps Cycles' settings there as a group)."""
+    return sorted((key, value.to_dict() if hasattr(value, "to_dict") else value) for key, value in datablock.items())
+
+
 def snapshot():
     scene = bpy.data.scenes[0]
     view_layer = bpy.context.view_layer
@@ -49,7 +54,7 @@ def snapshot():
         "compositing": helpers.dump_compositing(scene),
         "node groups": {group.name: dump_group(group) for group in bpy.data.node_groups},
         "pass": json.dumps(color_pass.state(scene), sort_keys=True),
-        "lights": {o.name: (helpers.dump_rna(o.data), sorted((k, o.data[k]) for k in o.data.keys()))
+        "lights": {o.name: (helpers.dump_rna(o.data), custom_properties(o.data))
                    for o in bpy.data.objects if o.type == "LIGHT"},
         "images": sorted((image.name, image.filepath) for image in bpy.data.images),
         "active": view_layer.objects.active.name if view_layer.objects.active else None,
@@ -133,27 +138,30 @@ def test_undo_restores_the_exact_prior_state(stage, name, properties, active):
     assert_undo_and_redo(lambda: button(name, **properties))
 
 
-@pytest.mark.parametrize("group, tree", [("BLINN_PHONG", "material"), ("SRGB_ENCODE", "material"),
-                                         ("COLOR_PASS", "compositor")])
-def test_undo_of_a_node_group_added_from_the_add_menu(stage, editor, group, tree):
-    if tree == "material":
-        edited = bpy.data.materials["User"].node_tree
-        context = editor("NODE_EDITOR", tree_type="ShaderNodeTree")
-        context["space_data"].node_tree = edited
-    else:
-        edited = bpy.data.node_groups.new("My Compositor", "CompositorNodeTree")
-        context = editor("NODE_EDITOR", tree_type="CompositorNodeTree")
-        context["space_data"].node_tree = edited
-    bpy.ops.ed.undo_push(message="editor")
+EDITED_TREES = {  # tree type: (the edited tree, made; found again after undo)
+    "ShaderNodeTree": (lambda: helpers.new_material("Edited", empty=False)[1],
+                       lambda: bpy.data.materials["Edited"].node_tree),
+    "CompositorNodeTree": (lambda: bpy.data.node_groups.new("My Compositor", "CompositorNodeTree"),
+                           lambda: bpy.data.node_groups["My Compositor"]),
+}
+
+
+@pytest.mark.parametrize("group, tree_type", [("BLINN_PHONG", "ShaderNodeTree"), ("SRGB_ENCODE", "ShaderNodeTree"),
+                                              ("COLOR_PASS", "CompositorNodeTree")])
+def test_undo_of_a_node_group_added_from_the_add_menu(stage, editor, group, tree_type):
+    make, find = EDITED_TREES[tree_type]
+    edited = make()
+    context = editor("NODE_EDITOR", tree_type=tree_type)
+    context["space_data"].node_tree = edited
     count = len(edited.nodes)
+    bpy.ops.ed.undo_push(message="editor")
 
     def add():
         with bpy.context.temp_override(**context):
             button("node_group_add", group=group)
 
     assert_undo_and_redo(add)
-    edited = bpy.data.materials["User"].node_tree if tree == "material" else bpy.data.node_groups["My Compositor"]
-    assert len(edited.nodes) == count + 1
+    assert len(find().nodes) == count + 1
 
 
 def test_undo_of_the_chromaticity_diagram(stage, editor, tmp_path):
