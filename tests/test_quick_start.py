@@ -201,3 +201,35 @@ def test_a_pass_preference_seeds_add_color_pass_but_not_the_api(api, scene, pref
     api.color_pass(scene)
     by_api = color_pass.state(scene)["settings"]
     assert {k: by_api[k] for k in API_PASS_DEFAULTS} == pytest.approx(API_PASS_DEFAULTS)
+
+
+def test_the_light_panel_shows_the_classic_settings_with_units_and_the_spectrum_button(lit):
+    point = bpy.data.objects["Point"]
+    log = drawn(panels.SHADING_LAB_PT_light, context_for(bpy.context.scene, obj=point, light=point.data))
+    assert [entry[2] for entry in log if entry[0] == "prop"] == ["Intensity (I)", "Constant (k0)", "Linear (k1, 1/m)",
+                                                                  "Quadratic (k2, 1/m²)"]
+    assert ("label", "Attenuation 1 / (k0 + k1 d + k2 d²), d in m") in log
+    assert [entry[1] for entry in log if entry[0] == "operator"] == ["shading_lab.light_color_from_spectrum"]
+
+
+PANEL_CHANGES = [("encoding", "DOUBLE"), ("gamma", 1.6), ("difference_gain", 30.0), ("storage_bits", 3),
+                 ("storage_encoding", "LINEAR"), ("deficiency", "DEUTAN"), ("severity", 0.3),
+                 ("method", "BRETTEL1997"), ("use_compare", True), ("compare", 0.7)]
+API_KEYWORD = {"use_compare": ("compare", lambda on: 0.5 if on else None)}
+
+
+@pytest.mark.parametrize("setting, value", PANEL_CHANGES, ids=[change[0] for change in PANEL_CHANGES])
+def test_every_color_pass_change_in_the_panel_applies_at_once(api, scene, setting, value):
+    """The compositor after a change in the panel is the one color_pass makes with that setting."""
+    helpers.standard_view(scene)
+    start = dict(encoding="DIFFERENCE", deficiency="PROTAN", compare=0.4, storage_bits=5)  # every setting in use
+    api.color_pass(scene, **start)
+    setattr(scene.shading_lab_pass_settings, setting, value)
+    from_panel = helpers.dump_compositing(scene)
+    api.remove_color_pass(scene)
+    keyword, convert = API_KEYWORD.get(setting, (setting, lambda given: given))
+    api.color_pass(scene, **dict(start, **{keyword: convert(value)}))
+    assert from_panel == helpers.dump_compositing(scene)
+    api.remove_color_pass(scene)
+    api.color_pass(scene, **start)
+    assert from_panel != helpers.dump_compositing(scene), "the change should show in the compositor"
