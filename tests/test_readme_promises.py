@@ -1,7 +1,8 @@
 """README promises no other file held (docs/testing.md lists them): the factory scene's 1000 W
 light gives I = its colour; the colour pass applies the colour-vision model, then storage
 quantisation, then the encoding, in that order; restore_material puts back the material's own
-render settings."""
+render settings; the model is local (no shadows, no bounced light) and a Blinn-Phong surface
+lights nothing (black to diffuse rays, not sampled as a light)."""
 
 import importlib
 
@@ -53,3 +54,73 @@ def test_restore_material_puts_back_its_render_settings(api, scene):
     assert material.cycles.emission_sampling == "NONE", "a Blinn-Phong material is not sampled as a light"
     api.restore_material(material)
     assert (helpers.dump_rna(material), helpers.dump_rna(material.cycles)) == before
+
+
+def emission_material(name, color, strength):
+    material, tree = helpers.new_material(name)
+    emission = tree.nodes.new("ShaderNodeEmission")
+    emission.inputs["Color"].default_value = (*color, 1.0)
+    emission.inputs["Strength"].default_value = strength
+    output = tree.nodes.new("ShaderNodeOutputMaterial")
+    tree.links.new(emission.outputs[0], output.inputs["Surface"])
+    return material
+
+
+def diffuse_material(name, color):
+    material, tree = helpers.new_material(name)
+    bsdf = tree.nodes.new("ShaderNodeBsdfDiffuse")
+    bsdf.inputs["Color"].default_value = (*color, 1.0)
+    output = tree.nodes.new("ShaderNodeOutputMaterial")
+    tree.links.new(bsdf.outputs[0], output.inputs["Surface"])
+    return material
+
+
+TOLERANCE_SAME_RENDER = 1e-6
+"""Two renders of the same shading in one process (measured: 0 on 5.0.1; the suite's habit for
+renders compared across scenes is 1e-6)."""
+
+
+def test_a_local_model_has_no_shadows_and_no_bounced_light(api, scene):
+    """A point light to the right, and between it and the sphere (out of the camera's view) a
+    bright emitting wall: it blocks the light and would bounce light onto a BSDF; the
+    Blinn-Phong sphere and back plane render the same with it and without it, while a Diffuse
+    BSDF sphere in the same place does not (the wall really is in the way)."""
+    stage(scene, ortho=True)  # sees x, y in [-2, 2]
+    material = make(api, scene)
+    helpers.add_light(scene, "POINT", location=(5.0, 0.0, 0.0))
+    open_, _ = helpers.render(scene, "local-open")
+    wall = helpers.add_plane(scene, emission_material("Wall", (1.0, 1.0, 1.0), 5.0), location=(3.0, 0.0, 0.0),
+                             size=6.0)
+    wall.rotation_euler = (0.0, np.pi / 2, 0.0)
+    blocked, _ = helpers.render(scene, "local-blocked")
+    assert np.abs(blocked - open_).max() <= TOLERANCE_SAME_RENDER
+    assert open_[..., :3].max() > 0.1, "the light should light the sphere"
+    sphere = next(obj for obj in scene.objects if obj.type == "MESH" and obj.data.materials[0] == material
+                  and obj.location.z == 0.0)
+    sphere.data.materials[0] = diffuse_material("Diffuse", (0.8, 0.8, 0.8))
+    with_bsdf, _ = helpers.render(scene, "local-bsdf-blocked")
+    wall.hide_render = True
+    without_wall, _ = helpers.render(scene, "local-bsdf-open")
+    assert np.abs(with_bsdf - without_wall).max() > 0.05, "the wall should shadow and light a BSDF"
+
+
+def test_a_blinn_phong_surface_is_black_to_diffuse_rays_and_not_a_light(api, scene):
+    """A Diffuse BSDF back plane next to a bright Blinn-Phong sphere renders as next to a black
+    sphere of the same shape: the sphere lights nothing."""
+    stage(scene)
+    back = helpers.add_plane(scene, diffuse_material("Floor", (0.8, 0.8, 0.8)), location=(0.0, 0.0, -1.5), size=8.0)
+    helpers.add_light(scene, "SUN", rotation=(0.4, 0.7, 0.0))
+    bright = api.blinn_phong_material("Bright", scene=scene, ambient=(1.0, 1.0, 1.0), emission=(2.0, 2.0, 2.0))
+    sphere = helpers.add_sphere(scene, bright, radius=1.2)
+    with_blinn_phong, _ = helpers.render(scene, "seen-blinn-phong")
+    sphere.data.materials[0] = emission_material("Black", (0.0, 0.0, 0.0), 0.0)
+    with_black, _ = helpers.render(scene, "seen-black")
+    probes = helpers.probe(scene, "seen")
+    plane_pixels = probes["Position"][..., 2] < -1.0
+    assert plane_pixels.sum() > 0.3 * plane_pixels.size and back.name in scene.objects
+    difference = np.abs(with_blinn_phong - with_black)[plane_pixels]
+    assert difference.max() <= TOLERANCE_SAME_RENDER
+    assert with_blinn_phong[~plane_pixels & probes["hit"]][..., :3].min() > 1.0, "the sphere itself is bright"
+    sphere.data.materials[0] = emission_material("Glow", (1.0, 1.0, 1.0), 3.0)
+    with_glow, _ = helpers.render(scene, "seen-glow")
+    assert np.abs(with_glow - with_black)[plane_pixels].max() > 0.01, "a plain emission would light the plane"
