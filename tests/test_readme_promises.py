@@ -2,7 +2,7 @@
 light gives I = its colour; the colour pass applies the colour-vision model, then storage
 quantisation, then the encoding, in that order; restore_material puts back the material's own
 render settings; the model is local (no shadows, no bounced light) and a Blinn-Phong surface
-lights nothing (black to diffuse rays, not sampled as a light)."""
+lights nothing (black to diffuse rays, not sampled as a light) but shows in a mirror."""
 
 import importlib
 
@@ -124,3 +124,26 @@ def test_a_blinn_phong_surface_is_black_to_diffuse_rays_and_not_a_light(api, sce
     sphere.data.materials[0] = emission_material("Glow", (1.0, 1.0, 1.0), 3.0)
     with_glow, _ = helpers.render(scene, "seen-glow")
     assert np.abs(with_glow - with_black)[plane_pixels].max() > 0.01, "a plain emission would light the plane"
+
+
+def test_a_mirror_shows_a_blinn_phong_surface_as_the_camera_sees_it(api, scene):
+    """An orthographic camera looks down at a sharp mirror; above the camera a Blinn-Phong
+    ceiling (ambient and emission only: L is the same from every side) fills the reflection.
+    Each mirrored pixel is L = ka Ia + emission, by hand."""
+    helpers.exact_cycles(scene, 32, 32)
+    helpers.add_camera(scene, (0.0, 0.0, 4.0), ortho_scale=3.0)
+    material, tree = helpers.new_material("Mirror")
+    glossy = tree.nodes.new("ShaderNodeBsdfGlossy")
+    glossy.inputs["Roughness"].default_value = 0.0
+    glossy.inputs["Color"].default_value = (1.0, 1.0, 1.0, 1.0)
+    output = tree.nodes.new("ShaderNodeOutputMaterial")
+    tree.links.new(glossy.outputs[0], output.inputs["Surface"])
+    helpers.add_plane(scene, material, size=6.0)
+    ambient, ambient_light, emission = (0.3, 0.2, 0.1), (1.0, 0.5, 2.0), (0.05, 0.1, 0.02)
+    ceiling = helpers.add_plane(scene, api.blinn_phong_material(
+        "Ceiling", scene=scene, ambient=ambient, ambient_light=ambient_light, emission=emission),
+        location=(0.0, 0.0, 8.0), size=20.0)
+    ceiling.rotation_euler = (np.pi, 0.0, 0.0)
+    pixels, _ = helpers.render(scene, "mirror")
+    expected = np.multiply(ambient, ambient_light) + emission
+    assert np.abs(pixels[..., :3] - expected).max() <= helpers.TOLERANCE_FLOAT32 * max(1.0, expected.max())
