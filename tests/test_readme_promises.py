@@ -1,8 +1,9 @@
 """README promises no other file held (docs/testing.md lists them): the factory scene's 1000 W
-light gives I = its colour; the colour pass applies the colour-vision model, then storage
-quantisation, then the encoding, in that order; restore_material puts back the material's own
-render settings; the model is local (no shadows, no bounced light) and a Blinn-Phong surface
-lights nothing (black to diffuse rays, not sampled as a light) but shows in a mirror."""
+light gives I = its colour, and a sun has no attenuation; the colour pass applies the
+colour-vision model, then storage quantisation, then the encoding, in that order;
+restore_material puts back the material's own render settings; the model is local (no shadows,
+no bounced light), and a Blinn-Phong surface lights nothing (black to diffuse rays, not sampled
+as a light) but shows in a mirror."""
 
 import importlib
 
@@ -147,3 +148,14 @@ def test_a_mirror_shows_a_blinn_phong_surface_as_the_camera_sees_it(api, scene):
     pixels, _ = helpers.render(scene, "mirror")
     expected = np.multiply(ambient, ambient_light) + emission
     assert np.abs(pixels[..., :3] - expected).max() <= helpers.TOLERANCE_FLOAT32 * max(1.0, expected.max())
+
+
+def test_a_sun_has_no_attenuation(api, scene):
+    stage(scene)
+    make(api, scene)
+    sun = helpers.add_light(scene, "SUN", rotation=(0.4, 0.7, 0.0))
+    unattenuated, _ = helpers.render(scene, "sun-unattenuated")
+    api.set_classic_light(sun, constant=2.0, linear=0.5, quadratic=0.25)
+    attenuated, _ = helpers.render(scene, "sun-with-constants")
+    assert np.abs(attenuated - unattenuated).max() <= TOLERANCE_SAME_RENDER
+    assert unattenuated[..., :3].max() > 0.1, "the sun should light the stage"
