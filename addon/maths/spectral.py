@@ -96,6 +96,7 @@ __all__ = [
     "read_spectrum_csv",
     "check_spectrum",
     "observer_wavelengths",
+    "cmfs_at",
     "emitter_xyz",
     "linear_rec709_from_xyz",
     "light_color",
@@ -237,16 +238,21 @@ def blackbody_spectrum(kelvin: float, wavelengths=None) -> tuple[np.ndarray, np.
     return wavelengths, values
 
 
-def check_spectrum(wavelengths, values, name: str = "spectrum") -> tuple[np.ndarray, np.ndarray]:
+def check_spectrum(wavelengths, values, name: str = "spectrum",
+                   maximum: float = np.inf) -> tuple[np.ndarray, np.ndarray]:
     """
     Check a spectral distribution and return it as float64 arrays.
+
+    ``maximum``: the largest value allowed (1 for a reflectance; default:
+    no limit, spectral power).
 
     Raises
     ------
     ValueError
         Naming ``name`` if the arrays are not 1-D of the same length >= 2,
         not finite, the wavelengths not strictly increasing or not spanning
-        at least 2 whole nanometres of 360 - 830 nm, or any value negative.
+        at least 2 whole nanometres of 360 - 830 nm, or any value negative
+        or above ``maximum``.
     """
 
     try:
@@ -264,9 +270,11 @@ def check_spectrum(wavelengths, values, name: str = "spectrum") -> tuple[np.ndar
         at = int(np.argmax(np.diff(wavelengths) <= 0)) + 1
         raise ValueError(f"{name}: wavelengths must be strictly increasing; got {wavelengths[at - 1]:g} "
                          f"then {wavelengths[at]:g} nm")
-    if np.any(values < 0):
-        at = int(np.argmax(values < 0))
-        raise ValueError(f"{name}: values must be >= 0 (spectral power); got {values[at]:g} at "
+    outside = (values < 0) | (values > maximum)
+    if np.any(outside):
+        at = int(np.argmax(outside))
+        allowed = ">= 0 (spectral power)" if np.isinf(maximum) else f"in [0, {maximum:g}] (reflectance)"
+        raise ValueError(f"{name}: values must be {allowed}; got {values[at]:g} at "
                          f"{wavelengths[at]:g} nm")
     if len(observer_wavelengths(wavelengths)) < 2:
         raise ValueError(f"{name}: needs wavelengths (in nm) spanning at least 2 whole nanometres within "
@@ -282,7 +290,15 @@ def observer_wavelengths(wavelengths) -> np.ndarray:
     return np.arange(first, last + 0.5, 1.0)
 
 
-def read_spectrum_csv(path) -> tuple[np.ndarray, np.ndarray]:
+def cmfs_at(summed) -> np.ndarray:
+    """The colour matching functions' rows at whole nanometres ``summed`` (from
+    :func:`observer_wavelengths`), shape (len(summed), 3)."""
+    table_wavelengths, table = cmfs_cie1931()
+    return table[np.searchsorted(table_wavelengths, summed)]
+
+
+def read_spectrum_csv(path, parameter: str = "spd_csv",
+                      maximum: float = np.inf) -> tuple[np.ndarray, np.ndarray]:
     """
     Read a spectral distribution from a two-column CSV file.
 
@@ -293,6 +309,10 @@ def read_spectrum_csv(path) -> tuple[np.ndarray, np.ndarray]:
         a comma, semicolon, tab or spaces. Blank lines and lines starting with
         ``#`` are skipped; the first other line may be a header of
         non-numeric fields (``wavelength,power``).
+    parameter
+        The parameter error messages name.
+    maximum
+        The largest value allowed (see :func:`check_spectrum`).
 
     Returns
     -------
@@ -302,15 +322,15 @@ def read_spectrum_csv(path) -> tuple[np.ndarray, np.ndarray]:
     Raises
     ------
     ValueError
-        Naming ``spd_csv``, the file and the line if the file cannot be read,
+        Naming ``parameter``, the file and the line if the file cannot be read,
         a line does not have exactly two numeric fields, the wavelengths do
-        not increase strictly, a value is negative or the data misses
+        not increase strictly, a value is out of range or the data misses
         360 - 830 nm (see :func:`check_spectrum`).
     """
 
-    name = f"spd_csv={os.fspath(path)!r}" if isinstance(path, (str, os.PathLike)) else "spd_csv"
+    name = f"{parameter}={os.fspath(path)!r}" if isinstance(path, (str, os.PathLike)) else parameter
     if not isinstance(path, (str, os.PathLike)) or not os.fspath(path):
-        raise ValueError(f"spd_csv={describe(path)}: expected the path of a CSV file")
+        raise ValueError(f"{parameter}={describe(path)}: expected the path of a CSV file")
     try:
         with open(path, encoding="utf-8-sig", newline="") as file:
             lines = file.read().splitlines()
@@ -340,7 +360,7 @@ def read_spectrum_csv(path) -> tuple[np.ndarray, np.ndarray]:
         raise ValueError(f"{name}: expected at least 2 lines of 2 columns (wavelength in nm, value); "
                          f"got {len(rows)}")
     data = np.array(rows, dtype=np.float64)
-    return check_spectrum(data[:, 0], data[:, 1], name)
+    return check_spectrum(data[:, 0], data[:, 1], name, maximum)
 
 
 def _parse_float(field: str):
@@ -391,10 +411,8 @@ def emitter_xyz(wavelengths, values, name: str = "spectrum") -> np.ndarray:
     """
 
     wavelengths, values = check_spectrum(wavelengths, values, name)
-    table_wavelengths, table = cmfs_cie1931()
     summed = observer_wavelengths(wavelengths)
-    rows = np.searchsorted(table_wavelengths, summed)
-    xyz = np.interp(summed, wavelengths, values) @ table[rows]
+    xyz = np.interp(summed, wavelengths, values) @ cmfs_at(summed)
     if not xyz[1] > 0:
         raise ValueError(f"{name}: emits nothing within 360 - 830 nm (Y = 0)")
     return xyz / xyz[1]
