@@ -71,6 +71,7 @@ from __future__ import annotations
 import numpy as np
 
 from .checks import choice
+from .chromaticity import xyz_to_xy
 from .colour_science import import_colour
 from .reflectance import illuminant_source, reflectance_spectrum, summation_wavelengths, weighted_cmfs
 
@@ -109,8 +110,7 @@ class _Setting:
 
 
 def _lab(xyz, white_xyz):
-    colour = import_colour()
-    return colour.XYZ_to_Lab(xyz, colour.XYZ_to_xy(white_xyz))
+    return import_colour().XYZ_to_Lab(xyz, xyz_to_xy(white_xyz))
 
 
 def _delta_e_2000(lab_1, lab_2):
@@ -170,9 +170,8 @@ def _black_metamer(setting: _Setting) -> np.ndarray:
 
 
 def _otsu2018_metamer(setting: _Setting) -> np.ndarray:
-    colour = import_colour()
     target = setting.values @ setting.reference
-    sd = colour.XYZ_to_sd(target, method="Otsu 2018")
+    sd = import_colour().XYZ_to_sd(target, method="Otsu 2018")
     values = np.interp(setting.wavelengths, sd.wavelengths, sd.values)
     w = setting.reference
     for _ in range(PROJECTION_ROUNDS):
@@ -277,7 +276,5 @@ def metamerism_index(a, b, reference="D65", test="A") -> float:
 
     std_r, spl_r, _ = _xyz_pair(a, b, reference, "reference")
     std_t, spl_t, white_t = _xyz_pair(a, b, test, "test")
-    colour = import_colour()
-    return float(colour.difference.XYZ_to_metamerism_index(
-        spl_t, std_t, spl_r, std_r, correction="Multiplicative", method="CIE 2000",
-        illuminant=colour.XYZ_to_xy(white_t)))
+    return float(import_colour().difference.XYZ_to_metamerism_index(
+        spl_t, std_t, spl_r, std_r, correction="Multiplicative", method="CIE 2000", illuminant=xyz_to_xy(white_t)))

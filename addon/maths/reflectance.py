@@ -173,7 +173,7 @@ def illuminant_source(illuminant, parameter: str = "illuminant") -> tuple[np.nda
             return illuminant_spectrum(illuminant)
         except ValueError as error:
             raise ValueError(str(error).replace("illuminant=", f"{parameter}=", 1)) from None
-    if isinstance(illuminant, numbers.Real):
+    if isinstance(illuminant, numbers.Real) and not isinstance(illuminant, bool):
         return blackbody_spectrum(real(illuminant, parameter, 0.0, above_minimum=True))
     if isinstance(illuminant, (tuple, list)):
         return _pair(illuminant, parameter, np.inf)
