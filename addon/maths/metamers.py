@@ -39,8 +39,8 @@ The result is exactly metameric (to rounding, about 1e-16) and touches 0 or
 *XYZ* with colour-science's *Otsu et al. (2018)* basis (the recovery
 methods of ``colour.XYZ_to_sd`` that run without SciPy are *Otsu 2018*,
 *Mallett 2019* and *Smits 1999*; *Jakob 2019* and *Meng 2015* import SciPy's
-optimiser). It is sampled at the shared 1 nm wavelengths (linearly) and
-corrected into the exact metamers by alternating projections onto
+optimiser). Its 380 - 730 nm at 10 nm are sampled at the shared 1 nm
+wavelengths (linearly, held constant beyond 730 nm) and corrected into the exact metamers by alternating projections onto
 {r : W^T r = XYZ} and [0, 1]. It does not maximise the difference under
 ``test``.
 
@@ -67,6 +67,8 @@ References
 """
 
 from __future__ import annotations
+
+import warnings
 
 import numpy as np
 
@@ -171,7 +173,9 @@ def _black_metamer(setting: _Setting) -> np.ndarray:
 
 def _otsu2018_metamer(setting: _Setting) -> np.ndarray:
     target = setting.values @ setting.reference
-    sd = import_colour().XYZ_to_sd(target, method="Otsu 2018")
+    with warnings.catch_warnings():  # its notes that it works at 10 nm, 380 - 730 nm
+        warnings.filterwarnings("ignore", module=r"colour\.")
+        sd = import_colour().XYZ_to_sd(target, method="Otsu 2018")
     values = np.interp(setting.wavelengths, sd.wavelengths, sd.values)
     w = setting.reference
     for _ in range(PROJECTION_ROUNDS):
