@@ -12,6 +12,7 @@ import json
 import re
 import sys
 import tomllib
+import warnings
 
 import bpy
 import numpy as np
@@ -24,10 +25,16 @@ from conftest import PACKAGE
 colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
 spectral = importlib.import_module(f"{PACKAGE}.addon.maths.spectral")
 cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
+reflectance = importlib.import_module(f"{PACKAGE}.addon.maths.reflectance")
+metamers = importlib.import_module(f"{PACKAGE}.addon.maths.metamers")
+colour_matching = importlib.import_module(f"{PACKAGE}.addon.maths.colour_matching")
+closest_light = importlib.import_module(f"{PACKAGE}.addon.maths.closest_light")
+srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
 
 ROOT = extension_loader.ROOT
 # Every colour-science name the extension reads (as import_colour().NAME in addon/).
-USES = ("MSDS_CMFS", "SDS_ILLUMINANTS", "blindness.CVD_MATRICES_MACHADO2010")
+USES = ("MSDS_CMFS", "SDS_ILLUMINANTS", "blindness.CVD_MATRICES_MACHADO2010", "SDS_COLOURCHECKERS", "XYZ_to_Lab",
+        "delta_E", "XYZ_to_sd", "difference.XYZ_to_metamerism_index")
 # The numpy each supported Blender ships: 4.5 and 5.0 pin 1.26, 5.1+ have 2.x.
 NUMPY_MAJOR = 1 if bpy.app.version < (5, 1, 0) else 2
 
@@ -41,6 +48,18 @@ MACHADO_2009_SEVERITY_1 = {
     "Deuteranomaly": [[0.367322, 0.860646, -0.227968], [0.280085, 0.672501, 0.047413], [-0.011820, 0.042940, 0.968881]],
     "Tritanomaly": [[1.255528, -0.076749, -0.178779], [-0.078411, 0.930809, 0.147602], [0.004733, 0.691367, 0.303900]],
 }
+# The ColorChecker's sRGB codes as X-Rite publishes them (D65): Ohta's 1997 reflectances give
+# them within 5 codes (measured: dark skin's blue, 63 against 68).
+COLORCHECKER_SRGB8 = {"dark skin": (115, 82, 68), "light skin": (194, 150, 130), "blue sky": (98, 122, 157),
+                      "foliage": (87, 108, 67), "orange": (214, 126, 44), "white 9.5 (.05 D)": (243, 243, 242),
+                      "black 2 (1.5 D)": (52, 52, 52)}
+COLORCHECKER_CODES = 5
+# CIEDE2000 test pairs 1 and 7 of Sharma, Wu & Dalal (2005), table 1, to 4 decimals.
+SHARMA_2005_PAIRS = [((50.0, 2.6772, -79.7751), (50.0, 0.0, -82.7485), 2.0425),
+                     ((50.0, 0.0, 0.0), (50.0, -1.0, 2.0), 2.3669)]
+# Which colour.XYZ_to_sd methods run without SciPy (Jakob 2019 and Meng 2015 optimise with it).
+RECOVERY_WITHOUT_SCIPY = {"Jakob 2019": "ImportError", "Mallett 2019": "ok", "Meng 2015": "ImportError",
+                          "Otsu 2018": "ok", "Smits 1999": "ok"}
 
 
 @pytest.fixture(scope="module")
@@ -104,6 +123,51 @@ def test_machado_2009_table(colour):
         np.testing.assert_array_equal(tables[name][0.0], np.eye(3))
 
 
+def test_colorchecker_reflectances(colour):
+    for patch, codes in COLORCHECKER_SRGB8.items():
+        kd = np.array(reflectance.reflectance_color(f"ColorChecker N Ohta/{patch}", "D65"))
+        rgb = kd * np.array(spectral.light_color(illuminant="D65", scale="Y"))  # the reflected light
+        assert np.abs(srgb.code8(srgb.srgb_encode(rgb)).astype(int) - codes).max() <= COLORCHECKER_CODES, patch
+    assert len(colour.SDS_COLOURCHECKERS["ColorChecker N Ohta"]) == 24
+
+
+def test_cielab_and_ciede2000(colour):
+    white = np.array([0.9, 1.0, 1.1])
+    np.testing.assert_allclose(colour.XYZ_to_Lab(white, colour.XYZ_to_xy(white)), (100.0, 0.0, 0.0), atol=1e-12)
+    # CIE 15: L* = 116 (Y / Yn)^(1/3) - 16, for a grey of 18 % of the white
+    lab = colour.XYZ_to_Lab(0.18 * white, colour.XYZ_to_xy(white))
+    np.testing.assert_allclose(lab, (116 * 0.18 ** (1 / 3) - 16, 0.0, 0.0), atol=1e-12)
+    for lab_1, lab_2, published in SHARMA_2005_PAIRS:
+        assert float(colour.delta_E(lab_1, lab_2, method="CIE 2000")) == pytest.approx(published, abs=5e-5)
+
+
+def test_metamerism_index_definition(colour):
+    """ISO 18314-4's multiplicative correction: a sample matching under the reference needs none
+    (the index is CIEDE2000 under the test illuminant); one that is k times the standard under both
+    illuminants has index 0."""
+    white_t = np.array([1.0985, 1.0, 0.3558])
+    std_r, std_t, spl_t = np.array([0.2, 0.18, 0.15]), np.array([0.25, 0.2, 0.05]), np.array([0.22, 0.21, 0.06])
+    kwargs = {"correction": "Multiplicative", "method": "CIE 2000", "illuminant": colour.XYZ_to_xy(white_t)}
+    index = colour.difference.XYZ_to_metamerism_index(spl_t, std_t, std_r, std_r, **kwargs)
+    difference = colour.delta_E(colour.XYZ_to_Lab(std_t, kwargs["illuminant"]),
+                                colour.XYZ_to_Lab(spl_t, kwargs["illuminant"]), method="CIE 2000")
+    assert float(index) == pytest.approx(float(difference), abs=1e-12)
+    assert float(colour.difference.XYZ_to_metamerism_index(1.3 * std_t, std_t, 1.3 * std_r, std_r, **kwargs)) == \
+        pytest.approx(0.0, abs=1e-9)
+
+
+def test_otsu_2018_recovers_the_xyz(colour):
+    """Its reflectance gives back the XYZ it was made from (colour-science's ASTM E308 under D65):
+    measured within 6.7e-5 for dark skin's XYZ."""
+    xyz = np.array([0.11, 0.097, 0.06])
+    with warnings.catch_warnings():  # its notes on the 380 - 730 nm, 10 nm shape it works at
+        warnings.filterwarnings("ignore", module=r"colour\.")
+        sd = colour.XYZ_to_sd(xyz, method="Otsu 2018")
+        recovered = colour.sd_to_XYZ(sd, illuminant=colour.SDS_ILLUMINANTS["D65"]) / 100
+    assert 0.0 <= sd.values.min() and sd.values.max() <= 1.0
+    np.testing.assert_allclose(recovered, xyz, atol=1e-4)
+
+
 def test_the_same_results_without_scipy_and_other_optional_packages(colour):
     site = colour.__file__.rsplit("/colour/", 1)[0]
     result = helpers.run_blender("colour_without_optional_packages.py", site, ROOT / "addon" / "maths")
@@ -117,3 +181,11 @@ def test_the_same_results_without_scipy_and_other_optional_packages(colour):
                                  for name in ("PROTAN", "DEUTAN", "TRITAN")]
     assert report["brettel"] == [[array.tolist() for array in cvd.brettel1997_parameters(name)]
                                  for name in ("PROTAN", "TRITAN")]
+    assert report["recovery"] == RECOVERY_WITHOUT_SCIPY
+    patch = "ColorChecker N Ohta/dark skin"
+    assert report["reflectance_color"] == list(reflectance.reflectance_color(patch, "A"))
+    black, otsu = (metamers.metamer(patch, method=method)[1] for method in ("BLACK", "OTSU2018"))
+    assert report["metamers"] == [black.tolist(), otsu.tolist()]
+    assert report["metamerism_index"] == metamers.metamerism_index(patch, metamers.metamer(patch))
+    assert report["match_weights"] == colour_matching.match_weights(500).tolist()
+    assert report["closest_lights"] == json.loads(json.dumps(closest_light.closest_lights()))

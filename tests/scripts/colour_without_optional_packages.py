@@ -29,7 +29,7 @@ sys.path.insert(0, site)
 package = types.ModuleType("maths")  # addon/maths alone, without bpy
 package.__path__ = [maths_dir]
 sys.modules["maths"] = package
-from maths import cvd, spectral  # noqa: E402
+from maths import closest_light, colour_matching, cvd, metamers, reflectance, spectral  # noqa: E402
 
 import colour  # noqa: E402  (the bundled copy, imported by the calls above)
 
@@ -42,5 +42,19 @@ results = {
     "illuminants": list(spectral.illuminant_names()),
     "machado": [cvd.machado2009_matrix(name, 0.55).tolist() for name in ("PROTAN", "DEUTAN", "TRITAN")],
     "brettel": [[array.tolist() for array in cvd.brettel1997_parameters(name)] for name in ("PROTAN", "TRITAN")],
+    "reflectance_color": reflectance.reflectance_color("ColorChecker N Ohta/dark skin", "A"),
+    "metamers": [metamers.metamer("ColorChecker N Ohta/dark skin", method=method)[1].tolist()
+                 for method in ("BLACK", "OTSU2018")],
+    "metamerism_index": metamers.metamerism_index("ColorChecker N Ohta/dark skin",
+                                                  metamers.metamer("ColorChecker N Ohta/dark skin")),
+    "match_weights": colour_matching.match_weights(500).tolist(),
+    "closest_lights": list(closest_light.closest_lights()),
+    "recovery": {},
 }
+for method in ("Jakob 2019", "Mallett 2019", "Meng 2015", "Otsu 2018", "Smits 1999"):
+    try:
+        colour.XYZ_to_sd([0.11, 0.097, 0.06], method=method)
+        results["recovery"][method] = "ok"
+    except ImportError:
+        results["recovery"][method] = "ImportError"
 print("REPORT" + json.dumps(results))
