@@ -110,7 +110,7 @@ def test_dataset_is_colour_sciences_patch(colour):
 def test_csv_gives_the_same_colour_as_the_pair(colour, tmp_path):
     wavelengths, values = patch(colour, OHTA, "purple")
     path = tmp_path / "purple.csv"
-    path.write_text("nm,reflectance\n" + "".join(f"{w!r},{v!r}\n" for w, v in zip(wavelengths, values)))
+    path.write_text("nm,reflectance\n" + "".join(f"{float(w)!r},{float(v)!r}\n" for w, v in zip(wavelengths, values)))
     expected = reflectance.reflectance_color((wavelengths, values), "A")
     assert reflectance.reflectance_color(str(path), "A") == expected
     assert reflectance.reflectance_color(path, "A") == expected
