@@ -72,7 +72,7 @@ import warnings
 
 import numpy as np
 
-from .checks import choice
+from .checks import choice, describe
 from .chromaticity import xyz_to_xy
 from .colour_science import import_colour
 from .reflectance import illuminant_source, reflectance_spectrum, summation_wavelengths, weighted_cmfs
@@ -88,6 +88,7 @@ __all__ = [
 
 METHODS = ("BLACK", "OTSU2018")
 DIRECTIONS = 4096  # black directions METHOD "BLACK" tries
+SMALLEST_DIFFERENCE = 1e-6  # CIEDE2000 under the test illuminant below which "BLACK" found no metamer
 # Alternating projections for "OTSU2018": the most rounds, and the box violation accepted.
 PROJECTION_ROUNDS = 200
 BOX_TOLERANCE = 1e-12
@@ -162,12 +163,16 @@ def _largest_scales(values: np.ndarray, directions: np.ndarray) -> np.ndarray:
     return np.maximum(room.min(axis=0), 0.0)
 
 
-def _black_metamer(setting: _Setting) -> np.ndarray:
+def _black_metamer(setting: _Setting, reflectance) -> np.ndarray:
     blacks = setting.black_projector() @ setting.test @ _fibonacci_sphere(DIRECTIONS)
     candidates = setting.values[:, None] + _largest_scales(setting.values, blacks) * blacks
     test_white = setting.test.sum(axis=0)
     original = _lab(setting.values @ setting.test, test_white)
     differences = _delta_e_2000(_lab(candidates.T @ setting.test, test_white), original)
+    if not differences.max() > SMALLEST_DIFFERENCE:
+        raise ValueError(f"reflectance={describe(reflectance)}: no black the test illuminant shows keeps it in "
+                         "[0, 1] (it is 0 or 1 where every such black would leave the range); "
+                         "use method='OTSU2018'")
     return np.clip(candidates[:, int(np.argmax(differences))], 0.0, 1.0)
 
 
@@ -213,7 +218,9 @@ def metamer(reflectance, illuminant="D65", method: str = "BLACK", test="A") -> t
     Raises
     ------
     ValueError
-        Naming ``reflectance``, ``illuminant``, ``test`` or ``method``.
+        Naming ``reflectance``, ``illuminant``, ``test`` or ``method``; for
+        ``"BLACK"`` also naming ``reflectance`` if no black keeps it in
+        [0, 1] (the perfect white has no metamer).
 
     References
     ----------
@@ -228,7 +235,7 @@ def metamer(reflectance, illuminant="D65", method: str = "BLACK", test="A") -> t
 
     method = choice(method, "method", METHODS)
     setting = _Setting(reflectance, illuminant, test)
-    values = _black_metamer(setting) if method == "BLACK" else _otsu2018_metamer(setting)
+    values = _black_metamer(setting, reflectance) if method == "BLACK" else _otsu2018_metamer(setting)
     return setting.wavelengths, values
 
 

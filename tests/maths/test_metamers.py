@@ -123,6 +123,13 @@ def test_bad_arguments_raise_naming_the_parameter(keywords, param, allowed):
         metamers.metamer(**arguments)
 
 
+def test_the_perfect_white_has_no_metamer():
+    white = ([380.0, 780.0], [1.0, 1.0])
+    with pytest.raises(ValueError, match=bad_input.named("reflectance", white, "no black the test illuminant "
+                                                                               "shows keeps it in")):
+        metamers.metamer(white)
+
+
 def test_bad_metamerism_index_illuminants_are_named():
     with pytest.raises(ValueError, match=bad_input.named("reference", "D66")):
         metamers.metamerism_index(f"{OHTA}/dark skin", f"{OHTA}/cyan", reference="D66")
