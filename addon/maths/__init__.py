@@ -1,1 +1,1 @@
-"""Bpy-free colour maths for Shading Lab: sRGB/gamma encodings and colour-vision-deficiency simulation."""
+"""Bpy-free colour maths for Shading Lab: sRGB/gamma encodings, colour-vision-deficiency simulation, light colours, reflectance colours, metamers and colour matching."""
