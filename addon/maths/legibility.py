@@ -94,6 +94,8 @@ __all__ = [
     "DEFAULT_MIN_PIXELS",
     "REPRESENTATIVE_STATISTIC",
     "REGION_STATUSES",
+    "XYZ_FROM_LINEAR_SRGB",
+    "LINEAR_SRGB_FROM_XYZ",
     "check_deficiencies",
     "check_thresholds",
     "region_statistics",
@@ -116,6 +118,8 @@ MAX_MIN_PIXELS = 2**31 - 1
 MAX_REGIONS = 2**16 - 2  # region codes are 16-bit, one code for "no region"
 REPRESENTATIVE_STATISTIC = "MEDIAN_LINEAR_RGB"
 REGION_STATUSES = ("OK", "TOO_SMALL", "HIDDEN")
+XYZ_FROM_LINEAR_SRGB = cvd.rgb_to_xyz_matrix(cvd.SRGB_PRIMARIES_XY, cvd.D65_WHITE_XY)
+LINEAR_SRGB_FROM_XYZ = np.linalg.inv(XYZ_FROM_LINEAR_SRGB)
 
 
 def check_deficiencies(deficiencies) -> tuple:
@@ -141,8 +145,10 @@ def check_thresholds(distinct_at, confusable_below) -> tuple:
 
 def _check_colors(colors, name: str) -> np.ndarray:
     array = as_float_array(colors, name)
-    if array.ndim == 0 or array.shape[-1] != 3 or not np.isfinite(array).all():
-        raise ValueError(f"{name}={describe(colors)}: expected finite RGB values, shape (..., 3)")
+    if array.ndim == 0 or array.shape[-1] != 3:
+        raise ValueError(f"{name} has shape {array.shape}: expected shape (..., 3)")
+    if not np.isfinite(array).all():
+        raise ValueError(f"{name}={describe(colors)}: expected finite values")
     return array
 
 
@@ -171,10 +177,11 @@ def region_statistics(image, labels, names) -> list:
 
     image = _check_colors(image, "image")
     label_map = np.asarray(labels)
-    if label_map.dtype.kind not in "iu" or label_map.shape != image.shape[:-1]:
-        raise ValueError(
-            f"labels={describe(labels)}: expected integers of shape {image.shape[:-1]}"
-        )
+    if label_map.dtype.kind not in "iu":
+        raise ValueError(f"labels has dtype {label_map.dtype}: expected integers")
+    if label_map.shape != image.shape[:-1]:
+        raise ValueError(f"labels has shape {label_map.shape}: expected the image's "
+                         f"{image.shape[:-1]}")
     if (not hasattr(names, "items") or len(names) > MAX_REGIONS
             or not all(isinstance(label, (int, np.integer)) for label in names)):
         raise ValueError(f"names={describe(names)}: expected a mapping of integer label to "
@@ -205,6 +212,10 @@ def cielab(rgb):
     """
     Convert display-linear sRGB to CIELAB under the D65 white of sRGB.
 
+    XYZ comes from :data:`XYZ_FROM_LINEAR_SRGB`, derived from the sRGB
+    primaries and white rather than IEC 61966-2-1's matrix rounded to 4
+    decimals (whose white has a* = 0.008), so that greys have a* = b* = 0.
+
     Parameters
     ----------
     rgb
@@ -220,9 +231,8 @@ def cielab(rgb):
     :cite:`IEC1999`
     """
 
-    colour = import_colour()
-    matrix = colour.RGB_COLOURSPACES["sRGB"].matrix_RGB_to_XYZ
-    return colour.XYZ_to_Lab(_check_colors(rgb, "rgb") @ matrix.T, cvd.D65_WHITE_XY)
+    xyz = _check_colors(rgb, "rgb") @ XYZ_FROM_LINEAR_SRGB.T
+    return import_colour().XYZ_to_Lab(xyz, cvd.D65_WHITE_XY)
 
 
 def relative_luminance(rgb):
@@ -334,7 +344,7 @@ def pairwise_measures(colors, *, deficiencies=("PROTAN", "DEUTAN", "TRITAN"),
 
     colors = _check_colors(colors, "colors")
     if colors.ndim != 2:
-        raise ValueError(f"colors={describe(colors)}: expected shape (N, 3)")
+        raise ValueError(f"colors has shape {colors.shape}: expected shape (N, 3)")
     visions = (NORMAL,) + check_deficiencies(deficiencies)
     pairs = np.stack(np.triu_indices(len(colors), k=1), axis=-1)
     seen = np.stack([simulate_display(colors, vision, severity, method) for vision in visions])
