@@ -94,8 +94,7 @@ __all__ = [
     "DEFAULT_MIN_PIXELS",
     "REPRESENTATIVE_STATISTIC",
     "REGION_STATUSES",
-    "XYZ_FROM_LINEAR_SRGB",
-    "LINEAR_SRGB_FROM_XYZ",
+    "xyz_from_linear_srgb",
     "check_deficiencies",
     "check_thresholds",
     "region_statistics",
@@ -118,8 +117,6 @@ MAX_MIN_PIXELS = 2**31 - 1
 MAX_REGIONS = 2**16 - 2  # region codes are 16-bit, one code for "no region"
 REPRESENTATIVE_STATISTIC = "MEDIAN_LINEAR_RGB"
 REGION_STATUSES = ("OK", "TOO_SMALL", "HIDDEN")
-XYZ_FROM_LINEAR_SRGB = cvd.rgb_to_xyz_matrix(cvd.SRGB_PRIMARIES_XY, cvd.D65_WHITE_XY)
-LINEAR_SRGB_FROM_XYZ = np.linalg.inv(XYZ_FROM_LINEAR_SRGB)
 
 
 def check_deficiencies(deficiencies) -> tuple:
@@ -208,13 +205,28 @@ def region_statistics(image, labels, names) -> list:
              "color": statistics[label][1]} for label, name in names.items()]
 
 
+def xyz_from_linear_srgb():
+    """
+    Return the matrix from linear sRGB to CIE XYZ (Y = 1 for white) of
+    IEC 61966-2-1, colour-science's ``RGB_COLOURSPACES["sRGB"]``.
+
+    References
+    ----------
+    :cite:`IEC1999`
+    """
+
+    return import_colour().RGB_COLOURSPACES["sRGB"].matrix_RGB_to_XYZ
+
+
 def cielab(rgb):
     """
     Convert display-linear sRGB to CIELAB under the D65 white of sRGB.
 
-    XYZ comes from :data:`XYZ_FROM_LINEAR_SRGB`, derived from the sRGB
-    primaries and white rather than IEC 61966-2-1's matrix rounded to 4
-    decimals (whose white has a* = 0.008), so that greys have a* = b* = 0.
+    XYZ comes from :func:`xyz_from_linear_srgb`, IEC 61966-2-1's matrix as
+    colour-science has it, so that the CIEDE2000 values are colour-science's
+    on the same colours (a matrix derived from the primaries to full
+    precision would move them by up to 7e-3; with the published matrix,
+    white has a* = 0.008, b* = 0.004).
 
     Parameters
     ----------
@@ -231,7 +243,7 @@ def cielab(rgb):
     :cite:`IEC1999`
     """
 
-    xyz = _check_colors(rgb, "rgb") @ XYZ_FROM_LINEAR_SRGB.T
+    xyz = _check_colors(rgb, "rgb") @ xyz_from_linear_srgb().T
     return import_colour().XYZ_to_Lab(xyz, cvd.D65_WHITE_XY)
 
 

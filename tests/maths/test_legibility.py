@@ -16,12 +16,13 @@ legibility = importlib.import_module(f"{PACKAGE}.addon.maths.legibility")
 cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
 colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
 
-# The issue's bound; measured: 1.4e-14 (the same formula on Lab from another colour-science path).
+# The issue's bound; measured: 7.1e-14 (colour-science's own sRGB path to the same CIELAB).
 TOLERANCE_CIEDE2000_VS_COLOUR_SCIENCE = 1e-3
 TOLERANCE_SHARMA_2005 = 5e-5  # their table prints 4 decimals
 TOLERANCE_WCAG_TWO_DECIMALS = 5e-3  # published ratios are rounded to 2 decimals
 TOLERANCE_DECODE = 1e-15
 TOLERANCE_LAB = 1e-9
+TOLERANCE_WHITE_OFF_NEUTRAL = 0.01
 # The simulations keep white (clipped at 1) to rounding, except Machado's table, printed to 6
 # decimals, whose deutan white is 7e-7 darker: measured 1.43e-5 in the ratio.
 TOLERANCE_CONTRAST_SIMULATED_WHITE = 2e-5
@@ -42,13 +43,8 @@ def reference_delta_e(colour, rgb_1, rgb_2, deficiency):
     """CIEDE2000 of what the deficiency shows, through colour-science's own sRGB path."""
     def lab(rgb):
         seen = rgb if deficiency == "NORMAL" else np.clip(cvd.simulate_linear(rgb, deficiency), 0, 1)
-        return colour.XYZ_to_Lab(seen @ srgb_matrix(colour).T, SRGB.whitepoint)
+        return colour.XYZ_to_Lab(colour.RGB_to_XYZ(seen, "sRGB"), SRGB.whitepoint)
     return colour.delta_E(lab(rgb_1), lab(rgb_2), method="CIE 2000")
-
-
-def srgb_matrix(colour):
-    """linear sRGB -> XYZ from the primaries and white (not IEC's 4-decimal matrix)."""
-    return colour.normalised_primary_matrix(SRGB.primaries, SRGB.whitepoint)
 
 
 def wcag_decode(code):
@@ -84,11 +80,11 @@ def test_pairwise_ciede2000_matches_colour_science_under_each_deficiency(colour)
 
 def test_cielab_of_white_and_primaries_matches_colour_science(colour):
     rgb = np.vstack([np.eye(3), np.ones(3)])
-    expected = colour.XYZ_to_Lab(rgb @ srgb_matrix(colour).T, SRGB.whitepoint)
+    expected = colour.XYZ_to_Lab(colour.sRGB_to_XYZ(colour.cctf_encoding(rgb)), SRGB.whitepoint)
     np.testing.assert_allclose(legibility.cielab(rgb), expected, rtol=0, atol=TOLERANCE_LAB)
-    np.testing.assert_allclose(legibility.cielab(np.ones(3)), [100, 0, 0], rtol=0, atol=TOLERANCE_LAB)
-    # IEC's rounded matrix, which the derived one replaces, differs from it by at most 1e-4.
-    np.testing.assert_allclose(legibility.XYZ_FROM_LINEAR_SRGB, SRGB.matrix_RGB_to_XYZ, rtol=0, atol=5e-5)
+    # IEC's 4-decimal matrix leaves white slightly off neutral (a* 0.0077, b* 0.0035).
+    np.testing.assert_allclose(legibility.cielab(np.ones(3)), [100, 0, 0], rtol=0,
+                               atol=TOLERANCE_WHITE_OFF_NEUTRAL)
 
 
 def test_contrast_ratio_of_black_and_white_is_21_exactly():

@@ -22,7 +22,7 @@ BRUTE_FORCE_L_STEP = 0.01
 BRUTE_FORCE_LC_STEP = 0.1
 # The search may miss the optimum by its last step, fixes.SEARCH_TOLERANCE (CIEDE2000 grows by
 # at most about 1 per unit of L* or C*ab here); the grid misses it by up to half its diagonal.
-# Measured (search - brute force): -0.0026 (red_green), -0.0037 (tritan), -0.054 (gamut_edge,
+# Measured (search - brute force): -0.0027 (red_green), -0.0026 (tritan), -0.052 (gamut_edge,
 # where the feasible colours are a thin sliver that the 0.1 grid samples coarsely).
 TOLERANCE_SEARCH_OVER_GRID = fixes.SEARCH_TOLERANCE
 TOLERANCE_GRID_OVER_SEARCH = {"LIGHTNESS": BRUTE_FORCE_L_STEP / 2,
