@@ -25,6 +25,7 @@ BENCHMARKS = (
     ("color_pass", "bench_color_pass.py"),
     ("eevee_first_render", "bench_eevee.py"),
     ("node_costs", "bench_node_costs.py"),
+    ("legibility_maths", "bench_legibility_maths.py"),
 )
 OTHER_BLENDERS = (
     ("4.5", [str(BENCH.parent / ".venv-4.5" / "bin" / "python")], BENCH.parent / ".venv-4.5" / "bin" / "python"),
@@ -135,6 +136,25 @@ def _node_cost_rows(costs: dict, other_blender: str) -> list:
     ]
 
 
+def _legibility_rows(legibility: dict) -> list:
+    label = "8. legibility maths"
+    settings, total = legibility["settings"], legibility["statistics_plus_report_s"]
+    row = {key: f"wall {legibility[key]['wall_s']['median'] * 1000:.0f} ms, CPU "
+                f"{legibility[key]['cpu_s']['median'] * 1000:.0f} ms"
+           for key in ("region_statistics", "legibility_report", "suggest_fixes")}
+    goal = legibility["goals"]["statistics_plus_report_s_max"]
+    return [
+        f"| {label} | region statistics, {settings['image'][0]}x{settings['image'][1]}, "
+        f"{settings['regions']} regions | {row['region_statistics']} | | |",
+        f"| {label} | report, {settings['pairs']} pairs x (normal + {len(settings['deficiencies'])} "
+        f"deficiencies) | {row['legibility_report']} | | |",
+        f"| {label} | statistics + report | wall {total['wall']:.2f} s (CPU {total['cpu']:.2f} s) | "
+        f"<= {goal:.0f} s | {_status(legibility['meets_goals']['statistics_plus_report'])} |",
+        f"| {label} | fix suggestions for {legibility['suggest_fixes']['confusable_pairs']} confusable "
+        f"pairs | {row['suggest_fixes']} | | |",
+    ]
+
+
 def readme(results: dict) -> str:
     first = next(iter(results.values()), {})
     lines = [
@@ -231,6 +251,9 @@ def readme(results: dict) -> str:
                      f"({second['blinn_phong']:.2f} s / {second['principled']:.2f} s) | | |")
     for costs, other_blender in _on_every_blender(results, "node_costs"):
         lines += _node_cost_rows(costs, other_blender)
+    legibility = results.get("legibility_maths")
+    if legibility:
+        lines += _legibility_rows(legibility)
     lines += ["", "Benchmark wall times: " + ", ".join(
         f"{name} {r.get('benchmark_seconds', 0):.0f} s" for name, r in results.items()), ""]
     return "\n".join(lines)
