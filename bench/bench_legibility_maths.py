@@ -1,7 +1,7 @@
 """Benchmark: the bpy-free legibility maths of issue 14 at the issue's size.
 
 A 1920x1080 display-linear image with 20 regions (a 4 x 5 grid of shaded colours with a
-background band) goes through legibility.region_statistics, legibility.legibility_report (190
+background band) goes through regions.region_statistics, legibility.legibility_report (190
 pairs under normal vision and PROTAN, DEUTAN, TRITAN) and legibility_fixes.suggest_fixes (one
 suggestion per confusable pair). Goal: statistics plus report at most 1 s (the issue allows the
 whole check the render's time plus 1 s); wall and CPU seconds are both reported because the
@@ -49,12 +49,13 @@ def run(quick):
     common.load_extension()
     legibility = importlib.import_module(f"{common.PACKAGE}.addon.maths.legibility")
     fixes = importlib.import_module(f"{common.PACKAGE}.addon.maths.legibility_fixes")
+    regions = importlib.import_module(f"{common.PACKAGE}.addon.maths.regions")
     repeats = 3 if quick else 10
     image, labels = test_image(*SIZE)
     names = {label: f"Region {label}" for label in range(1, GRID[0] * GRID[1] + 1)}
-    legibility.legibility_report(legibility.region_statistics(image[:8, :8], labels[:8, :8], names))  # imports
-    regions, statistics = timed(lambda: legibility.region_statistics(image, labels, names), repeats)
-    report, report_time = timed(lambda: legibility.legibility_report(regions), repeats)
+    legibility.legibility_report(regions.region_statistics(image[:8, :8], labels[:8, :8], names))  # imports
+    found, statistics = timed(lambda: regions.region_statistics(image, labels, names), repeats)
+    report, report_time = timed(lambda: legibility.legibility_report(found), repeats)
     suggestions, fix_time = timed(lambda: fixes.suggest_fixes(report), 1 if quick else 3)
     total_wall = statistics["wall_s"]["median"] + report_time["wall_s"]["median"]
     total_cpu = statistics["cpu_s"]["median"] + report_time["cpu_s"]["median"]

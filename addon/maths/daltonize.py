@@ -124,11 +124,9 @@ def daltonize_linear(rgb, deficiency, severity=1.0, method="AUTO"):
     Parameters
     ----------
     rgb
-        Linear RGB, shape (..., 3).
-    deficiency
-        One of :data:`DALTONIZE_DEFICIENCIES`.
-    severity, method
-        As :func:`cvd.simulate_linear`.
+        Display-linear sRGB, shape (..., 3).
+    deficiency, severity, method
+        As :func:`daltonize_parameters`.
 
     Returns
     -------

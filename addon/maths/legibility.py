@@ -2,11 +2,10 @@
 Legibility for Colour-Vision Deficiencies
 =========================================
 
-Decides which regions of an image (a render's materials or objects) become
-confusable for a viewer with a colour-vision deficiency:
+Decides which regions of an image (a render's materials or objects, whose
+colours :func:`regions.region_statistics` finds) become confusable for a
+viewer with a colour-vision deficiency:
 
--   :func:`region_statistics`: each region's pixel count and representative
-    colour from an image and an integer label map.
 -   :func:`cielab`, :func:`relative_luminance`, :func:`contrast_ratio`,
     :func:`simulate_display`: the measures.
 -   :func:`pairwise_measures`: CIEDE2000 and the WCAG 2 contrast ratio of
@@ -19,12 +18,7 @@ emits, which is what the simulations of :mod:`cvd` model.
 Definitions
 -----------
 -   *Representative colour*: the per-channel median of the region's pixels in
-    linear RGB. Under shading a region of one albedo has pixels s * albedo;
-    the per-channel median is then median(s) * albedo, the colour of a real
-    pixel of that region. A median ignores the minorities a mean is pulled
-    by: specular highlights, and anti-aliased edge pixels blended with the
-    neighbours. It is unchanged by any per-channel monotone encoding, so it
-    is the same in linear light and in sRGB codes, and it stays in [0, 1].
+    linear RGB (:func:`regions.region_statistics` says why).
 -   *Simulated colour*: the deficiency is simulated on the representative
     colour, then clipped to [0, 1] as a display would show it. Viénot and
     Machado are linear, Brettel is linear on each side of its plane, so for
@@ -85,6 +79,7 @@ import numpy as np
 from . import cvd
 from .checks import as_float_array, describe, integer, real
 from .colour_science import import_colour
+from .regions import REPRESENTATIVE_STATISTIC
 
 __all__ = [
     "NORMAL",
@@ -92,12 +87,10 @@ __all__ = [
     "CONFUSABLE_DELTA_E",
     "WCAG_NON_TEXT_CONTRAST",
     "DEFAULT_MIN_PIXELS",
-    "REPRESENTATIVE_STATISTIC",
     "REGION_STATUSES",
     "xyz_from_linear_srgb",
     "check_deficiencies",
     "check_thresholds",
-    "region_statistics",
     "cielab",
     "relative_luminance",
     "contrast_ratio",
@@ -114,8 +107,6 @@ WCAG_FLARE = 0.05
 # An 8 x 8 patch: below it the anti-aliased border is most of the region.
 DEFAULT_MIN_PIXELS = 64
 MAX_MIN_PIXELS = 2**31 - 1
-MAX_REGIONS = 2**16 - 2  # region codes are 16-bit, one code for "no region"
-REPRESENTATIVE_STATISTIC = "MEDIAN_LINEAR_RGB"
 REGION_STATUSES = ("OK", "TOO_SMALL", "HIDDEN")
 
 
@@ -149,62 +140,6 @@ def _check_colors(colors, name: str) -> np.ndarray:
     return array
 
 
-def region_statistics(image, labels, names) -> list:
-    """
-    Return each region's pixel count and representative colour.
-
-    Parameters
-    ----------
-    image
-        Display-linear sRGB, shape (H, W, 3).
-    labels
-        Integer label map, shape (H, W), e.g. a render's index pass.
-    names
-        Mapping of label to region name; pixels whose label is not a key
-        (the background) belong to no region.
-
-    Returns
-    -------
-    list
-        One dict per entry of ``names``, in its order: ``"name"``,
-        ``"label"``, ``"pixel_count"`` and ``"color"``, the per-channel
-        median in linear RGB (a list of 3 floats), or None for a region with
-        no visible pixel.
-    """
-
-    image = _check_colors(image, "image")
-    label_map = np.asarray(labels)
-    if label_map.dtype.kind not in "iu":
-        raise ValueError(f"labels has dtype {label_map.dtype}: expected integers")
-    if label_map.shape != image.shape[:-1]:
-        raise ValueError(f"labels has shape {label_map.shape}: expected the image's "
-                         f"{image.shape[:-1]}")
-    if (not hasattr(names, "items") or len(names) > MAX_REGIONS
-            or not all(isinstance(label, (int, np.integer)) for label in names)):
-        raise ValueError(f"names={describe(names)}: expected a mapping of integer label to "
-                         f"name, at most {MAX_REGIONS} entries")
-    keys = np.array(sorted(names), dtype=np.int64)
-    flat_labels = label_map.reshape(-1)
-    # One stable sort by region (radix on 16-bit codes) instead of one
-    # boolean gather of the whole image per region.
-    if not len(keys):
-        return []
-    position = np.minimum(np.searchsorted(keys, flat_labels), len(keys) - 1)
-    in_region = keys[position] == flat_labels
-    codes = np.where(in_region, position, len(keys)).astype(np.uint16)
-    order = np.argsort(codes, kind="stable")
-    counts = np.bincount(codes, minlength=len(keys) + 1)[:-1]
-    ends = np.cumsum(counts)
-    by_region = np.stack([np.take(channel, order[:ends[-1]])
-                          for channel in image.reshape(-1, 3).T])
-    statistics = {}
-    for key, count, end in zip(keys.tolist(), counts.tolist(), ends.tolist()):
-        pixels = by_region[:, end - count:end]
-        statistics[key] = (count, np.median(pixels, axis=1).tolist() if count else None)
-    return [{"name": name, "label": int(label), "pixel_count": statistics[label][0],
-             "color": statistics[label][1]} for label, name in names.items()]
-
-
 def xyz_from_linear_srgb():
     """
     Return the matrix from linear sRGB to CIE XYZ (Y = 1 for white) of
@@ -236,7 +171,7 @@ def cielab(rgb):
     Returns
     -------
     :class:`numpy.ndarray`
-        L*, a*, b*, shape (..., 3); white (1, 1, 1) is (100, 0, 0).
+        L*, a*, b*, shape (..., 3).
 
     References
     ----------
@@ -255,7 +190,7 @@ def relative_luminance(rgb):
     Parameters
     ----------
     rgb
-        Linear RGB, shape (..., 3).
+        Display-linear sRGB, shape (..., 3).
 
     Returns
     -------
@@ -405,7 +340,7 @@ def legibility_report(regions, *, deficiencies=("PROTAN", "DEUTAN", "TRITAN"), s
     regions
         Dicts with ``"name"``, ``"pixel_count"`` and ``"color"`` (display-
         linear sRGB in [0, 1], or None when hidden), as
-        :func:`region_statistics` returns; other keys are kept.
+        :func:`regions.region_statistics` returns; other keys are kept.
     deficiencies
         Names from :data:`cvd.DEFICIENCIES`.
     severity, method

@@ -39,10 +39,7 @@ step can be missed.
 
 References
 ----------
--   :cite:`Sharma2005` : Sharma, G., Wu, W., & Dalal, E. N. (2005). The
-    CIEDE2000 color-difference formula: Implementation notes, supplementary
-    test data, and mathematical observations. Color Research & Application,
-    30(1), 21-30.
+-   :cite:`Sharma2005` : CIEDE2000, as in :mod:`legibility`.
 -   :cite:`CIE2004` : CIE. (2004). CIE 15:2004 Colorimetry, 3rd edition
     (CIELAB and its cylindrical coordinates L*, C*ab, h_ab).
 """
@@ -199,10 +196,8 @@ def suggest_fix(color, other, *, deficiencies=("PROTAN", "DEUTAN", "TRITAN"), se
         The colour to change, display-linear sRGB in [0, 1], shape (3,).
     other
         The colour kept, display-linear sRGB in [0, 1], shape (3,).
-    deficiencies, severity, method
-        As :func:`legibility.pairwise_measures`.
-    distinct_at
-        CIEDE2000 threshold, a finite real >= 0.
+    deficiencies, severity, method, distinct_at
+        As :func:`is_distinct`.
 
     Returns
     -------

@@ -13,6 +13,7 @@ import legibility_cases as cases
 from conftest import PACKAGE
 
 legibility = importlib.import_module(f"{PACKAGE}.addon.maths.legibility")
+regions = importlib.import_module(f"{PACKAGE}.addon.maths.regions")
 cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
 colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
 
@@ -184,27 +185,27 @@ def shaded_image():
 def test_region_statistics_counts_pixels_and_takes_the_per_channel_median():
     image, labels = shaded_image()
     names = {7: "Red", 9: "Blue", 11: "Hidden"}
-    regions = legibility.region_statistics(image, labels, names)
-    assert [r["name"] for r in regions] == ["Red", "Blue", "Hidden"]
-    for region in regions:
+    found = regions.region_statistics(image, labels, names)
+    assert [r["name"] for r in found] == ["Red", "Blue", "Hidden"]
+    for region in found:
         mask = labels == region["label"]
         assert region["pixel_count"] == np.count_nonzero(mask)
         if region["pixel_count"]:
             np.testing.assert_allclose(region["color"], np.median(image[mask], axis=0), rtol=0,
                                        atol=TOLERANCE_MEDIAN)
-    assert regions[2]["color"] is None
+    assert found[2]["color"] is None
     # The median is a shading of the albedo: highlight and edge pixels do not move its hue.
-    red = np.array(regions[0]["color"])
+    red = np.array(found[0]["color"])
     np.testing.assert_allclose(red / red[0], cases.RED / cases.RED[0], rtol=1e-12)
 
 
 def test_report_marks_hidden_and_small_regions_and_leaves_them_out_of_the_pairs():
     image, labels = shaded_image()
-    regions = legibility.region_statistics(image, labels, {7: "Red", 9: "Blue", 11: "Hidden"})
-    report = legibility.legibility_report(regions, min_pixels=26)
+    found = regions.region_statistics(image, labels, {7: "Red", 9: "Blue", 11: "Hidden"})
+    report = legibility.legibility_report(found, min_pixels=26)
     assert [r["status"] for r in report["regions"]] == ["OK", "TOO_SMALL", "HIDDEN"]
     assert report["pairs"] == [] and report["confusable"] is False
-    report = legibility.legibility_report(regions, min_pixels=25)
+    report = legibility.legibility_report(found, min_pixels=25)
     assert [(p["a"], p["b"]) for p in report["pairs"]] == [("Red", "Blue")]
 
 
@@ -235,7 +236,7 @@ BAD_INPUTS = [
     (legibility.legibility_report, (REGIONS,), {"severity": 1.5}, "severity", r"\[0, 1\]"),
     (legibility.legibility_report, (REGIONS,), {"method": "ISHIHARA"}, "method", "AUTO"),
     (legibility.pairwise_measures, (np.eye(3),), {"deficiencies": ["TRITANOPIA"]}, "deficiencies", "TRITAN"),
-    (legibility.region_statistics, (np.zeros((2, 2, 3)), np.zeros((2, 2), int), [1]), {}, "names", "mapping"),
+    (regions.region_statistics, (np.zeros((2, 2, 3)), np.zeros((2, 2), int), [1]), {}, "names", "mapping"),
 ]
 
 
@@ -261,4 +262,4 @@ def test_tritan_with_vienot_names_the_method():
 ])
 def test_bad_label_maps_are_refused(labels, message):
     with pytest.raises(ValueError, match=message):
-        legibility.region_statistics(np.zeros((2, 2, 3)), labels, {1: "a"})
+        regions.region_statistics(np.zeros((2, 2, 3)), labels, {1: "a"})
