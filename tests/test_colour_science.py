@@ -24,6 +24,8 @@ from conftest import PACKAGE
 colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
 spectral = importlib.import_module(f"{PACKAGE}.addon.maths.spectral")
 cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
+legibility = importlib.import_module(f"{PACKAGE}.addon.maths.legibility")
+legibility_fixes = importlib.import_module(f"{PACKAGE}.addon.maths.legibility_fixes")
 
 ROOT = extension_loader.ROOT
 # Every colour-science name the extension reads (as import_colour().NAME in addon/).
@@ -117,3 +119,7 @@ def test_the_same_results_without_scipy_and_other_optional_packages(colour):
                                  for name in ("PROTAN", "DEUTAN", "TRITAN")]
     assert report["brettel"] == [[array.tolist() for array in cvd.brettel1997_parameters(name)]
                                  for name in ("PROTAN", "TRITAN")]
+    colors = [[0.7, 0.4, 0.35], [0.45, 0.47, 0.35], [0.05, 0.1, 0.8]]  # as the script's
+    assert report["legibility_delta_e"] == {vision: values.tolist() for vision, values in
+                                            legibility.pairwise_measures(colors)[1].items()}
+    assert report["legibility_fix"] == legibility_fixes.suggest_fix(colors[0], colors[1])

@@ -29,10 +29,11 @@ sys.path.insert(0, site)
 package = types.ModuleType("maths")  # addon/maths alone, without bpy
 package.__path__ = [maths_dir]
 sys.modules["maths"] = package
-from maths import cvd, spectral  # noqa: E402
+from maths import cvd, legibility, legibility_fixes, spectral  # noqa: E402
 
 import colour  # noqa: E402  (the bundled copy, imported by the calls above)
 
+LEGIBILITY_COLORS = [[0.7, 0.4, 0.35], [0.45, 0.47, 0.35], [0.05, 0.1, 0.8]]
 assert not [name for name in sys.modules if name.split(".")[0] in BLOCKED and sys.modules[name] is not None
             and type(sys.modules[name]).__name__ != "MagicMock"]
 results = {
@@ -42,5 +43,9 @@ results = {
     "illuminants": list(spectral.illuminant_names()),
     "machado": [cvd.machado2009_matrix(name, 0.55).tolist() for name in ("PROTAN", "DEUTAN", "TRITAN")],
     "brettel": [[array.tolist() for array in cvd.brettel1997_parameters(name)] for name in ("PROTAN", "TRITAN")],
+    # CIELAB, CIEDE2000 and the CIELAB inverse (legibility and its fix suggestions)
+    "legibility_delta_e": {vision: values.tolist() for vision, values in
+                           legibility.pairwise_measures(LEGIBILITY_COLORS)[1].items()},
+    "legibility_fix": legibility_fixes.suggest_fix(LEGIBILITY_COLORS[0], LEGIBILITY_COLORS[1]),
 }
 print("REPORT" + json.dumps(results))
