@@ -25,11 +25,13 @@ colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science"
 spectral = importlib.import_module(f"{PACKAGE}.addon.maths.spectral")
 cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
 legibility = importlib.import_module(f"{PACKAGE}.addon.maths.legibility")
+srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
 legibility_fixes = importlib.import_module(f"{PACKAGE}.addon.maths.legibility_fixes")
 
 ROOT = extension_loader.ROOT
 # Every colour-science name the extension reads (as import_colour().NAME in addon/).
-USES = ("MSDS_CMFS", "SDS_ILLUMINANTS", "blindness.CVD_MATRICES_MACHADO2010")
+USES = ("MSDS_CMFS", "SDS_ILLUMINANTS", "blindness.CVD_MATRICES_MACHADO2010", "RGB_COLOURSPACES",
+        "XYZ_to_Lab", "Lab_to_XYZ", "delta_E")
 # The numpy each supported Blender ships: 4.5 and 5.0 pin 1.26, 5.1+ have 2.x.
 NUMPY_MAJOR = 1 if bpy.app.version < (5, 1, 0) else 2
 
@@ -104,6 +106,31 @@ def test_machado_2009_table(colour):
         assert sorted(tables[name]) == pytest.approx([i / 10 for i in range(11)])
         np.testing.assert_array_equal(tables[name][1.0], published)
         np.testing.assert_array_equal(tables[name][0.0], np.eye(3))
+
+
+def test_srgb_matrix_is_iec_61966_2_1s(colour):
+    published = [[0.4124, 0.3576, 0.1805], [0.2126, 0.7152, 0.0722], [0.0193, 0.1192, 0.9505]]
+    np.testing.assert_array_equal(colour.RGB_COLOURSPACES["sRGB"].matrix_RGB_to_XYZ, published)
+
+
+def test_cielab_follows_cie_15_and_inverts(colour):
+    white = np.array([0.3127 / 0.3290, 1.0, (1 - 0.3127 - 0.3290) / 0.3290])  # D65, Y = 1
+    luminances = np.array([0.0, 0.001, 0.008856, 0.18, 0.5, 1.0])
+    lab = colour.XYZ_to_Lab(luminances[:, None] * white, [0.3127, 0.3290])
+    np.testing.assert_allclose(lab[:, 0], srgb.lightness_cie1976(luminances), rtol=0, atol=1e-9)
+    np.testing.assert_allclose(lab[:, 1:], 0.0, rtol=0, atol=1e-9)
+    xyz = np.random.default_rng(15).random((50, 3))
+    np.testing.assert_allclose(colour.Lab_to_XYZ(colour.XYZ_to_Lab(xyz, [0.3127, 0.3290]), [0.3127, 0.3290]),
+                               xyz, rtol=0, atol=1e-12)
+
+
+def test_ciede2000_reproduces_sharma_2005(colour):
+    # Pairs 1, 7 and 17 of Sharma, Wu & Dalal's (2005) Table 1, printed to 4 decimals.
+    pairs = [((50.0, 2.6772, -79.7751), (50.0, 0.0, -82.7485), 2.0425),
+             ((50.0, 0.0, 0.0), (50.0, -1.0, 2.0), 2.3669),
+             ((50.0, 2.5, 0.0), (73.0, 25.0, -18.0), 27.1492)]
+    for lab_1, lab_2, expected in pairs:
+        assert colour.delta_E(lab_1, lab_2, method="CIE 2000") == pytest.approx(expected, abs=5e-5)
 
 
 def test_the_same_results_without_scipy_and_other_optional_packages(colour):

@@ -19,7 +19,6 @@ colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science"
 
 # The bound; measured: 7.1e-14 (colour-science's own sRGB path to the same CIELAB).
 TOLERANCE_CIEDE2000_VS_COLOUR_SCIENCE = 1e-3
-TOLERANCE_SHARMA_2005 = 5e-5  # their table prints 4 decimals
 TOLERANCE_WCAG_TWO_DECIMALS = 5e-3  # published ratios are rounded to 2 decimals
 TOLERANCE_DECODE = 1e-15
 TOLERANCE_LAB = 1e-9
@@ -56,16 +55,6 @@ def wcag_decode(code):
 
 def hex_linear(hex_code):
     return wcag_decode([int(hex_code[i:i + 2], 16) for i in (1, 3, 5)])
-
-
-def test_colour_science_ciede2000_reproduces_sharma_2005(colour):
-    # Pairs 1, 7 and 17 of Sharma, Wu & Dalal's (2005) Table 1.
-    pairs = [((50.0, 2.6772, -79.7751), (50.0, 0.0, -82.7485), 2.0425),
-             ((50.0, 0.0, 0.0), (50.0, -1.0, 2.0), 2.3669),
-             ((50.0, 2.5, 0.0), (73.0, 25.0, -18.0), 27.1492)]
-    for lab_1, lab_2, expected in pairs:
-        assert colour.delta_E(lab_1, lab_2, method="CIE 2000") == pytest.approx(
-            expected, abs=TOLERANCE_SHARMA_2005)
 
 
 def test_pairwise_ciede2000_matches_colour_science_under_each_deficiency(colour):
