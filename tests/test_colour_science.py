@@ -30,11 +30,13 @@ metamers = importlib.import_module(f"{PACKAGE}.addon.maths.metamers")
 colour_matching = importlib.import_module(f"{PACKAGE}.addon.maths.colour_matching")
 closest_light = importlib.import_module(f"{PACKAGE}.addon.maths.closest_light")
 srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
+legibility = importlib.import_module(f"{PACKAGE}.addon.maths.legibility")
+legibility_fixes = importlib.import_module(f"{PACKAGE}.addon.maths.legibility_fixes")
 
 ROOT = extension_loader.ROOT
 # Every colour-science name the extension reads (as import_colour().NAME in addon/).
-USES = ("MSDS_CMFS", "SDS_ILLUMINANTS", "blindness.CVD_MATRICES_MACHADO2010", "SDS_COLOURCHECKERS", "XYZ_to_Lab",
-        "delta_E", "XYZ_to_sd", "difference.XYZ_to_metamerism_index")
+USES = ("MSDS_CMFS", "SDS_ILLUMINANTS", "blindness.CVD_MATRICES_MACHADO2010", "SDS_COLOURCHECKERS",
+        "RGB_COLOURSPACES", "XYZ_to_Lab", "Lab_to_XYZ", "delta_E", "XYZ_to_sd", "difference.XYZ_to_metamerism_index")
 # The numpy each supported Blender ships: 4.5 and 5.0 pin 1.26, 5.1+ have 2.x.
 NUMPY_MAJOR = 1 if bpy.app.version < (5, 1, 0) else 2
 
@@ -54,9 +56,10 @@ COLORCHECKER_SRGB8 = {"dark skin": (115, 82, 68), "light skin": (194, 150, 130),
                       "foliage": (87, 108, 67), "orange": (214, 126, 44), "white 9.5 (.05 D)": (243, 243, 242),
                       "black 2 (1.5 D)": (52, 52, 52)}
 COLORCHECKER_CODES = 5
-# CIEDE2000 test pairs 1 and 7 of Sharma, Wu & Dalal (2005), table 1, to 4 decimals.
+# CIEDE2000 test pairs 1, 7 and 17 of Sharma, Wu & Dalal (2005), table 1, to 4 decimals.
 SHARMA_2005_PAIRS = [((50.0, 2.6772, -79.7751), (50.0, 0.0, -82.7485), 2.0425),
-                     ((50.0, 0.0, 0.0), (50.0, -1.0, 2.0), 2.3669)]
+                     ((50.0, 0.0, 0.0), (50.0, -1.0, 2.0), 2.3669),
+                     ((50.0, 2.5, 0.0), (73.0, 25.0, -18.0), 27.1492)]
 # Which colour.XYZ_to_sd methods run without SciPy (Jakob 2019 and Meng 2015 optimise with it).
 RECOVERY_WITHOUT_SCIPY = {"Jakob 2019": "ImportError", "Mallett 2019": "ok", "Meng 2015": "ImportError",
                           "Otsu 2018": "ok", "Smits 1999": "ok"}
@@ -131,16 +134,6 @@ def test_colorchecker_reflectances(colour):
     assert len(colour.SDS_COLOURCHECKERS["ColorChecker N Ohta"]) == 24
 
 
-def test_cielab_and_ciede2000(colour):
-    white = np.array([0.9, 1.0, 1.1])
-    np.testing.assert_allclose(colour.XYZ_to_Lab(white, colour.XYZ_to_xy(white)), (100.0, 0.0, 0.0), atol=1e-12)
-    # CIE 15: L* = 116 (Y / Yn)^(1/3) - 16, for a grey of 18 % of the white
-    lab = colour.XYZ_to_Lab(0.18 * white, colour.XYZ_to_xy(white))
-    np.testing.assert_allclose(lab, (116 * 0.18 ** (1 / 3) - 16, 0.0, 0.0), atol=1e-12)
-    for lab_1, lab_2, published in SHARMA_2005_PAIRS:
-        assert float(colour.delta_E(lab_1, lab_2, method="CIE 2000")) == pytest.approx(published, abs=5e-5)
-
-
 def test_metamerism_index_definition(colour):
     """ISO 18314-4's multiplicative correction: a sample matching under the reference needs none
     (the index is CIEDE2000 under the test illuminant); one that is k times the standard under both
@@ -168,6 +161,27 @@ def test_otsu_2018_recovers_the_xyz(colour):
     np.testing.assert_allclose(recovered, xyz, atol=1e-4)
 
 
+def test_srgb_matrix_is_iec_61966_2_1s(colour):
+    published = [[0.4124, 0.3576, 0.1805], [0.2126, 0.7152, 0.0722], [0.0193, 0.1192, 0.9505]]
+    np.testing.assert_array_equal(colour.RGB_COLOURSPACES["sRGB"].matrix_RGB_to_XYZ, published)
+
+
+def test_cielab_follows_cie_15_and_inverts(colour):
+    white = np.array([0.3127 / 0.3290, 1.0, (1 - 0.3127 - 0.3290) / 0.3290])  # D65, Y = 1
+    luminances = np.array([0.0, 0.001, 0.008856, 0.18, 0.5, 1.0])
+    lab = colour.XYZ_to_Lab(luminances[:, None] * white, [0.3127, 0.3290])
+    np.testing.assert_allclose(lab[:, 0], srgb.lightness_cie1976(luminances), rtol=0, atol=1e-9)
+    np.testing.assert_allclose(lab[:, 1:], 0.0, rtol=0, atol=1e-9)
+    xyz = np.random.default_rng(15).random((50, 3))
+    np.testing.assert_allclose(colour.Lab_to_XYZ(colour.XYZ_to_Lab(xyz, [0.3127, 0.3290]), [0.3127, 0.3290]),
+                               xyz, rtol=0, atol=1e-12)
+
+
+def test_ciede2000_reproduces_sharma_2005(colour):
+    for lab_1, lab_2, published in SHARMA_2005_PAIRS:
+        assert float(colour.delta_E(lab_1, lab_2, method="CIE 2000")) == pytest.approx(published, abs=5e-5)
+
+
 def test_the_same_results_without_scipy_and_other_optional_packages(colour):
     site = colour.__file__.rsplit("/colour/", 1)[0]
     result = helpers.run_blender("colour_without_optional_packages.py", site, ROOT / "addon" / "maths")
@@ -189,3 +203,7 @@ def test_the_same_results_without_scipy_and_other_optional_packages(colour):
     assert report["metamerism_index"] == metamers.metamerism_index(patch, metamers.metamer(patch))
     assert report["match_weights"] == colour_matching.match_weights(500).tolist()
     assert report["closest_lights"] == json.loads(json.dumps(closest_light.closest_lights()))
+    colors = [[0.7, 0.4, 0.35], [0.45, 0.47, 0.35], [0.05, 0.1, 0.8]]  # as the script's
+    assert report["legibility_delta_e"] == {vision: values.tolist() for vision, values in
+                                            legibility.pairwise_measures(colors)[1].items()}
+    assert report["legibility_fix"] == legibility_fixes.suggest_fix(colors[0], colors[1])

@@ -29,10 +29,11 @@ sys.path.insert(0, site)
 package = types.ModuleType("maths")  # addon/maths alone, without bpy
 package.__path__ = [maths_dir]
 sys.modules["maths"] = package
-from maths import closest_light, colour_matching, cvd, metamers, reflectance, spectral  # noqa: E402
+from maths import closest_light, colour_matching, cvd, legibility, legibility_fixes, metamers, reflectance, spectral  # noqa: E402
 
 import colour  # noqa: E402  (the bundled copy, imported by the calls above)
 
+LEGIBILITY_COLORS = [[0.7, 0.4, 0.35], [0.45, 0.47, 0.35], [0.05, 0.1, 0.8]]
 assert not [name for name in sys.modules if name.split(".")[0] in BLOCKED and sys.modules[name] is not None
             and type(sys.modules[name]).__name__ != "MagicMock"]
 results = {
@@ -49,6 +50,10 @@ results = {
                                                   metamers.metamer("ColorChecker N Ohta/dark skin")),
     "match_weights": colour_matching.match_weights(500).tolist(),
     "closest_lights": list(closest_light.closest_lights()),
+    # CIELAB, CIEDE2000 and the CIELAB inverse (legibility and its fix suggestions)
+    "legibility_delta_e": {vision: values.tolist() for vision, values in
+                           legibility.pairwise_measures(LEGIBILITY_COLORS)[1].items()},
+    "legibility_fix": legibility_fixes.suggest_fix(LEGIBILITY_COLORS[0], LEGIBILITY_COLORS[1]),
     "recovery": {},
 }
 for method in ("Jakob 2019", "Mallett 2019", "Meng 2015", "Otsu 2018", "Smits 1999"):
