@@ -65,15 +65,29 @@ def report(request):
     # stays registered: the summary is written after the module finishes
 
 
-@pytest.fixture(scope="module")
-def eevee_renders(tmp_path_factory):
-    """(output folder, report) of one EEVEE process rendering every case, or the reason it failed."""
+def render_in_eevee(tmp_path_factory, *args):
+    """(output folder, report) of one EEVEE process rendering the cases args name, or None and
+    the reason it failed."""
     out = tmp_path_factory.mktemp("eevee")
     try:
-        helpers.run_blender("eevee_render.py", out, *CASE_NAMES, timeout=900)
+        helpers.run_blender("eevee_render.py", out, *args, timeout=900)
     except Exception as error:  # noqa: BLE001 - each test fails with it (never a skip)
         return None, f"EEVEE could not render in a fresh process: {error}"
     return out, json.loads((out / "report.json").read_text())
+
+
+@pytest.fixture(scope="module")
+def eevee_renders(tmp_path_factory):
+    return render_in_eevee(tmp_path_factory, *CASE_NAMES)
+
+
+LOW_QUALITY_NORMALS_CASE = "coloured-lights"
+"""Every light type at once; without High Quality Normals it measures 7.3e-3 beyond the film."""
+
+
+@pytest.fixture(scope="module")
+def eevee_low_quality_normals_render(tmp_path_factory):
+    return render_in_eevee(tmp_path_factory, "--low-quality-normals", LOW_QUALITY_NORMALS_CASE)
 
 
 def away_from_silhouettes(probes, jump=SILHOUETTE_JUMP, margin=SILHOUETTE_MARGIN):
@@ -105,9 +119,10 @@ def test_eevee_process_uses_the_engine_id_of_this_blender(sl, eevee_renders):
     assert result["engine"] == compat.EEVEE_ENGINE
 
 
-@pytest.mark.parametrize("case", CASE_NAMES)
-def test_eevee_matches_cycles(api, scene, eevee_renders, report, record_property, case):
-    out, result = eevee_renders
+def compare_with_cycles(api, scene, renders, case):
+    """(max |EEVEE - Cycles|, that less one half ulp of Cycles, relative error, Cycles max,
+    pixels compared) for CASE on the pixels away from silhouettes."""
+    out, result = renders
     if out is None:
         pytest.fail(result)
     eevee_render.build(api, scene, case)
@@ -117,18 +132,33 @@ def test_eevee_matches_cycles(api, scene, eevee_renders, report, record_property
     assert compared.sum() > 0.4 * compared.size, "most of the frame should be away from silhouettes"
     eevee = helpers.load_pixels(out / f"{case}.exr")
     assert eevee.shape == cycles.shape
-
     reference = cycles[..., :3][compared].astype(np.float64)
+    assert reference.max() > 0.05, "the Cycles render should not be black"
     error = np.abs(eevee[..., :3][compared] - reference)
-    worst = float(error.max())
-    relative = float((error / np.maximum(np.abs(reference), 0.05)).max())
-    film_bound = float((error - HALF_FILM_RELATIVE * np.abs(reference)).max())
+    return (float(error.max()), float((error - HALF_FILM_RELATIVE * np.abs(reference)).max()),
+            float((error / np.maximum(np.abs(reference), 0.05)).max()), float(reference.max()), int(compared.sum()))
+
+
+@pytest.mark.parametrize("case", CASE_NAMES)
+def test_eevee_matches_cycles(api, scene, eevee_renders, report, record_property, case):
+    worst, film_bound, relative, cycles_max, pixels = compare_with_cycles(api, scene, eevee_renders, case)
     record_property("eevee_max_error", worst)
     record_property("eevee_beyond_film", film_bound)
     report.append(f"{case:20s} max |EEVEE - Cycles| {worst:.2e}  (relative {relative:.1e}, beyond one "
-                  f"half ulp {max(film_bound, 0.0):.1e}; {compared.sum()} pixels, Cycles max "
-                  f"{reference.max():.2f}, EEVEE render {result['times'][case]:.1f} s)")
-    assert reference.max() > 0.05, "the Cycles render should not be black"
+                  f"half ulp {max(film_bound, 0.0):.1e}; {pixels} pixels, Cycles max "
+                  f"{cycles_max:.2f}, EEVEE render {eevee_renders[1]['times'][case]:.1f} s)")
     assert film_bound <= TOLERANCE_BEYOND_FILM, (
         f"{case}: max |EEVEE - Cycles| - one half ulp = {film_bound:.3g} > {TOLERANCE_BEYOND_FILM} on "
-        f"{compared.sum()} pixels away from silhouettes (max |EEVEE - Cycles| {worst:.3g})")
+        f"{pixels} pixels away from silhouettes (max |EEVEE - Cycles| {worst:.3g})")
+
+
+def test_eevee_without_high_quality_normals_exceeds_the_tolerance(api, scene, eevee_low_quality_normals_render,
+                                                                 report):
+    """README: EEVEE's 10-bit packed normals add 5e-4 to 7e-3 unless High Quality Normals is
+    on; so the tolerance that every case meets with them fails without them."""
+    worst, film_bound, _relative, _cycles_max, _pixels = compare_with_cycles(
+        api, scene, eevee_low_quality_normals_render, LOW_QUALITY_NORMALS_CASE)
+    report.append(f"{LOW_QUALITY_NORMALS_CASE} without High Quality Normals: max |EEVEE - Cycles| {worst:.2e}, "
+                  f"beyond one half ulp {film_bound:.1e}")
+    assert film_bound > TOLERANCE_BEYOND_FILM, (
+        f"without High Quality Normals the error beyond the film is {film_bound:.3g}, within the tolerance")

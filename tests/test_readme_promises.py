@@ -3,9 +3,10 @@ light gives I = its colour, and a sun has no attenuation; the colour pass applie
 colour-vision model, then storage quantisation, then the encoding, in that order;
 restore_material puts back the material's own render settings; the model is local (no shadows,
 no bounced light), and a Blinn-Phong surface lights nothing (black to diffuse rays, not sampled
-as a light) but shows in a mirror."""
+as a light) but shows in a mirror; and the Scripting section's example runs as written."""
 
 import importlib
+import re
 
 import bpy
 import numpy as np
@@ -13,6 +14,7 @@ import numpy as np
 import helpers
 from conftest import PACKAGE
 from helpers import assert_matches_reference, make, stage
+from test_promise_table import README
 from test_color_pass import TOLERANCE_CODES, assert_codes, contract, known_linear_colors
 
 colour = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science").import_colour()
@@ -159,3 +161,45 @@ def test_a_sun_has_no_attenuation(api, scene):
     attenuated, _ = helpers.render(scene, "sun-with-constants")
     assert np.abs(attenuated - unattenuated).max() <= TOLERANCE_SAME_RENDER
     assert unattenuated[..., :3].max() > 0.1, "the sun should light the stage"
+
+
+README_MODULE = "bl_ext.user_default.shading_lab"
+"""The example imports the installed extension; the suite's copy is PACKAGE."""
+EXAMPLE_MATERIAL = dict(diffuse=(0.8, 0.1, 0.05), specular=(0.6, 0.6, 0.6))
+"""The example's material, as README.md writes it (the shininess is each render's p)."""
+EXAMPLE_SHININESS = (8, 32, 128)
+EXAMPLE_SIZE = 16
+EXAMPLE_LENS = 120.0
+"""The factory camera zoomed in so that the cube fills most of the frame (the reference check's need)."""
+
+
+def scripting_example():
+    code = re.search(r"^## Scripting\n+```python\n(.*?)^```", README.read_text(), re.MULTILINE | re.DOTALL)[1]
+    assert code.count(README_MODULE) == 1
+    return code.replace(README_MODULE, PACKAGE)
+
+
+def test_the_scripting_example_runs_as_written(api, tmp_path):
+    """The README's example, its one substitution the module path, in the factory scene (the
+    active Cube, "Light"), saved so that its "//" paths land in tmp_path, rendered by exact
+    Cycles at 16x16 with the Standard view. Each PNG must be the pass's contract (Machado's
+    deuteranomaly at 0.6, then sRGB) applied to the render of the plastic at that p, which must
+    match the reference model (rendered after the example, so a pass left in place fails it)."""
+    bpy.ops.wm.read_homefile(use_factory_startup=True)
+    scene = bpy.context.scene
+    helpers.exact_cycles(scene, EXAMPLE_SIZE, EXAMPLE_SIZE)
+    scene.camera.data.lens = EXAMPLE_LENS
+    bpy.ops.wm.save_as_mainfile(filepath=str(tmp_path / "example.blend"))
+    exec(compile(scripting_example(), "README.md (Scripting)", "exec"), {})
+
+    written = [tmp_path / f"deutan_p{p}.png" for p in EXAMPLE_SHININESS]
+    assert all(path.exists() for path in written), sorted(tmp_path.iterdir())
+    plastic = bpy.data.materials["Plastic"]
+    assert bpy.data.objects["Cube"].active_material == plastic
+    machado = colour.blindness.matrix_cvd_Machado2009("Deuteranomaly", 0.6)  # a table step: AUTO's choice
+    for p, path in zip(EXAMPLE_SHININESS, written):
+        api.update_blinn_phong_material(plastic, shininess=float(p))
+        linear, _reference, _hit = assert_matches_reference(scene, dict(EXAMPLE_MATERIAL, shininess=float(p)),
+                                                            f"example-p{p}")
+        seen = np.clip(np.clip(linear[..., :3], 0.0, 1.0) @ machado.T, 0.0, 1.0)
+        assert_codes(helpers.load_pixels(path)[..., :3], contract(seen), path.name)
