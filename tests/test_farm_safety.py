@@ -1,6 +1,7 @@
 """Saved files render the same in a Blender without the add-on, with Python auto-run off (a
 render farm), including after the farm moves a light, renders another frame of an animated
-light, or a frame where an animated Disable in Renders hides one.
+light, or a frame where an animated Disable in Renders hides one; a light the farm adds is not
+picked up (the README's stated limit).
 
 Each farm render (tests/scripts/render_file.py in a fresh Blender) is compared with the add-on's
 own render of the same state in this process, and both with the numpy reference; the changed
@@ -175,3 +176,25 @@ def test_farm_follows_an_animated_disable_in_renders(api, scene, tmp_path, kind)
                         "--frame", 1)
     assert_farm_matches(farm_hidden, hidden, reference, hit)
     assert_farm_matches(farm_shown, shown, shown_reference, shown_hit)
+
+
+ADDED_LIGHT_LOCATION = (1.5, -1.0, 3.0)
+
+
+def test_a_light_added_on_the_farm_is_not_picked_up(api, scene, tmp_path):
+    """README: such a file does not pick up a light added on the farm without the add-on. The
+    farm adds a point light and renders the saved state; here, with the add-on, the same light
+    changes the render, so the farm's equality is the limit and not a light that adds nothing."""
+    stage(scene)
+    make(api, scene, **KEYWORDS)
+    helpers.add_stage_light(scene, "SUN", name="Key")
+    saved, reference, hit = assert_matches_reference(scene, KEYWORDS, "farm-before-adding")
+    blend = save(tmp_path)
+
+    helpers.add_light(scene, "POINT", name="Added", location=ADDED_LIGHT_LOCATION)
+    with_light, _, _ = assert_matches_reference(scene, KEYWORDS, "farm-added-here")
+    assert_changed(saved, with_light)
+
+    farm = tmp_path / "farm-added.exr"
+    helpers.run_blender("render_file.py", blend, farm, "--add-light", "POINT", *ADDED_LIGHT_LOCATION)
+    assert_farm_matches(farm, saved, reference, hit)

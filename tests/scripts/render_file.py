@@ -6,6 +6,7 @@ as a render farm would, after what a farm script or job might change:
 The steps run in order, right after the file opens; OUTPUT_PATH is rendered after the last:
     --frame N                       scene.frame_set(N)
     --place OBJECT X Y Z RX RY RZ   the object's location and Euler rotation (radians)
+    --add-light TYPE X Y Z          a new light of that type (POINT, SUN, SPOT, AREA) linked to the scene
     --render PATH                   a render of the state so far
 """
 
@@ -34,6 +35,11 @@ while steps:
         obj = bpy.data.objects[steps.pop(0)]
         values = [float(steps.pop(0)) for _ in range(6)]
         obj.location, obj.rotation_euler = values[:3], values[3:]
+    elif step == "--add-light":
+        kind = steps.pop(0)
+        added = bpy.data.objects.new(f"Farm {kind}", bpy.data.lights.new(f"Farm {kind}", kind))
+        added.location = [float(steps.pop(0)) for _ in range(3)]
+        scene.collection.objects.link(added)
     elif step == "--render":
         render(steps.pop(0))
     else:
