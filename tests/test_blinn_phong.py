@@ -144,3 +144,55 @@ def test_many_lights(api, scene, count, space):
     make(api, scene, **keywords)
     helpers.add_light_ring(api, scene, count)
     assert_matches_reference(scene, keywords, f"many-{count}-{space.lower()}")
+
+
+SVM_STACK_MESSAGE = "out of SVM stack space"
+OVERFLOW_SPOTS = 4
+OVERFLOW_COPIES = 40
+"""Copies of the Blinn-Phong group of a material lit by OVERFLOW_SPOTS spots, added together
+(each spot holds a stack value to the end of the shader): WITHIN_COPIES render and
+OVERFLOW_COPIES overflow on 4.5.17, 5.0.1 and 5.2.2. About 100 Gamma Space lights overflow 5.2
+too, but building the group of that many lights takes a minute."""
+WITHIN_COPIES = 8
+OVERFLOW_SIZE = 8
+"""Pixels of each side: what the test checks is the compile, and that every pixel is black."""
+
+
+def add_group_copies(material, copies):
+    """Add `copies` more copies of the material's Blinn-Phong group (its inputs linked and set
+    as the group's) to what the surface shows."""
+    tree = material.node_tree
+    surface = next(node for node in tree.nodes if node.bl_idname == "ShaderNodeOutputMaterial").inputs["Surface"]
+    group = next(node for node in tree.nodes if node.bl_idname == "ShaderNodeGroup")
+    shader = surface.links[0].from_socket
+    for _ in range(copies):
+        copy = tree.nodes.new("ShaderNodeGroup")
+        copy.node_tree = group.node_tree
+        for original, copied in zip(group.inputs, copy.inputs):
+            if hasattr(original, "default_value"):
+                copied.default_value = original.default_value
+            for link in original.links:
+                tree.links.new(link.from_socket, copied)
+        add = tree.nodes.new("ShaderNodeAddShader")
+        tree.links.new(shader, add.inputs[0])
+        tree.links.new(next(socket for socket in copy.outputs if socket.type == "SHADER"), add.inputs[1])
+        shader = add.outputs[0]
+    tree.links.new(shader, surface)
+
+
+def test_a_material_that_overflows_the_shader_stack_renders_black_and_cycles_says_so(api, scene, capfd):
+    stage(scene)
+    helpers.exact_cycles(scene, OVERFLOW_SIZE, OVERFLOW_SIZE)
+    material = make(api, scene, back_plane=False)
+    for index in range(OVERFLOW_SPOTS):
+        helpers.add_light(scene, "SPOT", location=(index - 1.5, 0.0, 4.0), spot_size=1.0)
+    bpy.context.view_layer.update()
+    add_group_copies(material, WITHIN_COPIES - 1)
+    within, _ = helpers.render(scene, "within-the-stack")
+    output = "".join(capfd.readouterr())
+    assert SVM_STACK_MESSAGE not in output and within.max() > 0.1, "the smaller material should render"
+    add_group_copies(material, OVERFLOW_COPIES - WITHIN_COPIES)
+    overflowing, _ = helpers.render(scene, "overflowing-the-stack")
+    output = "".join(capfd.readouterr())
+    assert SVM_STACK_MESSAGE in output, output[-2000:]
+    assert np.all(overflowing[..., :3] == 0.0), "a material that overflows renders black"

@@ -1,7 +1,8 @@
 """docs/testing.md's promise table is complete and true: every test it names exists (found by
 parsing tests/**/*.py, so no Blender feature is needed), every README section and every function
 of the README's API table and switch of its shading-model table has a row, no row names a smoke
-check, and no row is MISSING (all MISSING rows are listed at once)."""
+check, no row but the fresh-machine one is held by CI instead of a test, and no row is MISSING
+(all MISSING rows are listed at once)."""
 
 import ast
 import pathlib
@@ -19,12 +20,15 @@ INTRO = "intro"
 """The table's name for the README's text before its first section."""
 
 SMOKE_CHECKS = {
-    "tests/test_figures.py::test_every_figure_sheet_and_index_are_written": "12 of 15 figures checked by std > 10",
-    "tests/test_gui.py::test_gui_screenshots_are_kept": "screenshots checked by file size > 5000 bytes",
-    "tests/test_extension.py::test_installed_zip_works_with_its_bundled_colour_science":
-        "the installed extension's render checked by one pixel > 0.1",
+    "tests/test_gui.py::test_gui_screenshots_are_kept":
+        "checks only that each screenshot was written; what they show is checked by the other test_gui_ tests",
 }
 """Tests a row may not name, and why (issue 16's audit); remove an entry when its test is real."""
+
+CI_ENTRY = "`CI: .ci/run`"
+CI_PROMISE = "Both set up everything that is missing on a fresh Debian machine"
+"""The one row whose check is not a pytest test: no test in the suite can start from a fresh
+machine, so CI (.ci/run, `make test` on a clean clone) holds it."""
 
 TEST_ID = re.compile(r"`(tests/[\w/]+\.py)::([\w:]+)(\[[^\]`]*\])?`")
 
@@ -75,7 +79,7 @@ def test_every_row_names_tests_that_exist():
     unknown = []
     for section, promise, tests in rows():
         named = TEST_ID.findall(tests)
-        assert named or "MISSING" in tests, f"no test and not MISSING: {promise}"
+        assert named or "MISSING" in tests or tests == CI_ENTRY, f"no test and not MISSING: {promise}"
         unknown += [f"{path}::{name}  ({promise[:60]})" for path, name, _case in named
                     if f"{path}::{name}" not in existing]
     assert unknown == [], "tests the table names that do not exist:\n" + "\n".join(unknown)
@@ -90,6 +94,12 @@ def test_parametrized_cases_named_in_the_table_exist():
                 source = (ROOT / path).read_text()
                 for part in re.split(r"[-=]", case[1:-1]):
                     assert part in source, f"{path}{case}: {part!r} is not in the file ({promise[:50]})"
+
+
+def test_only_the_fresh_machine_row_is_held_by_ci_and_ci_runs_make_test():
+    held_by_ci = [promise for _section, promise, tests in rows() if CI_ENTRY in tests]
+    assert len(held_by_ci) == 1 and held_by_ci[0].startswith(CI_PROMISE), held_by_ci
+    assert "\nmake test\n" in (ROOT / ".ci" / "run").read_text()
 
 
 def test_no_row_names_a_smoke_check():
