@@ -163,13 +163,27 @@ def receiver(api, scene, ratio):
     return light, plane
 
 
+def clip_to_horizon(corners, normal):
+    """The part of a convex polygon (k, 3) above the plane through the origin with that normal."""
+    kept = []
+    for start, end in zip(corners, np.roll(corners, -1, axis=0)):
+        height_start, height_end = start @ normal, end @ normal
+        if height_start >= 0.0:
+            kept.append(start)
+        if (height_start >= 0.0) != (height_end >= 0.0):
+            kept.append(start + (end - start) * height_start / (height_start - height_end))
+    return np.array(kept)
+
+
 def exact_diffuse(light, positions):
-    """kd E / pi for Cycles' area light: radiance P / (pi A) over its square."""
+    """kd E / pi for Cycles' area light: radiance P / (pi A) over the part of its square above
+    the receiver's plane (z = 0, normal +Z)."""
     matrix = np.array(light.matrix_world, dtype=np.float64)
     half = LIGHT_SIZE / 2.0
     corners = np.array([matrix @ (x, y, 0.0, 1.0) for x, y in ((-half, -half), (half, -half),
                                                                 (half, half), (-half, half))])[:, :3]
-    irradiance = lambert_polygon_irradiance(positions, np.array([0.0, 0.0, 1.0]), corners,
+    up = np.array([0.0, 0.0, 1.0])
+    irradiance = lambert_polygon_irradiance(positions, up, clip_to_horizon(corners, up),
                                             LIGHT_POWER / (math.pi * LIGHT_SIZE**2))
     return np.asarray(COLOR)[None, None] * (irradiance / math.pi)[..., None]
 
@@ -185,6 +199,35 @@ def test_point_approximation_error_by_distance(api, scene, ratio):
     error = float(np.abs(ours[..., :3] / exact - 1.0).max())
     print(f"ratio {ratio}: max |point / exact - 1| = {error:.3e}")
     assert error == pytest.approx(POINT_APPROXIMATION_ERROR[ratio], rel=POINT_APPROXIMATION_MEASURED_REL)
+
+
+HORIZON_RATIO = 5
+HORIZON_ELEVATION = 2.0
+"""Degrees of the light's centre above the receiver's horizon, at d = HORIZON_RATIO s: the
+square (facing the receiver) spans 5.7 degrees either side of it, so the horizon cuts it."""
+HORIZON_ERROR_MIN = 0.15
+"""|point model / exact - 1| at every pixel there: measured 0.221 to 0.222 (5.0.1), far more
+than the 1.3% at the same distance face-on."""
+
+
+def test_the_point_model_is_further_off_where_the_horizon_cuts_the_light(api, scene):
+    distance = HORIZON_RATIO * LIGHT_SIZE
+    helpers.exact_cycles(scene, 8, 8)
+    scene.cycles.max_bounces = 0
+    helpers.add_camera(scene, (0.0, 0.0, 1.0), ortho_scale=0.02 * distance)
+    plane = helpers.add_plane(scene, size=0.1 * distance)
+    tilt = math.radians(90.0 - HORIZON_ELEVATION)
+    light = helpers.add_light(scene, "AREA", location=(distance * math.sin(tilt), 0.0, distance * math.cos(tilt)),
+                              rotation=(0.0, tilt, 0.0), energy=LIGHT_POWER, size=LIGHT_SIZE, shape="SQUARE")
+    bpy.context.view_layer.update()
+    plane.data.materials.append(api.blinn_phong_material("Physical", scene=scene, diffuse=COLOR,
+                                                         units="PHYSICAL", terms=("DIFFUSE",)))
+    ours, _ = helpers.render(scene, "area-horizon-ours")
+    exact = exact_diffuse(light, helpers.probe(scene, "area-horizon")["Position"])
+    error = np.abs(ours[..., :3] / exact - 1.0)
+    print(f"light's centre {HORIZON_ELEVATION} degrees above the horizon: |point / exact - 1| "
+          f"{error.min():.3f} to {error.max():.3f}")
+    assert error.min() > HORIZON_ERROR_MIN
 
 
 def test_cycles_diffuse_bsdf_is_the_exact_extended_light(api, scene):

@@ -148,11 +148,11 @@ def test_many_lights(api, scene, count, space):
 
 SVM_STACK_MESSAGE = "out of SVM stack space"
 OVERFLOW_SPOTS = 4
-OVERFLOW_COPIES = 40
+OVERFLOW_COPIES = 160
 """Copies of the Blinn-Phong group of a material lit by OVERFLOW_SPOTS spots, added together
-(each spot holds a stack value to the end of the shader): WITHIN_COPIES render and
-OVERFLOW_COPIES overflow on 4.5.17, 5.0.1 and 5.2.2. About 100 Gamma Space lights overflow 5.2
-too, but building the group of that many lights takes a minute."""
+(each spot holds a stack value to the end of the shader): WITHIN_COPIES render on 4.5.17,
+5.0.1 and 5.2.2, OVERFLOW_COPIES overflow on all three (measured: 40 overflow 5.0.1, 80 do not
+overflow 5.2.2); a group of as many lights would take minutes to build."""
 WITHIN_COPIES = 8
 OVERFLOW_SIZE = 8
 """Pixels of each side: what the test checks is the compile, and that every pixel is black."""

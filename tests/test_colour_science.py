@@ -13,6 +13,7 @@ import re
 import sys
 import tomllib
 import warnings
+import zipfile
 
 import bpy
 import numpy as np
@@ -95,6 +96,16 @@ def test_the_bundled_copy_runs_on_this_blenders_numpy(colour):
     assert colour.__file__.startswith(bpy.utils.user_resource("EXTENSIONS", path=".local")), colour.__file__
     assert int(np.__version__.split(".")[0]) == NUMPY_MAJOR, np.__version__
     print(f"Blender {bpy.app.version_string}: colour-science {colour.__version__} on numpy {np.__version__}")
+
+
+def test_the_bundled_wheel_declares_numpy_2_alone():
+    """What the README says 0.4.7 declares: numpy >= 2 and nothing else outside its extras (so
+    on 4.5 and 5.0, numpy 1.26, it runs against its own declaration)."""
+    with zipfile.ZipFile(ROOT / bundled_wheel()) as wheel:
+        metadata = wheel.read(next(name for name in wheel.namelist() if name.endswith(".dist-info/METADATA")))
+    requirements = [line.split(":", 1)[1].strip() for line in metadata.decode().splitlines()
+                    if line.startswith("Requires-Dist:") and "extra ==" not in line]
+    assert requirements == ["numpy<3,>=2.0.0"]
 
 
 def test_cmfs(colour):
