@@ -1,0 +1,451 @@
+"""Mutation testing of the modules where a wrong constant or operator is a wrong picture.
+
+    python3 bench/mutation.py [--blender 5.0|4.5] [--module PATH ...] [--sample N --seed S]
+                              [--jobs J] [--work DIR] [--report-only]
+
+For each module (MODULES: the numpy references in addon/maths, addon/compat.py and the node-group
+specs of the colour pass and the Blinn-Phong group) cosmic-ray makes every mutant of the focused
+operator set (OPERATORS_LEFT_OUT says what is left out and why), applies each one in turn to a
+scratch copy of this checkout and runs the tests that cover the module on the chosen Blender;
+a mutant is killed when they fail. Surviving mutants are either equivalent (EQUIVALENT: the
+picture cannot change, with the reason) or a gap in the tests. Writes
+bench/results/mutation.json and bench/results/mutation.md; a run of some modules replaces
+only their entries. Not part of the test command: the full run takes hours on two cores.
+
+cosmic-ray (pinned in bench/requirements-mutation.txt) is installed into .venv-mutation, made
+if missing; this script re-runs itself with that Python. The test processes run under nice.
+"""
+
+import argparse
+import concurrent.futures
+import datetime
+import glob
+import importlib
+import json
+import os
+import pathlib
+import random
+import re
+import shlex
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+BENCH = pathlib.Path(__file__).resolve().parent
+ROOT = BENCH.parent
+VENV = ROOT / ".venv-mutation"
+REQUIREMENTS = BENCH / "requirements-mutation.txt"
+RESULTS = BENCH / "results"
+BLENDERS = {"5.0": ROOT / ".venv" / "bin" / "python", "4.5": ROOT / ".venv-4.5" / "bin" / "python"}
+NICENESS = 15
+TIMEOUT_MARK = "mutation.py: the tests timed out"
+
+FAST_BLINN_PHONG = "not many_lights"
+"""test_many_lights takes 27 of test_blinn_phong.py's 37 s, and the other tests render the same
+per-light graph (one light at a time, and three in test_three_coloured_lights_and_factors)."""
+MODULES = {
+    # module: the pytest arguments that cover it, fastest-failing first (-x stops at the first
+    # failure, so a killed mutant costs little; a survivor costs the whole list). A glob that
+    # matches nothing is left out, so tests other branches add can be named before they land.
+    "addon/maths/srgb.py": ["tests/maths/test_srgb.py", "tests/maths/test_cvd.py",
+                            "tests/maths/test_chromaticity.py", "tests/maths/test_spectral.py"],
+    "addon/maths/cvd.py": ["tests/maths/test_cvd.py"],
+    "addon/maths/spectral.py": ["tests/maths/test_spectral.py"],
+    "addon/maths/chromaticity.py": ["tests/maths/test_chromaticity.py"],
+    "addon/maths/checks.py": ["tests/maths", "tests/test_api_errors.py"],
+    "addon/maths/colour_science.py": ["tests/maths/test_srgb.py", "tests/maths/test_cvd.py"],
+    "addon/maths/blinn_phong.py": ["tests/maths/test_blinn_phong*.py", "tests/test_blinn_phong.py",
+                                   "-k", FAST_BLINN_PHONG],
+    "addon/compat.py": ["tests/test_color_pass.py", "tests/test_color_pass_setup.py"],
+    "node_groups/srgb.py": ["tests/test_node_groups.py", "tests/test_color_pass.py"],
+    "node_groups/color_pass.py": ["tests/test_color_pass.py", "tests/test_cvd_pass.py"],
+    "node_groups/blinn_phong.py": ["tests/test_blinn_phong.py", "tests/test_node_groups.py",
+                                   "-k", FAST_BLINN_PHONG],
+}
+
+IN_ONE_PROCESS = ("addon/maths/srgb.py", "addon/maths/cvd.py", "addon/maths/spectral.py",
+                  "addon/maths/chromaticity.py", "addon/maths/blinn_phong.py")
+"""bpy-free references whose tests import them directly (the add-on's own imports of them are not
+what these tests exercise): their mutants run in one long-lived Blender process (--serve) that
+forgets every addon.maths module and test module before each mutant. A fresh process per mutant
+spends about 3 s starting Blender and the extension; the tests themselves take 0.1-2 s."""
+
+OPERATORS_LEFT_OUT = (
+    # (regular expression on cosmic-ray's operator name, why)
+    (r"core/ReplaceBinaryOperator_\w+_(LShift|RShift|FloorDiv|Mod|BitXor)$",
+     "shift, floor division, modulo, xor: on the floats and float arrays these modules compute "
+     "with they raise TypeError at once, so they would only inflate the score"),
+    (r"core/ReplaceBinaryOperator_(Add|Sub|Mul|Div|Pow)_(BitAnd|BitOr)$",
+     "arithmetic to bitwise: the same TypeError on floats"),
+    (r"core/ReplaceComparisonOperator_(Eq|NotEq|Lt|LtE|Gt|GtE)_(Is|IsNot)$",
+     "a number comparison made an identity test: not a mistake a person makes in this code"),
+    (r"core/ReplaceUnaryOperator_USub_(Invert|Not|UAdd)$",
+     "~x and not x on floats raise or give booleans; +x is the same mutant as deleting the minus"),
+)
+
+EQUIVALENT = (
+    # Survivors whose picture cannot differ: (module, regular expression the original source
+    # line matches, regular expression on the operator name, why). Filled in from the runs.
+)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--blender", choices=sorted(BLENDERS), default="5.0",
+                        help="the Blender whose Python runs the tests (default 5.0: .venv)")
+    parser.add_argument("--module", nargs="*", choices=sorted(MODULES), help="only these modules")
+    parser.add_argument("--sample", type=int, help="run only N randomly chosen mutants per module")
+    parser.add_argument("--seed", type=int, default=0, help="the sample's random seed")
+    parser.add_argument("--jobs", type=int, default=1, help="modules run at the same time")
+    parser.add_argument("--work", type=pathlib.Path, default=pathlib.Path(tempfile.gettempdir()) / "mutation-work",
+                        help="scratch folder for the copies of the checkout (never the checkout itself)")
+    parser.add_argument("--results", type=pathlib.Path, default=RESULTS)
+    parser.add_argument("--fresh-processes", action="store_true",
+                        help="a new Blender process for every mutant, also for IN_ONE_PROCESS modules (to check them)")
+    parser.add_argument("--report-only", action="store_true", help="rewrite mutation.md from mutation.json")
+    parser.add_argument("--run-tests", nargs=argparse.REMAINDER, help=argparse.SUPPRESS)
+    parser.add_argument("--serve", help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.run_tests is not None:
+        return run_tests(args.run_tests)
+    if args.serve:
+        return serve(args.serve)
+    enter_venv()
+    if os.nice(0) < NICENESS:
+        os.nice(NICENESS - os.nice(0))
+    results_file = args.results / "mutation.json"
+    results = json.loads(results_file.read_text()) if results_file.exists() else {}
+    if not args.report_only:
+        python = BLENDERS[args.blender]
+        if not python.exists():
+            sys.exit(f"{python} is missing (make setup builds the venvs)")
+        work = args.work.resolve()
+        if work == ROOT or ROOT in work.parents:
+            sys.exit(f"--work {work} is inside the checkout; it must be a scratch folder")
+        modules = args.module or list(MODULES)
+        with concurrent.futures.ThreadPoolExecutor(max(1, args.jobs)) as pool:
+            runs = {module: pool.submit(run_module, module, python, args.blender, work, args.sample, args.seed,
+                                               not args.fresh_processes and module in IN_ONE_PROCESS)
+                    for module in modules}
+            for module, run in runs.items():
+                results.setdefault(args.blender, {})[module] = run.result()
+                args.results.mkdir(parents=True, exist_ok=True)
+                results_file.write_text(json.dumps(results, indent=1) + "\n")
+    (args.results / "mutation.md").write_text(report(results))
+    print((args.results / "mutation.md").read_text())
+    return 0
+
+
+def enter_venv():
+    """Make .venv-mutation with the pinned tool if it is missing or stale, and re-run in it."""
+    python = VENV / "bin" / "python"
+    stamp = VENV / "requirements.txt"
+    if not python.exists() or not stamp.exists() or stamp.read_text() != REQUIREMENTS.read_text():
+        subprocess.run([sys.executable, "-m", "venv", str(VENV)], check=True)
+        subprocess.run([str(python), "-m", "pip", "install", "--quiet", "-r", str(REQUIREMENTS)], check=True)
+        shutil.copyfile(REQUIREMENTS, stamp)
+    if pathlib.Path(sys.prefix).resolve() != VENV.resolve():
+        os.execv(str(python), [str(python), __file__, *sys.argv[1:]])
+
+
+def run_tests(argv):
+    """The test command cosmic-ray runs for each mutant: pytest on the Blender's Python with its
+    own temporary folder (removed even when the tests hang and are killed) and timeout; with a
+    server socket, pytest in that server's process instead."""
+    python, timeout, server, *pytest_args = argv
+    if server != "-":
+        return run_tests_in_server(python, float(timeout), pathlib.Path(server), pytest_args)
+    scratch = tempfile.mkdtemp(prefix="mutant-")
+    command = [python, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", *pytest_args]
+    process = subprocess.Popen(command, env=dict(os.environ, TMPDIR=scratch), stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, text=True, start_new_session=True)
+    try:
+        output, _ = process.communicate(timeout=float(timeout))
+        code = process.returncode
+    except subprocess.TimeoutExpired:
+        os.killpg(process.pid, signal.SIGKILL)
+        output, _ = process.communicate()
+        output += f"\n{TIMEOUT_MARK} after {timeout} s\n"
+        code = 124
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+    print("\n".join(output.splitlines()[-30:]))
+    return code
+
+
+def run_tests_in_server(python, timeout, socket_path, pytest_args):
+    """Send the pytest arguments to the --serve process of this scratch tree (started if it is not
+    running); kill it when the tests time out (the next mutant starts a new one)."""
+    import socket
+
+    pid_file = socket_path.with_suffix(".pid")
+    if not socket_path.exists():
+        log = open(socket_path.with_suffix(".log"), "a")
+        server = subprocess.Popen([python, __file__, "--serve", str(socket_path)], stdout=log, stderr=log,
+                                  env=dict(os.environ, PYTHONDONTWRITEBYTECODE="1"), start_new_session=True)
+        pid_file.write_text(str(server.pid))
+        deadline = time.monotonic() + 300
+        while not socket_path.exists():
+            if server.poll() is not None or time.monotonic() > deadline:
+                print(f"mutation.py: the test server did not start (see {log.name})")
+                return 2
+            time.sleep(0.1)
+    client = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    client.settimeout(timeout)
+    try:
+        client.connect(str(socket_path))
+        client.sendall(json.dumps(pytest_args).encode() + b"\n")
+        answer = client.makefile("rb").readline()
+    except (TimeoutError, socket.timeout):
+        stop_server(socket_path)
+        print(f"{TIMEOUT_MARK} after {timeout} s")
+        return 124
+    except OSError as error:  # the server died on this mutant (or earlier): start afresh next time
+        stop_server(socket_path)
+        print(f"mutation.py: the test server failed: {error}")
+        return 2
+    finally:
+        client.close()
+    if not answer:
+        stop_server(socket_path)
+        print("mutation.py: the test server closed the connection (crashed on this mutant)")
+        return 2
+    code, output = json.loads(answer)
+    print(output)
+    return code
+
+
+def stop_server(socket_path):
+    pid_file = socket_path.with_suffix(".pid")
+    if pid_file.exists():
+        try:
+            os.killpg(int(pid_file.read_text()), signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        pid_file.unlink()
+    socket_path.unlink(missing_ok=True)
+
+
+def serve(socket_path):
+    """Run pytest in this (Blender) process for each request on the socket: one JSON list of
+    pytest arguments a line; answers [exit code, the output's last lines]. Before each run the
+    mutated module's package (addon.maths) and every test module are forgotten, so both are
+    imported afresh from the files as cosmic-ray left them."""
+    import contextlib
+    import io
+    import socket
+
+    import pytest
+
+    sys.dont_write_bytecode = True
+    tests = (pathlib.Path.cwd() / "tests").resolve()
+    kept = {"conftest", "extension_loader", "scratch"}  # the extension stays enabled
+    listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    listener.bind(socket_path)
+    listener.listen(1)
+    while True:
+        connection, _ = listener.accept()
+        with connection:
+            arguments = json.loads(connection.makefile("rb").readline())
+            for name, module in list(sys.modules.items()):
+                file = getattr(module, "__file__", None) or ""
+                if ".addon.maths." in name or (name not in kept and pathlib.Path(file).parent.is_relative_to(tests)):
+                    del sys.modules[name]
+            importlib.invalidate_caches()
+            output = io.StringIO()
+            with contextlib.redirect_stdout(output), contextlib.redirect_stderr(output):
+                try:
+                    code = int(pytest.main(["-x", "-q", "-p", "no:cacheprovider", *arguments]))
+                except BaseException as error:  # noqa: B036 (a mutant may raise anything, SystemExit too)
+                    print(f"mutation.py: pytest raised {error!r}")
+                    code = 3
+            answer = [code, "\n".join(output.getvalue().splitlines()[-30:])]
+            connection.sendall(json.dumps(answer).encode() + b"\n")
+
+
+def scratch_copy(work):
+    """A copy of the checkout's files (tracked and new, as they are in the work tree) in work."""
+    if work.exists():
+        shutil.rmtree(work)
+    listed = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+                            cwd=ROOT, capture_output=True, check=True).stdout.decode().split("\0")
+    wheels = [str(path.relative_to(ROOT)) for path in (ROOT / "wheels").glob("*")]
+    for name in filter(None, listed + wheels):
+        source = ROOT / name
+        if source.is_file():
+            target = work / name
+            target.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(source, target)
+    return work
+
+
+def test_arguments(tree, module):
+    arguments = []
+    for pattern in MODULES[module]:
+        matches = sorted(glob.glob(pattern, root_dir=tree)) if "*" in pattern else [pattern]
+        arguments += matches
+    return arguments
+
+
+def run_module(module, python, blender, work, sample, seed, in_one_process):
+    from cosmic_ray.work_db import WorkDB, use_db
+    from cosmic_ray.work_item import WorkerOutcome, WorkResult
+
+    slug = module.replace("/", "_").removesuffix(".py")
+    folder = work / blender / slug
+    tree = scratch_copy(folder / "tree")
+    tests = test_arguments(tree, module)
+    server = str(folder / "server.sock") if in_one_process else "-"
+    test_command = [sys.executable, __file__, "--run-tests", str(python)]
+    if server != "-":  # start the server: the clean run below then times the tests alone
+        subprocess.run(test_command + ["1800", server, "--collect-only", *tests], cwd=tree, capture_output=True)
+    started = time.monotonic()
+    baseline = subprocess.run(test_command + ["1800", server, *tests], cwd=tree, capture_output=True, text=True,
+                              env=dict(os.environ, PYTHONDONTWRITEBYTECODE="1"))
+    baseline_seconds = time.monotonic() - started
+    if baseline.returncode != 0:
+        raise RuntimeError(f"{module}: the unmutated tests fail on {blender}:\n{baseline.stdout[-3000:]}")
+    # a mutant may slow the tests down (a loop or an exponent), not hang them: 3x the clean run
+    timeout = round(3 * baseline_seconds + 10)
+    command = shlex.join(test_command + [str(timeout), server, *tests])
+    config = folder / "cosmic-ray.toml"
+    config.write_text(
+        "[cosmic-ray]\n"
+        f"module-path = {json.dumps(module)}\n"
+        f"timeout = {timeout + 60}\n"
+        "excluded-modules = []\n"
+        f"test-command = {json.dumps(command)}\n"
+        "[cosmic-ray.distributor]\nname = \"local\"\n")
+    session = folder / "session.sqlite"
+    session.unlink(missing_ok=True)
+    cosmic_ray = str(VENV / "bin" / "cosmic-ray")
+    subprocess.run([cosmic_ray, "init", str(config), str(session)], cwd=tree, check=True)
+    left_out = [re.compile(pattern) for pattern, _why in OPERATORS_LEFT_OUT]
+    with use_db(str(session), WorkDB.Mode.open) as db:
+        items = list(db.work_items)
+        generated = len(items)
+        kept = [item for item in items if not any(p.match(item.mutations[0].operator_name) for p in left_out)]
+        chosen = random.Random(seed).sample(kept, sample) if sample and sample < len(kept) else kept
+        kept_ids = {item.job_id for item in kept}
+        chosen_ids = {item.job_id for item in chosen}
+        for item in items:
+            if item.job_id not in chosen_ids:
+                reason = "not in the sample" if item.job_id in kept_ids else "operator left out"
+                db.set_result(item.job_id, WorkResult(output=reason, worker_outcome=WorkerOutcome.SKIPPED))
+    print(f"{module}: {generated} mutants, {len(kept)} after the operator filter, running {len(chosen)} "
+          f"(tests: {' '.join(tests)}; clean run {baseline_seconds:.1f} s, timeout {timeout} s)", flush=True)
+    started = time.monotonic()
+    try:
+        subprocess.run([cosmic_ray, "exec", str(config), str(session)], cwd=tree, check=True)
+    finally:
+        if server != "-":
+            stop_server(pathlib.Path(server))
+    seconds = time.monotonic() - started
+    source = (tree / module).read_text().splitlines()
+    mutants = []
+    with use_db(str(session), WorkDB.Mode.open) as db:
+        for item, result in db.completed_work_items:
+            if result.worker_outcome == WorkerOutcome.SKIPPED:
+                continue
+            mutation = item.mutations[0]
+            mutants.append(classify(module, source, mutation, result))
+    mutants.sort(key=lambda m: (m["line"], m["column"], m["operator"], m["occurrence"]))
+    counts = {outcome: sum(m["outcome"] == outcome for m in mutants)
+              for outcome in ("killed", "timeout", "survived", "equivalent", "incompetent")}
+    detected = counts["killed"] + counts["timeout"]
+    scored = detected + counts["survived"]
+    return {
+        "module": module, "blender": blender, "tests": tests,
+        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "checkout": checkout_state(), "in_one_process": server != "-",
+        "generated": generated, "after_operator_filter": len(kept), "run": len(chosen),
+        "sample": sample if sample and sample < len(kept) else None, "seed": seed if sample else None,
+        "counts": counts, "score": detected / scored if scored else None,
+        "clean_run_seconds": round(baseline_seconds, 1), "timeout_seconds": timeout,
+        "seconds": round(seconds), "seconds_per_mutant": round(seconds / max(1, len(chosen)), 2),
+        "mutants": [m for m in mutants if m["outcome"] != "killed"],
+    }
+
+
+def classify(module, source, mutation, result):
+    from cosmic_ray.work_item import TestOutcome
+
+    line, column = mutation.start_pos
+    original = source[line - 1].strip()
+    removed = [text[1:].strip() for text in (result.diff or "").splitlines()
+               if text.startswith("-") and not text.startswith("---")]
+    added = [text[1:].strip() for text in (result.diff or "").splitlines()
+             if text.startswith("+") and not text.startswith("+++")]
+    mutant = {"line": line, "column": column, "operator": mutation.operator_name.removeprefix("core/"),
+              "occurrence": mutation.occurrence, "definition": mutation.definition_name,
+              "original": " / ".join(removed) or original, "mutated": " / ".join(added)}
+    if result.test_outcome == TestOutcome.INCOMPETENT:
+        mutant["outcome"] = "incompetent"
+    elif result.test_outcome == TestOutcome.KILLED:
+        timed_out = TIMEOUT_MARK in (result.output or "") or (result.output or "") == "timeout"
+        mutant["outcome"] = "timeout" if timed_out else "killed"
+    else:
+        why = next((why for path, line_pattern, operator_pattern, why in EQUIVALENT
+                    if path == module and re.search(line_pattern, original)
+                    and re.search(operator_pattern, mutant["operator"])), None)
+        mutant["outcome"] = "equivalent" if why else "survived"
+        if why:
+            mutant["why"] = why
+    return mutant
+
+
+def checkout_state():
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True)
+    dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT,
+                           capture_output=True, text=True).stdout.strip()
+    return commit.stdout.strip() + (" + uncommitted changes" if dirty else "")
+
+
+def report(results):
+    lines = [
+        "# Mutation testing",
+        "",
+        "Written by `bench/mutation.py` (cosmic-ray 8.7.0; `python3 bench/mutation.py` re-runs it). A mutant is "
+        "one small change to a module (a number, an arithmetic or comparison operator, a boolean, a loop "
+        "that runs zero times...); it is killed when the module's tests fail on it. Score = (killed + "
+        "timed out) / (killed + timed out + survived); equivalent mutants (the picture cannot change) "
+        "are not scored. Left out before the run (not scored either):",
+        "",
+    ]
+    lines += [f"- `{pattern}`: {why}" for pattern, why in OPERATORS_LEFT_OUT]
+    for blender, modules in sorted(results.items()):
+        lines += ["", f"## Blender {blender}", "",
+                  "| module | mutants (after the filter) | run | killed | timeout | survived | equivalent "
+                  "| score | time (per mutant) | tests |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
+        for module in sorted(modules):
+            r = modules[module]
+            c = r["counts"]
+            run = f"{r['run']} (sample, seed {r['seed']})" if r["sample"] else f"{r['run']} (all)"
+            score = f"{100 * r['score']:.1f} %" if r["score"] is not None else "-"
+            lines.append(f"| {module} | {r['generated']} ({r['after_operator_filter']}) | {run} | {c['killed']} "
+                         f"| {c['timeout']} | {c['survived']} | {c['equivalent']} | {score} "
+                         f"| {r['seconds']} s ({r['seconds_per_mutant']} s) | {' '.join(r['tests'])} |")
+        for module in sorted(modules):
+            r = modules[module]
+            survivors = [m for m in r["mutants"] if m["outcome"] == "survived"]
+            equivalents = [m for m in r["mutants"] if m["outcome"] == "equivalent"]
+            if not survivors and not equivalents:
+                continue
+            lines += ["", f"### {module} ({r['date']}, {r['checkout']})", ""]
+            if survivors:
+                lines += [f"Survivors (gaps in the tests): {len(survivors)}", ""]
+                lines += [f"- {module}:{m['line']} ({m['definition'] or 'module level'}) {m['operator']}: "
+                          f"`{m['original']}` -> `{m['mutated']}`" for m in survivors]
+            if equivalents:
+                lines += ["", f"Equivalent: {len(equivalents)}", ""]
+                lines += [f"- {module}:{m['line']} {m['operator']}: `{m['original']}` -> `{m['mutated']}`: "
+                          f"{m['why']}" for m in equivalents]
+    return "\n".join(lines) + "\n"
+
+
+if __name__ == "__main__":
+    sys.exit(main())
