@@ -87,8 +87,15 @@ OPERATORS_LEFT_OUT = (
 )
 
 EQUIVALENT = (
-    # Survivors whose picture cannot differ: (module, regular expression the original source
-    # line matches, regular expression on the operator name, why). Filled in from the runs.
+    # Survivors whose output cannot differ, found by reading each survivor: (module, the mutated
+    # line as cosmic-ray writes it, whitespace ignored, why). A changed line no longer matches,
+    # so its mutants count as survivors again until someone looks at them.
+    ("addon/maths/chromaticity.py", 'alpha = as_float_array(alpha, "alpha").reshape(-2)',
+     "numpy 1.26 (what Blender ships) takes any negative size as the unknown one"),
+    ("addon/maths/chromaticity.py", "steps = max(0, int(np.ceil(np.abs(end - start).max() * 4)))",
+     "steps is 0 only for a zero-length segment, whose one sample (its end) is its start, already drawn"),
+    ("addon/maths/chromaticity.py", "occupied = counts != 0",
+     "counts come from np.bincount: never negative"),
 )
 
 
@@ -105,6 +112,8 @@ def main():
     parser.add_argument("--results", type=pathlib.Path, default=RESULTS)
     parser.add_argument("--fresh-processes", action="store_true",
                         help="a new Blender process for every mutant, also for IN_ONE_PROCESS modules (to check them)")
+    parser.add_argument("--resume", action="store_true",
+                        help="go on with the modules' sessions in --work where an earlier run stopped")
     parser.add_argument("--report-only", action="store_true", help="rewrite mutation.md from mutation.json")
     parser.add_argument("--run-tests", nargs=argparse.REMAINDER, help=argparse.SUPPRESS)
     parser.add_argument("--serve", help=argparse.SUPPRESS)
@@ -118,6 +127,11 @@ def main():
         os.nice(NICENESS - os.nice(0))
     results_file = args.results / "mutation.json"
     results = json.loads(results_file.read_text()) if results_file.exists() else {}
+    if args.report_only:
+        for modules in results.values():
+            for result in modules.values():
+                apply_equivalents(result)
+        results_file.write_text(json.dumps(results, indent=1) + "\n")
     if not args.report_only:
         python = BLENDERS[args.blender]
         if not python.exists():
@@ -126,17 +140,36 @@ def main():
         if work == ROOT or ROOT in work.parents:
             sys.exit(f"--work {work} is inside the checkout; it must be a scratch folder")
         modules = args.module or list(MODULES)
+        failed = []
         with concurrent.futures.ThreadPoolExecutor(max(1, args.jobs)) as pool:
-            runs = {module: pool.submit(run_module, module, python, args.blender, work, args.sample, args.seed,
-                                               not args.fresh_processes and module in IN_ONE_PROCESS)
+            runs = {pool.submit(run_module, module, python, args.blender, work, args.sample, args.seed,
+                                not args.fresh_processes and module in IN_ONE_PROCESS, args.resume): module
                     for module in modules}
-            for module, run in runs.items():
-                results.setdefault(args.blender, {})[module] = run.result()
-                args.results.mkdir(parents=True, exist_ok=True)
-                results_file.write_text(json.dumps(results, indent=1) + "\n")
+            for run in concurrent.futures.as_completed(runs):
+                try:
+                    results = save_result(results_file, args.blender, runs[run], run.result())
+                except Exception as error:  # the other modules' results are still worth having
+                    failed.append(runs[run])
+                    print(f"{runs[run]}: {error}", file=sys.stderr)
+        if failed:
+            print(f"failed: {' '.join(failed)}", file=sys.stderr)
     (args.results / "mutation.md").write_text(report(results))
     print((args.results / "mutation.md").read_text())
-    return 0
+    return 1 if not args.report_only and failed else 0
+
+
+def save_result(results_file, blender, module, result):
+    """Put one module's result into the results file (read afresh and locked: another run of this
+    script may be writing other modules' results)."""
+    import fcntl
+
+    results_file.parent.mkdir(parents=True, exist_ok=True)
+    with open(results_file.with_suffix(".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        results = json.loads(results_file.read_text()) if results_file.exists() else {}
+        results.setdefault(blender, {})[module] = result
+        results_file.write_text(json.dumps(results, indent=1) + "\n")
+    return results
 
 
 def enter_venv():
@@ -290,53 +323,24 @@ def test_arguments(tree, module):
     return arguments
 
 
-def run_module(module, python, blender, work, sample, seed, in_one_process):
+def run_module(module, python, blender, work, sample, seed, in_one_process, resume):
     from cosmic_ray.work_db import WorkDB, use_db
-    from cosmic_ray.work_item import WorkerOutcome, WorkResult
+    from cosmic_ray.work_item import WorkerOutcome
 
     slug = module.replace("/", "_").removesuffix(".py")
     folder = work / blender / slug
-    tree = scratch_copy(folder / "tree")
-    tests = test_arguments(tree, module)
     server = str(folder / "server.sock") if in_one_process else "-"
-    test_command = [sys.executable, __file__, "--run-tests", str(python)]
-    if server != "-":  # start the server: the clean run below then times the tests alone
-        subprocess.run(test_command + ["1800", server, "--collect-only", *tests], cwd=tree, capture_output=True)
-    started = time.monotonic()
-    baseline = subprocess.run(test_command + ["1800", server, *tests], cwd=tree, capture_output=True, text=True,
-                              env=dict(os.environ, PYTHONDONTWRITEBYTECODE="1"))
-    baseline_seconds = time.monotonic() - started
-    if baseline.returncode != 0:
-        raise RuntimeError(f"{module}: the unmutated tests fail on {blender}:\n{baseline.stdout[-3000:]}")
-    # a mutant may slow the tests down (a loop or an exponent), not hang them: 3x the clean run
-    timeout = round(3 * baseline_seconds + 10)
-    command = shlex.join(test_command + [str(timeout), server, *tests])
-    config = folder / "cosmic-ray.toml"
-    config.write_text(
-        "[cosmic-ray]\n"
-        f"module-path = {json.dumps(module)}\n"
-        f"timeout = {timeout + 60}\n"
-        "excluded-modules = []\n"
-        f"test-command = {json.dumps(command)}\n"
-        "[cosmic-ray.distributor]\nname = \"local\"\n")
-    session = folder / "session.sqlite"
-    session.unlink(missing_ok=True)
     cosmic_ray = str(VENV / "bin" / "cosmic-ray")
-    subprocess.run([cosmic_ray, "init", str(config), str(session)], cwd=tree, check=True)
-    left_out = [re.compile(pattern) for pattern, _why in OPERATORS_LEFT_OUT]
-    with use_db(str(session), WorkDB.Mode.open) as db:
-        items = list(db.work_items)
-        generated = len(items)
-        kept = [item for item in items if not any(p.match(item.mutations[0].operator_name) for p in left_out)]
-        chosen = random.Random(seed).sample(kept, sample) if sample and sample < len(kept) else kept
-        kept_ids = {item.job_id for item in kept}
-        chosen_ids = {item.job_id for item in chosen}
-        for item in items:
-            if item.job_id not in chosen_ids:
-                reason = "not in the sample" if item.job_id in kept_ids else "operator left out"
-                db.set_result(item.job_id, WorkResult(output=reason, worker_outcome=WorkerOutcome.SKIPPED))
-    print(f"{module}: {generated} mutants, {len(kept)} after the operator filter, running {len(chosen)} "
-          f"(tests: {' '.join(tests)}; clean run {baseline_seconds:.1f} s, timeout {timeout} s)", flush=True)
+    config, session, state = folder / "cosmic-ray.toml", folder / "session.sqlite", folder / "state.json"
+    resumed = resume and state.exists()
+    if resumed:
+        stated = json.loads(state.read_text())
+        print(f"{module}: resuming the session in {folder}", flush=True)
+    else:
+        stated = start_session(module, python, folder, server, sample, seed)
+    tree = folder / "tree"
+    tests, timeout, baseline_seconds = stated["tests"], stated["timeout"], stated["clean_run_seconds"]
+    generated, kept, chosen = stated["generated"], stated["after_operator_filter"], stated["run"]
     started = time.monotonic()
     try:
         subprocess.run([cosmic_ray, "exec", str(config), str(session)], cwd=tree, check=True)
@@ -353,21 +357,68 @@ def run_module(module, python, blender, work, sample, seed, in_one_process):
             mutation = item.mutations[0]
             mutants.append(classify(module, source, mutation, result))
     mutants.sort(key=lambda m: (m["line"], m["column"], m["operator"], m["occurrence"]))
-    counts = {outcome: sum(m["outcome"] == outcome for m in mutants)
-              for outcome in ("killed", "timeout", "survived", "equivalent", "incompetent")}
-    detected = counts["killed"] + counts["timeout"]
-    scored = detected + counts["survived"]
-    return {
+    return apply_equivalents({
         "module": module, "blender": blender, "tests": tests,
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "checkout": checkout_state(), "in_one_process": server != "-",
-        "generated": generated, "after_operator_filter": len(kept), "run": len(chosen),
-        "sample": sample if sample and sample < len(kept) else None, "seed": seed if sample else None,
-        "counts": counts, "score": detected / scored if scored else None,
-        "clean_run_seconds": round(baseline_seconds, 1), "timeout_seconds": timeout,
-        "seconds": round(seconds), "seconds_per_mutant": round(seconds / max(1, len(chosen)), 2),
+        "generated": generated, "after_operator_filter": kept, "run": chosen,
+        "sample": stated["sample"], "seed": stated["seed"],
+        "counts": {"killed": sum(m["outcome"] == "killed" for m in mutants)}, "score": None,
+        "clean_run_seconds": baseline_seconds, "timeout_seconds": timeout,
+        "seconds": None if resumed else round(seconds),
+        "seconds_per_mutant": None if resumed else round(seconds / max(1, chosen), 2),
         "mutants": [m for m in mutants if m["outcome"] != "killed"],
-    }
+    })
+
+
+def start_session(module, python, folder, server, sample, seed):
+    """A fresh scratch copy, the clean run that sets the timeout, and a cosmic-ray session holding
+    the mutants to run (the others marked skipped). Returns what run_module needs (state.json)."""
+    from cosmic_ray.work_db import WorkDB, use_db
+    from cosmic_ray.work_item import WorkerOutcome, WorkResult
+
+    tree = scratch_copy(folder / "tree")
+    tests = test_arguments(tree, module)
+    test_command = [sys.executable, __file__, "--run-tests", str(python)]
+    if server != "-":  # start the server: the clean run below then times the tests alone
+        subprocess.run(test_command + ["1800", server, "--collect-only", *tests], cwd=tree, capture_output=True)
+    started = time.monotonic()
+    baseline = subprocess.run(test_command + ["1800", server, *tests], cwd=tree, capture_output=True, text=True,
+                              env=dict(os.environ, PYTHONDONTWRITEBYTECODE="1"))
+    baseline_seconds = time.monotonic() - started
+    if baseline.returncode != 0:
+        raise RuntimeError(f"{module}: the unmutated tests fail:\n{baseline.stdout[-3000:]}")
+    # a mutant may slow the tests down (a loop or an exponent), not hang them: 3x the clean run
+    timeout = round(3 * baseline_seconds + 10)
+    command = shlex.join(test_command + [str(timeout), server, *tests])
+    config, session = folder / "cosmic-ray.toml", folder / "session.sqlite"
+    config.write_text(
+        "[cosmic-ray]\n"
+        f"module-path = {json.dumps(module)}\n"
+        f"timeout = {timeout + 60}\n"
+        "excluded-modules = []\n"
+        f"test-command = {json.dumps(command)}\n"
+        "[cosmic-ray.distributor]\nname = \"local\"\n")
+    session.unlink(missing_ok=True)
+    subprocess.run([str(VENV / "bin" / "cosmic-ray"), "init", str(config), str(session)], cwd=tree, check=True)
+    left_out = [re.compile(pattern) for pattern, _why in OPERATORS_LEFT_OUT]
+    with use_db(str(session), WorkDB.Mode.open) as db:
+        items = list(db.work_items)
+        kept = [item for item in items if not any(p.match(item.mutations[0].operator_name) for p in left_out)]
+        chosen = random.Random(seed).sample(kept, sample) if sample and sample < len(kept) else kept
+        kept_ids = {item.job_id for item in kept}
+        chosen_ids = {item.job_id for item in chosen}
+        for item in items:
+            if item.job_id not in chosen_ids:
+                reason = "not in the sample" if item.job_id in kept_ids else "operator left out"
+                db.set_result(item.job_id, WorkResult(output=reason, worker_outcome=WorkerOutcome.SKIPPED))
+    stated = {"tests": tests, "timeout": timeout, "clean_run_seconds": round(baseline_seconds, 1),
+              "generated": len(items), "after_operator_filter": len(kept), "run": len(chosen),
+              "sample": sample if sample and sample < len(kept) else None, "seed": seed if sample else None}
+    (folder / "state.json").write_text(json.dumps(stated))
+    print(f"{module}: {len(items)} mutants, {len(kept)} after the operator filter, running {len(chosen)} "
+          f"(tests: {' '.join(tests)}; clean run {baseline_seconds:.1f} s, timeout {timeout} s)", flush=True)
+    return stated
 
 
 def classify(module, source, mutation, result):
@@ -388,13 +439,28 @@ def classify(module, source, mutation, result):
         timed_out = TIMEOUT_MARK in (result.output or "") or (result.output or "") == "timeout"
         mutant["outcome"] = "timeout" if timed_out else "killed"
     else:
-        why = next((why for path, line_pattern, operator_pattern, why in EQUIVALENT
-                    if path == module and re.search(line_pattern, original)
-                    and re.search(operator_pattern, mutant["operator"])), None)
-        mutant["outcome"] = "equivalent" if why else "survived"
-        if why:
-            mutant["why"] = why
+        mutant["outcome"] = "survived"
     return mutant
+
+
+def apply_equivalents(result):
+    """Mark the survivors EQUIVALENT names (and unmark those it no longer names); recount."""
+    for mutant in result["mutants"]:
+        if mutant["outcome"] in ("survived", "equivalent"):
+            mutated = "".join(mutant["mutated"].split())
+            why = next((why for path, line, why in EQUIVALENT
+                        if path == result["module"] and "".join(line.split()) == mutated), None)
+            mutant["outcome"] = "equivalent" if why else "survived"
+            mutant.pop("why", None)
+            if why:
+                mutant["why"] = why
+    counts = result["counts"]
+    for outcome in ("timeout", "survived", "equivalent", "incompetent"):
+        counts[outcome] = sum(m["outcome"] == outcome for m in result["mutants"])
+    detected = counts["killed"] + counts["timeout"]
+    scored = detected + counts["survived"]
+    result["score"] = detected / scored if scored else None
+    return result
 
 
 def checkout_state():
@@ -426,9 +492,10 @@ def report(results):
             c = r["counts"]
             run = f"{r['run']} (sample, seed {r['seed']})" if r["sample"] else f"{r['run']} (all)"
             score = f"{100 * r['score']:.1f} %" if r["score"] is not None else "-"
+            took = f"{r['seconds']} s ({r['seconds_per_mutant']} s)" if r["seconds"] is not None else "(resumed)"
             lines.append(f"| {module} | {r['generated']} ({r['after_operator_filter']}) | {run} | {c['killed']} "
                          f"| {c['timeout']} | {c['survived']} | {c['equivalent']} | {score} "
-                         f"| {r['seconds']} s ({r['seconds_per_mutant']} s) | {' '.join(r['tests'])} |")
+                         f"| {took} | {' '.join(r['tests'])} |")
         for module in sorted(modules):
             r = modules[module]
             survivors = [m for m in r["mutants"] if m["outcome"] == "survived"]
