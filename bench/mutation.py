@@ -87,15 +87,32 @@ OPERATORS_LEFT_OUT = (
 )
 
 EQUIVALENT = (
-    # Survivors whose output cannot differ, found by reading each survivor: (module, the mutated
-    # line as cosmic-ray writes it, whitespace ignored, why). A changed line no longer matches,
-    # so its mutants count as survivors again until someone looks at them.
-    ("addon/maths/chromaticity.py", 'alpha = as_float_array(alpha, "alpha").reshape(-2)',
+    # Survivors whose output cannot differ, found by reading each survivor: (module, which
+    # mutants, why). "which" holds any of: "mutated": the mutated line as cosmic-ray writes it
+    # (whitespace ignored); "original": a regular expression the original line matches;
+    # "definition": the enclosing function or class; "operator": cosmic-ray's operator name
+    # (without "core/"). A changed line no longer matches, so its
+    # mutants count as survivors again until someone reads them.
+    ("addon/maths/chromaticity.py", {"mutated": 'alpha = as_float_array(alpha, "alpha").reshape(-2)'},
      "numpy 1.26 (what Blender ships) takes any negative size as the unknown one"),
-    ("addon/maths/chromaticity.py", "steps = max(0, int(np.ceil(np.abs(end - start).max() * 4)))",
+    ("addon/maths/chromaticity.py", {"mutated": "steps = max(0, int(np.ceil(np.abs(end - start).max() * 4)))"},
      "steps is 0 only for a zero-length segment, whose one sample (its end) is its start, already drawn"),
-    ("addon/maths/chromaticity.py", "occupied = counts != 0",
+    ("addon/maths/chromaticity.py", {"mutated": "occupied = counts != 0"},
      "counts come from np.bincount: never negative"),
+    ("addon/maths/blinn_phong.py", {"definition": "Light"},
+     "a default of the reference's Light: its one caller (tests/helpers.py reference_light) passes every field"),
+    ("addon/maths/blinn_phong.py", {"definition": "Options", "original": r"^camera_axis:"},
+     "an unused default: tests/helpers.py reference_options always sets the camera's axis"),
+    ("addon/maths/blinn_phong.py", {"mutated": 'gamma = options.shading_space <= "GAMMA"'},
+     'the only shading spaces are GAMMA and LINEAR, and "LINEAR" > "GAMMA"'),
+    ("addon/maths/blinn_phong.py", {"mutated": "return np.where(v < 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4)"},
+     "at v = 0.04045 both pieces give 0.0031308 (they differ by 1e-9, below every tolerance)"),
+    ("node_groups/color_pass.py",
+     {"mutated": 'return decode(g, quantized) if storage_encoding >= "SRGB" else quantized'},
+     'the only storage encodings are SRGB and LINEAR, and "LINEAR" < "SRGB"'),
+    ("node_groups/color_pass.py",
+     {"original": r"^def _color_pass_graph\(g, \*,", "operator": "ReplaceBinaryOperator_Mul_Div"},
+     "keyword-only made positional-or-keyword: the builder passes every parameter by keyword"),
 )
 
 
@@ -443,13 +460,20 @@ def classify(module, source, mutation, result):
     return mutant
 
 
+def names(which, mutant):
+    """Whether an EQUIVALENT entry's "which" names this mutant."""
+    return (("mutated" not in which or "".join(which["mutated"].split()) == "".join(mutant["mutated"].split()))
+            and ("original" not in which or re.search(which["original"], mutant["original"]))
+            and ("definition" not in which or which["definition"] == mutant["definition"])
+            and ("operator" not in which or which["operator"] == mutant["operator"]))
+
+
 def apply_equivalents(result):
     """Mark the survivors EQUIVALENT names (and unmark those it no longer names); recount."""
     for mutant in result["mutants"]:
         if mutant["outcome"] in ("survived", "equivalent"):
-            mutated = "".join(mutant["mutated"].split())
-            why = next((why for path, line, why in EQUIVALENT
-                        if path == result["module"] and "".join(line.split()) == mutated), None)
+            why = next((why for path, which, why in EQUIVALENT
+                        if path == result["module"] and names(which, mutant)), None)
             mutant["outcome"] = "equivalent" if why else "survived"
             mutant.pop("why", None)
             if why:
