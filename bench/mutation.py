@@ -91,7 +91,7 @@ EQUIVALENT = (
     # mutants, why). "which" holds any of: "mutated": the mutated line as cosmic-ray writes it
     # (whitespace ignored); "original": a regular expression the original line matches;
     # "definition": the enclosing function or class; "operator": cosmic-ray's operator name
-    # (without "core/"). A changed line no longer matches, so its
+    # (without "core/"); "blender": only in that Blender's results. A changed line no longer matches, so its
     # mutants count as survivors again until someone reads them.
     ("addon/maths/chromaticity.py", {"mutated": 'alpha = as_float_array(alpha, "alpha").reshape(-2)'},
      "numpy 1.26 (what Blender ships) takes any negative size as the unknown one"),
@@ -110,6 +110,16 @@ EQUIVALENT = (
     ("node_groups/color_pass.py",
      {"mutated": 'return decode(g, quantized) if storage_encoding >= "SRGB" else quantized'},
      'the only storage encodings are SRGB and LINEAR, and "LINEAR" < "SRGB"'),
+    ("addon/compat.py", {"original": r"^IS_5 = bpy\.app\.version >= \(5, 0, 0\)$",
+                         "mutated": "IS_5 = bpy.app.version >= (5, -1, 0)"},
+     "no Blender version lies between (5, -1, 0) and (5, 0, 0)"),
+    ("addon/compat.py", {"original": r"^(layers|output)\.location = "},
+     "where a node sits in the compositor editor: no pixel changes"),
+    ("addon/compat.py", {"blender": "5.0", "definition": "view_unsupported_reason",
+                         "original": r'view_settings\["(look|view_transform)"\]'},
+     "4.5's refusals, after `if IS_5: return None`: never run on 5.x (the 4.5 run scores them)"),
+    ("addon/compat.py", {"blender": "5.0", "original": r"^factor=round\(position \* 100\)\)$"},
+     "4.5's Split node (an integer percentage): never run on 5.x (the 4.5 run scores it)"),
     ("node_groups/color_pass.py",
      {"original": r"^def _color_pass_graph\(g, \*,", "operator": "ReplaceBinaryOperator_Mul_Div"},
      "keyword-only made positional-or-keyword: the builder passes every parameter by keyword"),
@@ -460,9 +470,10 @@ def classify(module, source, mutation, result):
     return mutant
 
 
-def names(which, mutant):
+def names(which, mutant, blender):
     """Whether an EQUIVALENT entry's "which" names this mutant."""
-    return (("mutated" not in which or "".join(which["mutated"].split()) == "".join(mutant["mutated"].split()))
+    return (("blender" not in which or which["blender"] == blender)
+            and ("mutated" not in which or "".join(which["mutated"].split()) == "".join(mutant["mutated"].split()))
             and ("original" not in which or re.search(which["original"], mutant["original"]))
             and ("definition" not in which or which["definition"] == mutant["definition"])
             and ("operator" not in which or which["operator"] == mutant["operator"]))
@@ -473,7 +484,7 @@ def apply_equivalents(result):
     for mutant in result["mutants"]:
         if mutant["outcome"] in ("survived", "equivalent"):
             why = next((why for path, which, why in EQUIVALENT
-                        if path == result["module"] and names(which, mutant)), None)
+                        if path == result["module"] and names(which, mutant, result["blender"])), None)
             mutant["outcome"] = "equivalent" if why else "survived"
             mutant.pop("why", None)
             if why:
