@@ -53,7 +53,7 @@ MODULES = {
     "addon/maths/srgb.py": ["tests/maths/test_srgb.py", "tests/maths/test_cvd.py",
                             "tests/maths/test_chromaticity.py", "tests/maths/test_spectral.py"],
     "addon/maths/cvd.py": ["tests/maths/test_cvd.py"],
-    "addon/maths/spectral.py": ["tests/maths/test_spectral.py"],
+    "addon/maths/spectral.py": ["tests/maths/test_spectral.py", "tests/test_spectral_api.py"],
     "addon/maths/chromaticity.py": ["tests/maths/test_chromaticity.py"],
     "addon/maths/checks.py": ["tests/maths", "tests/test_api_errors.py"],
     "addon/maths/colour_science.py": ["tests/maths/test_srgb.py", "tests/maths/test_cvd.py"],
@@ -68,10 +68,10 @@ MODULES = {
 
 IN_ONE_PROCESS = ("addon/maths/srgb.py", "addon/maths/cvd.py", "addon/maths/spectral.py",
                   "addon/maths/chromaticity.py", "addon/maths/blinn_phong.py")
-"""bpy-free references whose tests import them directly (the add-on's own imports of them are not
-what these tests exercise): their mutants run in one long-lived Blender process (--serve) that
-forgets every addon.maths module and test module before each mutant. A fresh process per mutant
-spends about 3 s starting Blender and the extension; the tests themselves take 0.1-2 s."""
+"""bpy-free references: their mutants run in one long-lived Blender process (--serve) that, before
+each mutant, forgets every test module and re-runs every addon.maths module in place (so the
+add-on's references to them see the mutant as well). A fresh process per mutant spends about 3 s
+starting Blender and the extension; the tests themselves take 0.1-2 s."""
 
 OPERATORS_LEFT_OUT = (
     # (regular expression on cosmic-ray's operator name, why)
@@ -309,8 +309,8 @@ def stop_server(socket_path):
 def serve(socket_path):
     """Run pytest in this (Blender) process for each request on the socket: one JSON list of
     pytest arguments a line; answers [exit code, the output's last lines]. Before each run the
-    mutated module's package (addon.maths) and every test module are forgotten, so both are
-    imported afresh from the files as cosmic-ray left them."""
+    test modules are forgotten and the addon.maths modules re-run (reload_maths), so both come
+    afresh from the files as cosmic-ray left them."""
     import contextlib
     import io
     import socket
@@ -329,18 +329,32 @@ def serve(socket_path):
             arguments = json.loads(connection.makefile("rb").readline())
             for name, module in list(sys.modules.items()):
                 file = getattr(module, "__file__", None) or ""
-                if ".addon.maths." in name or (name not in kept and pathlib.Path(file).parent.is_relative_to(tests)):
+                if name not in kept and pathlib.Path(file).parent.is_relative_to(tests):
                     del sys.modules[name]
             importlib.invalidate_caches()
             output = io.StringIO()
             with contextlib.redirect_stdout(output), contextlib.redirect_stderr(output):
                 try:
+                    reload_maths()
                     code = int(pytest.main(["-x", "-q", "-p", "no:cacheprovider", *arguments]))
                 except BaseException as error:  # noqa: B036 (a mutant may raise anything, SystemExit too)
                     print(f"mutation.py: pytest raised {error!r}")
                     code = 3
             answer = [code, "\n".join(output.getvalue().splitlines()[-30:])]
             connection.sendall(json.dumps(answer).encode() + b"\n")
+
+
+MATHS_IMPORT_ORDER = ("checks", "colour_science", "srgb", "spectral", "cvd", "chromaticity", "blinn_phong")
+"""addon/maths modules, each after the ones it imports names from."""
+
+
+def reload_maths():
+    """Re-run every addon.maths module the process has imported, in place: the add-on's own
+    references (``from .maths import srgb``) then see the mutant too."""
+    loaded = {name.rsplit(".", 1)[1]: module for name, module in sys.modules.items() if ".addon.maths." in name}
+    for name in MATHS_IMPORT_ORDER:
+        if name in loaded:
+            importlib.reload(loaded[name])
 
 
 def scratch_copy(work):
