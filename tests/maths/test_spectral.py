@@ -379,3 +379,57 @@ def test_bad_arguments_raise_naming_the_parameter(keywords, param, allowed):
 def test_a_bad_spectrum_array_is_named():
     with pytest.raises(ValueError, match="spectrum: wavelengths must be strictly increasing; got 500 then 400 nm"):
         spectral.light_color(spectrum=([500, 400], [1, 1]))
+
+
+# (wavelengths, values, the message): each names the first offending sample, found by hand.
+BAD_SPECTRA = [
+    ({400: 1.0, 500: 1.0}, [1.0, 1.0], "expected arrays of real numbers"),  # a dict: TypeError
+    (["400", "five hundred"], [1.0, 1.0], "expected arrays of real numbers"),  # ValueError
+    ([[400.0, 500.0], [600.0, 700.0]], [[1.0, 1.0], [1.0, 1.0]], r"expected two 1-D arrays .* \(2, 2\)"),
+    ([400.0, 500.0, 600.0], [1.0, 1.0], r"same length >= 2; got shapes \(3,\) and \(2,\)"),
+    ([400.0, 500.0], [1.0, 1.0, 1.0], r"same length >= 2; got shapes \(2,\) and \(3,\)"),
+    ([550.0], [1.0], r"same length >= 2; got shapes \(1,\) and \(1,\)"),
+    # Steps of +0.5, +99.5, -0.5, +100.5: the third is the first that does not increase.
+    ([400.0, 400.5, 500.0, 499.5, 600.0], [1.0] * 5, "strictly increasing; got 500 then 499.5 nm"),
+    ([400.0, 500.0, 500.0, 600.0], [1.0] * 4, "strictly increasing; got 500 then 500 nm"),
+    ([400.0, 500.0, 600.0, 700.0, 800.0], [1.0, 0.0, 2.0, -0.5, 1.0], "values must be >= 0 .*; got -0.5 at 700 nm"),
+    # Only 830 nm is a whole nanometre of the observer's range within 829.5 - 831 nm.
+    ([829.5, 830.2, 831.0], [1.0] * 3, "at least 2 whole nanometres within 360 - 830 nm; got 829.5 - 831"),
+]
+
+
+@pytest.mark.parametrize("wavelengths, values, message", BAD_SPECTRA)
+def test_a_bad_spectrum_names_its_first_bad_sample(wavelengths, values, message):
+    with pytest.raises(ValueError, match=f"^spectrum: .*{message}"):
+        spectral.light_color(spectrum=(wavelengths, values))
+
+
+@pytest.mark.parametrize("spectrum", [([400.0, 500.0],), ([400.0, 500.0], [1.0, 1.0], [1.0, 1.0])])
+def test_a_spectrum_that_is_not_a_pair_is_refused(spectrum):
+    with pytest.raises(ValueError, match=r"expected a pair \(wavelengths, values\)"):
+        spectral.light_color(spectrum=spectrum)
+
+
+@pytest.mark.parametrize("xyz", [0.5, [0.5, 1.0], [0.5, 1.0, 0.5, 1.0]])
+def test_xyz_that_is_not_a_triple_is_refused(xyz):
+    with pytest.raises(ValueError, match=r"expected shape \(\.\.\., 3\)"):
+        spectral.linear_rec709_from_xyz(xyz)
+
+
+def test_deep_red_light_has_no_z_and_is_the_observers_700nm(cmfs):
+    """CIE 1931 z-bar is 0 from 650 nm on: a 700 nm line has Z = 0 but is not dark."""
+    wavelengths = np.arange(690.0, 711.0)
+    values = np.where(wavelengths == 700.0, 1.0, 0.0)
+    row = cmfs[700]
+    assert row[2] == 0.0
+    np.testing.assert_allclose(spectral.emitter_xyz(wavelengths, values), row / row[1], rtol=0, atol=1e-12)
+    assert spectral.light_color(spectrum=(wavelengths, values)) == (1.0, 0.0, 0.0)
+
+
+def test_csv_header_is_allowed_only_once_and_only_first(tmp_path):
+    twice = write_csv(tmp_path / "twice.csv", [("wavelength", "value"), ("nm", "W"), (400, 1), (500, 1)])
+    with pytest.raises(ValueError, match="line 2 is not numeric"):
+        spectral.read_spectrum_csv(twice)
+    late = write_csv(tmp_path / "late.csv", [(400, 1), ("wavelength", "value"), (500, 1)])
+    with pytest.raises(ValueError, match="line 2 is not numeric"):
+        spectral.read_spectrum_csv(late)
