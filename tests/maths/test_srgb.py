@@ -170,6 +170,31 @@ def test_lecture_figures_on_dark_values():
     assert srgb.codes_below_lightness(8, "SRGB", lightness=100) == 255
 
 
+
+def test_max_lightness_step_counts_only_the_codes_strictly_below(colour):
+    # 8-bit sRGB codes 0-10 are on the linear segment, Y = code / 255 / 12.92, and below L* = 8
+    # L* = (29/3)^3 Y: every step starting below L* = 2 (codes 0-7) is (29/3)^3 / (12.92 * 255).
+    assert srgb.max_lightness_step(8, "SRGB", below=2.0) == pytest.approx(
+        (29 / 3) ** 3 / (12.92 * 255), abs=TOLERANCE_LIGHTNESS)
+    # The largest 8-bit sRGB step, 0.509, leaves code 24: it counts only once L*(24) is below the limit.
+    lightness = colour.colorimetry.lightness_CIE1976(100 * colour.cctf_decoding(np.arange(256) / 255, "sRGB"))
+    steps = np.diff(lightness)
+    assert np.argmax(steps) == 24
+    at_code_24 = float(srgb.lightness_cie1976(srgb.srgb_decode(24 / 255)))
+    assert srgb.max_lightness_step(8, "SRGB", below=at_code_24) == pytest.approx(
+        steps[:24].max(), abs=TOLERANCE_LIGHTNESS)
+    assert srgb.max_lightness_step(8, "SRGB", below=np.nextafter(at_code_24, 100)) == pytest.approx(
+        steps[24], abs=TOLERANCE_LIGHTNESS)
+
+
+def test_display_code_defaults_and_keyword_only_settings():
+    # 0.5^(1/2.2); |sRGB(0.2) - 0.2^(1/2.2)| * 10 = |0.4845292045 - 0.4811565051| * 10.
+    assert srgb.display_code(0.5, encoding="GAMMA") == pytest.approx(0.7297400528, abs=TOLERANCE_NOTES_FIGURE / 1000)
+    assert srgb.display_code(0.2, encoding="DIFFERENCE") == pytest.approx(0.033726994, abs=TOLERANCE_NOTES_FIGURE / 1000)
+    with pytest.raises(TypeError):
+        srgb.display_code(0.5, "LINEAR")
+
+
 # (function, args, kwargs, the parameter at fault, what the message says is allowed)
 BAD_INPUTS = [
     (srgb.srgb_encode, ("a",), {}, "x", "expected a real number"),
