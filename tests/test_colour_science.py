@@ -8,6 +8,7 @@ imported: the extension needs none of them.
 """
 
 import importlib
+import importlib.abc
 import json
 import re
 import sys
@@ -74,6 +75,41 @@ def bundled_wheel():
     manifest = tomllib.loads((ROOT / "blender_manifest.toml").read_text())
     (wheel,) = manifest["wheels"]
     return wheel
+
+
+@pytest.fixture
+def without_colour():
+    """sys.modules without colour-science and what its import adds, put back exactly afterwards."""
+    saved = dict(sys.modules)
+    for name in saved:
+        if name.split(".")[0] in ("colour", "scipy", "matplotlib"):
+            del sys.modules[name]
+    yield
+    for name in set(sys.modules) - set(saved):
+        del sys.modules[name]
+    sys.modules.update(saved)
+
+
+class RefuseColour(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path=None, target=None):
+        if name == "colour":
+            raise ModuleNotFoundError("No module named 'colour'", name=name)
+
+
+def test_a_fresh_import_keeps_colour_science_and_drops_its_stand_in_modules(without_colour):
+    """colour-science registers MagicMock modules for SciPy and Matplotlib where they are missing (as
+    in Blender); after import_colour another add-on's import of them must not get a mock."""
+    before = set(sys.modules)
+    colour = colour_science.import_colour()
+    assert sys.modules["colour"] is colour and "colour.colorimetry" in set(sys.modules) - before
+    assert not [name for name, module in sys.modules.items() if type(module).__name__ == "MagicMock"]
+    assert colour_science.import_colour() is colour
+
+
+def test_without_colour_science_the_error_says_how_to_get_it(without_colour, monkeypatch):
+    monkeypatch.setattr(sys, "meta_path", [RefuseColour(), *sys.meta_path])
+    with pytest.raises(ImportError, match="this needs colour-science, which the Shading Lab extension bundles"):
+        colour_science.import_colour()
 
 
 def test_the_extension_reads_only_the_names_tested_here():

@@ -186,6 +186,13 @@ def test_hidden_light_contributes_nothing():
     close(shade([light], material(diffuse=WHITE, specular=WHITE))["color"], [0.0] * 3)
 
 
+def test_a_light_at_the_shaded_point_has_no_direction_and_no_diffuse():
+    """The direction to a light at distance 0 is the zero vector, so n.l = 0: no diffuse, and no
+    NaN from 0 / 0 (classic attenuation 1 / k0 stays finite there)."""
+    light = bp.Light("POINT", location=(0.0, 0.0, 0.0), intensity=1.0, attenuation=(1.0, 0.0, 0.0))
+    close(shade([light], material(diffuse=WHITE), terms=ONLY_DIFFUSE)["color"], [0.0] * 3)
+
+
 def test_spot_cone_values():
     """Blender's cone of size 90 degrees, blend 0.2: 0 outside cos 45, smoothstep over the band
     (1 - cos 45) * 0.2 above it: 1/2 at its middle, 0.25^2 (3 - 0.5) = 0.15625 a quarter in."""
@@ -258,6 +265,12 @@ def test_gamma_space_encodes_every_colour_and_decodes_the_result():
     close(result["ambient"], [SRGB_OF_0_5**2] * 3)  # the terms stay encoded
     linear = shade(lights, mtl, shading_space="LINEAR", terms=("AMBIENT", "DIFFUSE"))["color"]
     close(linear, [0.25 + 0.2 * 0.5 * 0.8 * 0.5 + 0.002] * 3)
+
+
+def test_gamma_space_decodes_a_dark_sum_on_the_linear_segment():
+    """Emission 0.002 alone: encoded 12.92 * 0.002 = 0.02584, below 0.04045, decoded / 12.92."""
+    mtl = material(emission=(0.002, 0.002, 0.002))
+    close(shade([sun(visible=False)], mtl, shading_space="GAMMA")["color"], [SRGB_OF_0_002 / 12.92] * 3)
 
 
 def test_gamma_space_clips_the_encoded_sum_at_one():
