@@ -18,6 +18,7 @@ TOLERANCE_LIGHTNESS = 1e-9
 TOLERANCE_NOTES_FIGURE = 5e-5
 TOLERANCE_NOTES_TWO_DIGITS = 0.02  # relative, for figures quoted as 3.0e-4
 TOLERANCE_NOTES_LOCATION = 0.01
+TOLERANCE_TEN_DIGITS = 1e-9  # hand values written to 10 significant digits
 
 THRESHOLD_NEIGHBOURHOOD = 1e-6
 
@@ -189,8 +190,8 @@ def test_max_lightness_step_counts_only_the_codes_strictly_below(colour):
 
 def test_display_code_defaults_and_keyword_only_settings():
     # 0.5^(1/2.2); |sRGB(0.2) - 0.2^(1/2.2)| * 10 = |0.4845292045 - 0.4811565051| * 10.
-    assert srgb.display_code(0.5, encoding="GAMMA") == pytest.approx(0.7297400528, abs=TOLERANCE_NOTES_FIGURE / 1000)
-    assert srgb.display_code(0.2, encoding="DIFFERENCE") == pytest.approx(0.033726994, abs=TOLERANCE_NOTES_FIGURE / 1000)
+    assert srgb.display_code(0.5, encoding="GAMMA") == pytest.approx(0.7297400528, abs=TOLERANCE_TEN_DIGITS)
+    assert srgb.display_code(0.2, encoding="DIFFERENCE") == pytest.approx(0.03372699429, abs=TOLERANCE_TEN_DIGITS)
     with pytest.raises(TypeError):
         srgb.display_code(0.5, "LINEAR")
 
