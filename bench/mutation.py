@@ -56,10 +56,12 @@ MODULES = {
     "addon/maths/spectral.py": ["tests/maths/test_spectral.py", "tests/test_spectral_api.py"],
     "addon/maths/chromaticity.py": ["tests/maths/test_chromaticity.py"],
     "addon/maths/checks.py": ["tests/maths", "tests/test_api_errors.py"],
-    "addon/maths/colour_science.py": ["tests/maths/test_srgb.py", "tests/maths/test_cvd.py"],
+    "addon/maths/colour_science.py": ["tests/test_colour_science.py", "tests/maths/test_srgb.py",
+                                      "tests/maths/test_cvd.py"],
     "addon/maths/blinn_phong.py": ["tests/maths/test_blinn_phong*.py", "tests/test_blinn_phong.py",
                                    "-k", FAST_BLINN_PHONG],
-    "addon/compat.py": ["tests/test_color_pass.py", "tests/test_color_pass_setup.py"],
+    "addon/compat.py": ["tests/test_color_pass_views.py", "tests/test_color_pass.py",
+                        "tests/test_color_pass_setup.py"],
     "node_groups/srgb.py": ["tests/test_node_groups.py", "tests/test_color_pass.py"],
     "node_groups/color_pass.py": ["tests/test_color_pass.py", "tests/test_cvd_pass.py"],
     "node_groups/blinn_phong.py": ["tests/test_blinn_phong.py", "tests/test_node_groups.py",
@@ -87,6 +89,38 @@ OPERATORS_LEFT_OUT = (
 )
 
 EQUIVALENT = (
+    ("addon/maths/spectral.py", {"mutated": "if wavelengths.ndim > 1 or wavelengths.shape != values.shape or wavelengths.size < 2:"},
+     "a 0-D array has size 1, so size < 2 refuses it with the same message"),
+    ("addon/maths/spectral.py", {"mutated": "if not xyz[0] > 0:"},
+     "x-bar and y-bar are > 0 at every nm of 360-830 and the values are >= 0, so X > 0 exactly when Y > 0"),
+    ("addon/maths/spectral.py", {"mutated": "if not xyz[1] != 0:"}, "Y >= 0: the values are checked >= 0 and finite"),
+    ("addon/maths/spectral.py", {"mutated": "if xyz.ndim <= 0 or xyz.shape[-1] != 3:"}, "ndim is never negative"),
+    ("addon/maths/spectral.py", {"mutated": 'if scale <= "MAX":'},
+     'scale is checked to be MAX or Y first, and "Y" > "MAX"'),
+    ("addon/maths/srgb.py", {"mutated": 'linear = codes if storage_encoding <= "LINEAR" else srgb_decode(codes)'},
+     'storage_encoding is checked to be SRGB or LINEAR first, and "SRGB" > "LINEAR"'),
+    ("addon/maths/srgb.py", {"mutated": 'if encoding >= "SRGB":'}, "no encoding sorts after SRGB"),
+    ("addon/maths/srgb.py", {"mutated": 'if encoding >= "LINEAR":'},
+     "only LINEAR, DOUBLE and DIFFERENCE reach it, and both D's sort before L"),
+    ("addon/maths/srgb.py", {"mutated": 'if encoding >= "DOUBLE":'},
+     'only DOUBLE and DIFFERENCE reach it, and "DIFFERENCE" < "DOUBLE"'),
+    ("addon/maths/srgb.py", {"mutated": "return _unwrap(np.clip(difference, -1.0, 1.0))"},
+     "difference is |srgb(x) - x^(1/gamma)| times a gain >= 0: never negative"),
+    ("addon/maths/srgb.py", {"mutated": "return int(codes) if codes.ndim <= 0 else codes"}, "ndim is never negative"),
+    ("addon/maths/srgb.py", {"mutated": "return _unwrap(np.where(y >= CIE_EPSILON, cube_root, CIE_KAPPA * y))"},
+     "both pieces of L* give 8 at Y = (6/29)^3"),
+    ("addon/maths/srgb.py", {"mutated": "codes = np.arange(3**bits) / (2**bits - 1)"},
+     "the extra codes lie above L* 100, and both callers count only codes below a limit <= 100"),
+    ("addon/maths/srgb.py", {"definition": "max_lightness_step", "original": r"^def max_lightness_step"},
+     "the largest step is always at a code darker than L* 49 (checked for every bit depth 1-16, both "
+     "encodings), so a default of 49 or 51 gives the same"),
+    ("addon/maths/checks.py", {"original": r"^def real\(value, name: str, minimum=-np.inf"},
+     "every caller of real() passes a minimum"),
+    ("addon/maths/blinn_phong.py", {"mutated": "intensity = light.intensity ** np.ones_like(distance)"},
+     "x ** 1 is exactly x"),
+    ("addon/maths/colour_science.py", {"mutated": 'if type(sys.modules[name]).__name__ <= "MagicMock":'},
+     "the modules colour-science's import adds are of the types MagicMock, module, colour, algebra, io and "
+     "utilities; all but MagicMock sort after it"),
     # Survivors whose output cannot differ, found by reading each survivor: (module, which
     # mutants, why). "which" holds any of: "mutated": the mutated line as cosmic-ray writes it
     # (whitespace ignored); "original": a regular expression the original line matches;
