@@ -182,6 +182,26 @@ def test_unmodelled_method_and_unsupported_view_are_refused(api, scene):
     assert helpers.dump_compositing(scene) == before
 
 
+@pytest.mark.parametrize("output_node", ["removed", "unlinked"])
+def test_compositor_without_a_connected_output_is_refused(api, scene, output_node):
+    """Render Layers feeds a Blur, but nothing reaches the output: the pass has nowhere to go
+    (a Blur's bl_idname sorts before both output kinds, so it must not be taken for one)."""
+    small_scene(scene)
+    tree = user_compositor(scene, effects=False)
+    output = next(node for node in tree.nodes if node.bl_idname in ("NodeGroupOutput", "CompositorNodeComposite"))
+    blur = tree.nodes.new("CompositorNodeBlur")
+    tree.links.new(tree.nodes["Render Layers"].outputs["Image"], blur.inputs["Image"])
+    if output_node == "removed":
+        tree.nodes.remove(output)
+    else:
+        tree.links.remove(output.inputs[0].links[0])
+    before = helpers.dump_compositing(scene)
+    with pytest.raises(ValueError, match=bad_input.named("scene", scene.name,
+                                                         "its compositor has no connected output to pass through")):
+        api.color_pass(scene)
+    assert helpers.dump_compositing(scene) == before
+
+
 def test_linked_scene_is_refused(api, scene, tmp_path):
     small_scene(scene)
     library = tmp_path / "library.blend"

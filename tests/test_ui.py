@@ -17,6 +17,7 @@ panels = importlib.import_module(f"{PACKAGE}.addon.panels")
 operators = importlib.import_module(f"{PACKAGE}.addon.operators")
 menus = importlib.import_module(f"{PACKAGE}.addon.menus")
 materials = importlib.import_module(f"{PACKAGE}.addon.materials")
+compat = importlib.import_module(f"{PACKAGE}.addon.compat")
 properties = importlib.import_module(f"{PACKAGE}.addon.properties")
 preferences = importlib.import_module(f"{PACKAGE}.addon.preferences")
 
@@ -357,6 +358,18 @@ def test_convert_and_restore_material_are_exact(api, scene):
     with pytest.raises(ValueError, match=bad_input.named("shininess", -1.0, "expected")):
         api.convert_material(material, shininess=-1.0)
     assert materials.group_node(material) is None and not materials.is_converted(material)
+
+
+def test_restore_switches_a_switched_off_node_tree_off_again(api, scene):
+    """4.5: a material whose tree is switched off (Use Nodes unchecked) must render it while
+    converted, and not after Switch Back; 5.x materials always render their tree."""
+    material = user_material()
+    if not compat.IS_5:
+        material.use_nodes = False
+    api.convert_material(material, scene=scene)
+    assert compat.IS_5 or material.use_nodes is True
+    api.restore_material(material)
+    assert compat.IS_5 or material.use_nodes is False
 
 
 def test_converted_material_survives_save_and_reload(api, scene, tmp_path):

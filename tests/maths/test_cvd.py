@@ -135,6 +135,25 @@ def test_brettel_matches_fixed_daltonlens_check_values(colour, deficiency):
                                rtol=0, atol=TOLERANCE_BRETTEL_NORMAL)
 
 
+# Brettel et al. (1997), section 2: the monochromatic anchors a dichromat sees as a normal
+# observer does, written out here from the paper rather than read from the module.
+BRETTEL1997_PAPER_ANCHORS_NM = {"PROTAN": (475, 575), "DEUTAN": (475, 575), "TRITAN": (485, 660)}
+TOLERANCE_ANCHOR_FIXED = 1e-12
+"""An anchor's linear RGB (luminance 1) against its simulation: measured at most 1.8e-15 (float64
+rounding); moving any anchor by 1 nm leaves at least 2.1e-3 (660 nm, where the locus barely moves)."""
+
+
+@pytest.mark.parametrize("deficiency", DICHROMACIES)
+def test_brettel_leaves_the_papers_anchor_wavelengths_unchanged(colour, deficiency):
+    cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
+    for wavelength in BRETTEL1997_PAPER_ANCHORS_NM[deficiency]:
+        xyz = cmfs[wavelength]
+        x, y = cvd.judd_vos_xy(xyz[:2] / np.sum(xyz))
+        anchor = np.linalg.solve(cvd.XYZ_JUDD_VOS_FROM_LINEAR_RGB, [x / y, 1.0, (1.0 - x - y) / y])
+        np.testing.assert_allclose(cvd.simulate_linear(anchor, deficiency, 1.0, "BRETTEL1997"), anchor,
+                                   rtol=0, atol=TOLERANCE_ANCHOR_FIXED, err_msg=f"{wavelength} nm")
+
+
 @pytest.mark.parametrize("deficiency, positive, negative", [
     ("PROTAN", (0, 0, 1), (1, 1, 0)),
     ("DEUTAN", (0, 0, 1), (1, 1, 0)),
@@ -242,6 +261,18 @@ def test_simulate_linear_blends_and_does_not_clip(colour):
     assert cvd.simulate_linear(image, "TRITAN", 0.5).shape == (4, 5, 3)
 
 
+def test_severity_defaults_to_full_dichromacy():
+    # Viénot et al. (1999) / DaltonLens check value: protanopia sends red to (0.11238, ...).
+    assert cvd.simulate_linear([1.0, 0.0, 0.0], "PROTAN")[0] == pytest.approx(0.11238, abs=TOLERANCE_CHECK_VALUE)
+    np.testing.assert_allclose(cvd.simulation_parameters("PROTAN")[0][0], (0.11238, 0.88762, 0.0),
+                               rtol=0, atol=TOLERANCE_CHECK_VALUE)
+
+
+def test_srgb8_accepts_codes_without_a_zero():
+    codes = np.array([[128, 64, 200], [1, 2, 3]], np.uint8)
+    np.testing.assert_array_equal(cvd.simulate_srgb8(codes, None), codes)
+
+
 def test_no_deficiency_returns_a_copy():
     rgb = np.array([[0.1, 0.2, 0.3]])
     result = cvd.simulate_linear(rgb, None)
@@ -317,6 +348,10 @@ BAD_SHAPES = [
      r"primaries_xy has shape \(1, 2\): expected shape \(3, 2\)"),
     (cvd.rgb_to_xyz_matrix, (cvd.SRGB_PRIMARIES_XY, [0.3, 0.3, 0.4]),
      r"white_xy has shape \(3,\): expected shape \(2,\)"),
+    (cvd.simulate_linear, (0.5, "PROTAN"), r"rgb has shape \(\): expected shape \(\.\.\., 3\)"),
+    (cvd.rgb_to_xyz_matrix, (np.zeros((4, 2)), [0.3127, 0.329]),
+     r"primaries_xy has shape \(4, 2\): expected shape \(3, 2\)"),
+    (cvd.rgb_to_xyz_matrix, (cvd.SRGB_PRIMARIES_XY, [0.3]), r"white_xy has shape \(1,\): expected shape \(2,\)"),
 ]
 
 
