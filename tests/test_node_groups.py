@@ -14,6 +14,7 @@ from helpers import TOLERANCE_FLOAT32, make, stage
 builder = importlib.import_module(f"{PACKAGE}.node_groups.builder")
 bp_spec = importlib.import_module(f"{PACKAGE}.node_groups.blinn_phong")
 lights = importlib.import_module(f"{PACKAGE}.addon.lights")
+srgb_spec = importlib.import_module(f"{PACKAGE}.node_groups.srgb")
 
 
 def group_names():
@@ -151,3 +152,31 @@ def test_light_type_codes_are_what_blender_reports_for_every_type(api, scene):
               if node.bl_idname == "ShaderNodeGroup"}
     assert driven == {f"{kind} light": bp_spec.LIGHT_TYPE_CODES[kind] for kind in helpers.LIGHT_TYPES}
     assert {kind: float(enum_values[kind]) for kind in helpers.LIGHT_TYPES} == bp_spec.LIGHT_TYPE_CODES
+
+
+SRGB_PROBE_VALUES = np.array([-0.5, -0.01, 0.0, 0.002, 0.0031308, 0.04045, 0.2, 1.0])
+"""Negatives (the groups clip them to 0), both pieces and both thresholds of IEC 61966-2-1."""
+SRGB_PROBE_OFFSET = 0.5
+"""Added after the group so that a negative output would show (Cycles' emission drops negatives)."""
+
+
+@pytest.mark.parametrize("spec_name, function", [("ENCODE", "cctf_encoding"), ("DECODE", "cctf_decoding")])
+def test_srgb_groups_clip_negatives_and_follow_the_standard(scene, spec_name, function):
+    colour = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science").import_colour()
+    rgb = np.broadcast_to(SRGB_PROBE_VALUES[np.newaxis, :, np.newaxis], (8, 8, 3))  # square: every pixel a texel
+    helpers.known_colors_scene(scene, rgb)
+    lights.ensure_static_groups()
+    spec = getattr(srgb_spec, spec_name)
+    tree = bpy.data.materials["Known colours"].node_tree
+    texture, emission = tree.nodes["Image Texture"], tree.nodes["Emission"]
+    group = tree.nodes.new("ShaderNodeGroup")
+    group.node_tree = builder.find(spec.id, spec.tree_type)
+    offset = tree.nodes.new("ShaderNodeVectorMath")
+    offset.operation = "ADD"
+    offset.inputs[1].default_value = (SRGB_PROBE_OFFSET,) * 3
+    tree.links.new(texture.outputs["Color"], group.inputs["Color"])
+    tree.links.new(group.outputs["Color"], offset.inputs[0])
+    tree.links.new(offset.outputs["Vector"], emission.inputs["Color"])
+    pixels, _ = helpers.render(scene, f"srgb-{spec_name}")
+    expected = getattr(colour, function)(np.maximum(rgb, 0.0), function="sRGB") + SRGB_PROBE_OFFSET
+    np.testing.assert_allclose(pixels[..., :3], expected, rtol=0, atol=TOLERANCE_FLOAT32)

@@ -3,6 +3,7 @@ the add-on's materials (through a layout that checks each property, operator and
 given exists), every operator's poll and execute, the presets, convert and switch back."""
 
 import importlib
+import inspect
 import os
 import types
 
@@ -285,6 +286,27 @@ def test_node_group_add_operator_in_shader_and_compositor_trees(api, scene):
     menus.SHADING_LAB_MT_node_add.draw(menu, context_for(scene, space=space))
     assert [entry[2] for entry in menu.layout.log] == ["Color Pass"]
     assert menus.draw_add_menu in compat_add_menu()._dyn_ui_initialize()
+
+
+BLINN_PHONG_API_INPUTS = {"ambient": "Ambient", "ambient_light": "Ambient Light", "diffuse": "Diffuse",
+                          "specular": "Specular", "shininess": "Shininess", "emission": "Emission"}
+"""blinn_phong_material's keywords and the group inputs they set."""
+
+
+def test_a_blinn_phong_node_from_the_add_menu_starts_at_the_documented_defaults(api, scene):
+    """A group node added by hand is not given values by the API: its inputs' own defaults
+    must be blinn_phong_material's documented ones (colour alpha is not used)."""
+    material = bpy.data.materials.new("Hand-made")
+    space = types.SimpleNamespace(type="NODE_EDITOR", edit_tree=compat.material_node_tree(material),
+                                  tree_type="ShaderNodeTree", cursor_location=(0.0, 0.0))
+    op = types.SimpleNamespace(report=lambda *_: None, group="BLINN_PHONG")
+    assert operators.SHADING_LAB_OT_node_group_add.execute(op, context_for(scene, space=space)) == {"FINISHED"}
+    node = space.edit_tree.nodes.active
+    documented = inspect.signature(api.blinn_phong_material).parameters
+    for keyword, socket in BLINN_PHONG_API_INPUTS.items():
+        value = node.inputs[socket].default_value
+        shown = tuple(value)[:3] if keyword != "shininess" else value
+        assert shown == pytest.approx(documented[keyword].default), socket
 
 
 def compat_add_menu():
