@@ -181,3 +181,22 @@ def test_view_curves_are_refused(api, scene):
     helpers.known_colors_scene(scene, view_ramp())
     scene.view_settings.use_curve_mapping = True
     refused(api, scene, "view curves are on")
+
+
+NEGATIVE_GAMMA = 0.5
+"""1/gamma = 2: a negative display value raised to an even power would come out positive."""
+
+
+def test_negative_scene_values_stay_black_under_a_view_gamma(api, scene):
+    """Scene-linear values below 0 (a float texture, a compositor) show as black, as Blender's own
+    display processor clamps them before the gamma; the pass must clamp them too."""
+    levels = np.linspace(-0.5, 0.5, 8)
+    linear = helpers.known_colors_scene(scene, np.stack(np.broadcast_arrays(
+        levels[np.newaxis, :], levels[::-1, np.newaxis], -levels[np.newaxis, :]), axis=-1))
+    set_view(scene, "Standard", gamma=NEGATIVE_GAMMA)
+    display = blender_standard_view(linear, 0.0, NEGATIVE_GAMMA)
+    assert_codes_within(codes(scene, "negative-own"), codes_of(display), TOLERANCE_FORMULA_CODES,
+                        "Blender's Standard view on negative values, against the formula")
+    api.color_pass(scene)
+    assert_codes_within(codes(scene, "negative-pass"), codes_of(display), TOLERANCE_VIEW_CODES,
+                        "the SRGB pass on negative values")

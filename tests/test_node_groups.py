@@ -156,8 +156,6 @@ def test_light_type_codes_are_what_blender_reports_for_every_type(api, scene):
 
 SRGB_PROBE_VALUES = np.array([-0.5, -0.01, 0.0, 0.002, 0.0031308, 0.04045, 0.2, 1.0])
 """Negatives (the groups clip them to 0), both pieces and both thresholds of IEC 61966-2-1."""
-SRGB_PROBE_OFFSET = 0.5
-"""Added after the group so that a negative output would show (Cycles' emission drops negatives)."""
 
 
 @pytest.mark.parametrize("spec_name, function", [("ENCODE", "cctf_encoding"), ("DECODE", "cctf_decoding")])
@@ -171,12 +169,8 @@ def test_srgb_groups_clip_negatives_and_follow_the_standard(scene, spec_name, fu
     texture, emission = tree.nodes["Image Texture"], tree.nodes["Emission"]
     group = tree.nodes.new("ShaderNodeGroup")
     group.node_tree = builder.find(spec.id, spec.tree_type)
-    offset = tree.nodes.new("ShaderNodeVectorMath")
-    offset.operation = "ADD"
-    offset.inputs[1].default_value = (SRGB_PROBE_OFFSET,) * 3
     tree.links.new(texture.outputs["Color"], group.inputs["Color"])
-    tree.links.new(group.outputs["Color"], offset.inputs[0])
-    tree.links.new(offset.outputs["Vector"], emission.inputs["Color"])
+    tree.links.new(group.outputs["Color"], emission.inputs["Color"])  # Cycles emits negatives as they are
     pixels, _ = helpers.render(scene, f"srgb-{spec_name}")
-    expected = getattr(colour, function)(np.maximum(rgb, 0.0), function="sRGB") + SRGB_PROBE_OFFSET
+    expected = getattr(colour, function)(np.maximum(rgb, 0.0), function="sRGB")
     np.testing.assert_allclose(pixels[..., :3], expected, rtol=0, atol=TOLERANCE_FLOAT32)
