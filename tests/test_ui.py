@@ -3,6 +3,7 @@ the add-on's materials (through a layout that checks each property, operator and
 given exists), every operator's poll and execute, the presets, convert and switch back."""
 
 import importlib
+import inspect
 import os
 import types
 
@@ -17,6 +18,7 @@ panels = importlib.import_module(f"{PACKAGE}.addon.panels")
 operators = importlib.import_module(f"{PACKAGE}.addon.operators")
 menus = importlib.import_module(f"{PACKAGE}.addon.menus")
 materials = importlib.import_module(f"{PACKAGE}.addon.materials")
+compat = importlib.import_module(f"{PACKAGE}.addon.compat")
 properties = importlib.import_module(f"{PACKAGE}.addon.properties")
 preferences = importlib.import_module(f"{PACKAGE}.addon.preferences")
 
@@ -286,6 +288,27 @@ def test_node_group_add_operator_in_shader_and_compositor_trees(api, scene):
     assert menus.draw_add_menu in compat_add_menu()._dyn_ui_initialize()
 
 
+BLINN_PHONG_API_INPUTS = {"ambient": "Ambient", "ambient_light": "Ambient Light", "diffuse": "Diffuse",
+                          "specular": "Specular", "shininess": "Shininess", "emission": "Emission"}
+"""blinn_phong_material's keywords and the group inputs they set."""
+
+
+def test_a_blinn_phong_node_from_the_add_menu_starts_at_the_documented_defaults(api, scene):
+    """A group node added by hand is not given values by the API: its inputs' own defaults
+    must be blinn_phong_material's documented ones (colour alpha is not used)."""
+    material = bpy.data.materials.new("Hand-made")
+    space = types.SimpleNamespace(type="NODE_EDITOR", edit_tree=compat.material_node_tree(material),
+                                  tree_type="ShaderNodeTree", cursor_location=(0.0, 0.0))
+    op = types.SimpleNamespace(report=lambda *_: None, group="BLINN_PHONG")
+    assert operators.SHADING_LAB_OT_node_group_add.execute(op, context_for(scene, space=space)) == {"FINISHED"}
+    node = space.edit_tree.nodes.active
+    documented = inspect.signature(api.blinn_phong_material).parameters
+    for keyword, socket in BLINN_PHONG_API_INPUTS.items():
+        value = node.inputs[socket].default_value
+        shown = tuple(value)[:3] if keyword != "shininess" else value
+        assert shown == pytest.approx(documented[keyword].default), socket
+
+
 def compat_add_menu():
     return importlib.import_module(f"{PACKAGE}.addon.compat").node_add_menu()
 
@@ -357,6 +380,18 @@ def test_convert_and_restore_material_are_exact(api, scene):
     with pytest.raises(ValueError, match=bad_input.named("shininess", -1.0, "expected")):
         api.convert_material(material, shininess=-1.0)
     assert materials.group_node(material) is None and not materials.is_converted(material)
+
+
+def test_restore_switches_a_switched_off_node_tree_off_again(api, scene):
+    """4.5: a material whose tree is switched off (Use Nodes unchecked) must render it while
+    converted, and not after Switch Back; 5.x materials always render their tree."""
+    material = user_material()
+    if not compat.IS_5:
+        material.use_nodes = False
+    api.convert_material(material, scene=scene)
+    assert compat.IS_5 or material.use_nodes is True
+    api.restore_material(material)
+    assert compat.IS_5 or material.use_nodes is False
 
 
 def test_converted_material_survives_save_and_reload(api, scene, tmp_path):
