@@ -1,5 +1,6 @@
 """Tests for addon/maths/chromaticity.py (bpy-free): the CIE 1931 xy diagram and its rasteriser."""
 
+import dataclasses
 import importlib
 
 import numpy as np
@@ -24,7 +25,22 @@ TOLERANCE_CIE_RGB_PRIMARIES = 2e-4
 TOLERANCE_SRGB_XY_FROM_MATRIX = 1e-4
 
 FRAME = chromaticity.Frame()
-COLORS = chromaticity.COLORS
+# The diagram's look, written out (not read from the module, so a changed colour fails): display-
+# encoded RGBA, all opaque; the gamut outline and the white point's ring black, the point white.
+COLORS = {
+    "background": (0.08, 0.08, 0.08, 1.0),
+    "grid": (0.2, 0.2, 0.2, 1.0),
+    "axes": (0.55, 0.55, 0.55, 1.0),
+    "locus": (0.9, 0.9, 0.9, 1.0),
+    "gamut": (0.0, 0.0, 0.0, 1.0),
+    "points": (1.0, 1.0, 1.0, 1.0),
+    "white_point_ring": (0.0, 0.0, 0.0, 1.0),
+    "white_point": (1.0, 1.0, 1.0, 1.0),
+}
+# A frame where every multiple of 1/64 falls exactly on a pixel centre (64 pixels a unit, no
+# margin, 65 x 65 pixels): (x, y) = (k / 64, 1 - j / 64) is pixel (j, k), at continuous
+# coordinates (k + 0.5, j + 0.5) with no rounding.
+EXACT = chromaticity.Frame(pixels_per_unit=64.0, margin=0, x_range=(0.0, 1.0), y_range=(0.0, 1.0))
 # (row, column) of the default 513 x 569 frame's pixels: 560 pixels a unit, a 32-pixel margin,
 # x from 0, y from 0.9 down, multiples of 1/560 at pixel centres:
 # column = floor(32.5 + 560 x), row = floor(32.5 + 560 (0.9 - y)).
@@ -225,7 +241,8 @@ def test_point_opacity_grows_with_count():
     counts[10, 10], counts[10, 20] = 1, 100
     canvas = chromaticity.new_canvas(FRAME, (0, 0, 0, 1))
     chromaticity.draw_points(canvas, counts)
-    one = chromaticity.POINT_MIN_ALPHA + (1 - chromaticity.POINT_MIN_ALPHA) * np.log(2) / np.log(101)
+    # Opacity 0.4 for one pixel, growing with log(1 + count) to 1 for the fullest bin (100 pixels).
+    one = 0.4 + 0.6 * np.log(2) / np.log(101)
     np.testing.assert_allclose(canvas[10, 10], (one, one, one, 1), atol=TOLERANCE_EXACT)
     assert color_at(canvas, (10, 20)) == COLORS["points"]
     assert color_at(canvas, (10, 30)) == (0, 0, 0, 1)
@@ -258,3 +275,212 @@ def test_bad_pixel_arrays():
         chromaticity.pixel_chromaticities(np.zeros((4, 3)), np.zeros(3))
     with pytest.raises(ValueError, match=bad_input.named("rgb", "red", "expected a real number or an array")):
         chromaticity.pixel_chromaticities("red")
+
+
+# -- Shapes, inputs and edges -----------------------------------------------------------------------
+def test_cie_rgb_primaries_are_the_1931_wavelengths():
+    # CIE 1931: monochromatic primaries at 700, 546.1 and 435.8 nm (used by colour_matching).
+    assert chromaticity.CIE_RGB_PRIMARY_WAVELENGTHS == (700.0, 546.1, 435.8)
+
+
+@pytest.mark.parametrize("function, shape", [
+    (chromaticity.xyz_to_xy, ()), (chromaticity.xyz_to_xy, (4, 2)), (chromaticity.xyz_to_xy, (4, 4)),
+    (chromaticity.pixel_chromaticities, ()), (chromaticity.pixel_chromaticities, (4, 4)),
+    (lambda pixels: chromaticity.linear_pixels(pixels, "SRGB"), ()),
+    (lambda pixels: chromaticity.linear_pixels(pixels, "SRGB"), (4, 2)),
+    (lambda pixels: chromaticity.linear_pixels(pixels, "SRGB"), (4, 5)),
+])
+def test_wrong_channel_counts_are_refused(function, shape):
+    with pytest.raises(ValueError, match=r"has shape \(.*\): expected shape \(\.\.\., 3\)"):
+        function(np.full(shape, 0.5))
+
+
+def test_one_pixel_and_image_shaped_inputs():
+    np.testing.assert_allclose(chromaticity.pixel_chromaticities([1.0, 0.0, 0.0]), [[0.64, 0.33]],
+                               atol=TOLERANCE_SRGB_XY_FROM_MATRIX)
+    assert chromaticity.linear_pixels([0.5, 0.5, 0.5], "LINEAR").tolist() == [0.5, 0.5, 0.5]
+    image = np.full((2, 5, 3), 0.5)
+    for channels in (3, 4):
+        pixels = np.concatenate([image, np.ones((2, 5, 1))], axis=-1)[..., :channels]
+        # sRGB code 0.5 decodes to ((0.5 + 0.055) / 1.055) ** 2.4 = 0.21404.
+        np.testing.assert_allclose(chromaticity.linear_pixels(pixels, "SRGB"), np.full((2, 5, 3), 0.21404),
+                                   rtol=0, atol=1e-5)
+    with pytest.raises(ValueError, match=r"alpha has 5 values: expected one a pixel \(4\)"):
+        chromaticity.pixel_chromaticities(np.ones((4, 3)), np.ones(5))
+    # Negative alpha (float images) is as transparent as 0.
+    assert chromaticity.pixel_chromaticities(np.ones((2, 3)), np.array([-0.5, 1.0])).shape == (1, 2)
+
+
+def test_keyword_arguments_of_the_drawing_calls():
+    canvas = chromaticity.new_canvas(EXACT)
+    chromaticity.draw_polyline(canvas=canvas, frame=EXACT, xy=[(0.25, 0.5), (0.5, 0.5)], color=(1, 0, 0, 1))
+    assert canvas[32, 16:33, 0].tolist() == [1.0] * 17
+    with pytest.raises(TypeError):
+        chromaticity.draw_polyline(canvas, EXACT, [(0.25, 0.5), (0.5, 0.5)], (1, 0, 0, 1), 3.0)
+    np.testing.assert_array_equal(chromaticity.diagram(rgb=np.zeros((1, 3)), alpha=np.ones(1)),
+                                  chromaticity.diagram())
+    with pytest.raises(TypeError):
+        chromaticity.diagram(None, None, "sRGB")
+
+
+def test_a_frame_not_starting_at_zero():
+    frame = chromaticity.Frame(pixels_per_unit=64.0, margin=2, x_range=(0.25, 0.75), y_range=(0.5, 1.0))
+    # 2 * 2 + 1 + 0.5 * 64 = 37 pixels each way; x = 0.25, y = 1.0 at the centre of pixel (2, 2).
+    assert (frame.width, frame.height) == (37, 37)
+    np.testing.assert_array_equal(frame.to_pixel([(0.25, 1.0), (0.5, 0.75), (0.75, 0.5)]),
+                                  [(2.5, 2.5), (18.5, 18.5), (34.5, 34.5)])
+    np.testing.assert_array_equal(frame.pixel_centres_xy()[18, 18], (0.5, 0.75))
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        frame.margin = 0
+
+
+def test_histogram_at_the_canvas_edges():
+    corners = [(0.0, 1.0), (1.0, 1.0), (0.0, 0.0), (1.0, 0.0)]
+    just_outside = [(-1 / 64, 0.5), (65 / 64, 0.5), (0.5, 1 + 1 / 64), (0.5, -1 / 64)]
+    counts, outside = chromaticity.chromaticity_histogram(EXACT, corners + just_outside)
+    assert outside == 4
+    assert counts.sum() == 4 and counts[0, 0] == counts[0, 64] == counts[64, 0] == counts[64, 64] == 1
+
+
+def test_discs_are_clipped_at_the_canvas_edges():
+    canvas = chromaticity.new_canvas(EXACT, (0, 0, 0, 1))
+    for xy in [(0.0, 1.0), (1.0, 0.0)]:
+        chromaticity.draw_disc(canvas, EXACT, xy, 2.0, (1, 1, 1, 1))
+    # Radius 2 around the corner pixels (0, 0) and (64, 64): the quarter discs r^2 + c^2 <= 4.
+    quarter = {(0, 0), (0, 1), (0, 2), (1, 0), (1, 1), (2, 0)}
+    expected = quarter | {(64 - r, 64 - c) for r, c in quarter}
+    drawn = {(int(r), int(c)) for r, c in zip(*np.nonzero(canvas[..., 0]))}
+    assert drawn == expected
+
+
+def test_polyline_vertices_caps_and_closing():
+    canvas = chromaticity.new_canvas(EXACT, (0, 0, 0, 1))
+    # An open L: (8, 8) -> (8, 24) -> (24, 24) as (row, column); the corner-to-corner closing
+    # diagonal is not drawn.
+    chromaticity.draw_polyline(canvas, EXACT, [(8 / 64, 56 / 64), (24 / 64, 56 / 64), (24 / 64, 40 / 64)],
+                               (1, 1, 1, 1))
+    drawn = {(int(r), int(c)) for r, c in zip(*np.nonzero(canvas[..., 0]))}
+    assert drawn == {(8, c) for c in range(8, 25)} | {(r, 24) for r in range(8, 25)}
+    closed = chromaticity.new_canvas(EXACT, (0, 0, 0, 1))
+    chromaticity.draw_polyline(closed, EXACT, [(8 / 64, 56 / 64), (24 / 64, 56 / 64), (24 / 64, 40 / 64)],
+                               (1, 1, 1, 1), closed=True)
+    assert {(r, r) for r in range(8, 25)} <= {(int(r), int(c)) for r, c in zip(*np.nonzero(closed[..., 0]))}
+    # Width 3: three rows, round caps of radius 1 (one more pixel at each end of the middle row).
+    thick = chromaticity.new_canvas(EXACT, (0, 0, 0, 1))
+    chromaticity.draw_polyline(thick, EXACT, [(8 / 64, 0.5), (24 / 64, 0.5)], (1, 1, 1, 1), width=3.0)
+    drawn = {(int(r), int(c)) for r, c in zip(*np.nonzero(thick[..., 0]))}
+    assert drawn == {(r, c) for r in (31, 32, 33) for c in range(8, 25)} | {(32, 7), (32, 25)}
+    # Vertices 0.05 pixel inside their pixels' right edges: the ends' own pixels are drawn, nothing
+    # past them (continuous columns 10.95 -> 19.95 are pixels 10 - 19).
+    edge = chromaticity.new_canvas(EXACT, (0, 0, 0, 1))
+    chromaticity.draw_polyline(edge, EXACT, [(10.45 / 64, 0.5), (19.45 / 64, 0.5)], (1, 1, 1, 1))
+    assert np.nonzero(edge[32, :, 0])[0].tolist() == list(range(10, 20))
+    assert edge[..., 0].sum() == 10
+
+
+def supercover_chords(start, end):
+    """For a segment in continuous pixel coordinates whose x extent is the larger, the x length of
+    its chord through every pixel it crosses: {(row, column): length}."""
+    (x0, y0), (x1, y1) = start, end
+    slope = (y1 - y0) / (x1 - x0)
+    chords = {}
+    cuts = sorted({x0, x1} | {float(c) for c in range(int(np.ceil(min(x0, x1))), int(np.floor(max(x0, x1))) + 1)}
+                  | {x0 + (r - y0) / slope for r in range(int(np.ceil(min(y0, y1))), int(np.floor(max(y0, y1))) + 1)})
+    for a, b in zip(cuts[:-1], cuts[1:]):
+        middle = (a + b) / 2
+        pixel = (int(np.floor(y0 + (middle - x0) * slope)), int(np.floor(middle)))
+        chords[pixel] = chords.get(pixel, 0.0) + (b - a)
+    return chords
+
+
+def test_polyline_samples_every_quarter_pixel():
+    # A long shallow segment: every pixel it crosses for 0.3 pixel or more (longer than the
+    # 1/4-pixel sampling step) is drawn, and nothing it does not cross.
+    start, end = (3.3, 10.2), (60.1, 27.9)
+    canvas = chromaticity.new_canvas(EXACT, (0, 0, 0, 1))
+    chromaticity.draw_polyline(canvas, EXACT, [((x - 0.5) / 64, 1 - (y - 0.5) / 64) for x, y in (start, end)],
+                               (1, 1, 1, 1))
+    drawn = {(int(r), int(c)) for r, c in zip(*np.nonzero(canvas[..., 0]))}
+    chords = supercover_chords(start, end)
+    assert {pixel for pixel, length in chords.items() if length >= 0.3} <= drawn <= set(chords)
+
+
+def test_polygon_mask_pixel_centres_by_the_even_odd_rule():
+    # A U (a concave octagon) with its edges between pixel centres: rows 10 - 29, columns
+    # 10 - 39, less the notch rows 10 - 19, columns 20 - 29. Row 15 crosses four edges.
+    u = [(9.5, 9.5), (19.5, 9.5), (19.5, 19.5), (29.5, 19.5), (29.5, 9.5), (39.5, 9.5), (39.5, 29.5), (9.5, 29.5)]
+    mask = chromaticity.polygon_mask(EXACT, [(c / 64, 1 - r / 64) for c, r in u])
+    expected = np.zeros_like(mask)
+    expected[10:30, 10:40] = True
+    expected[10:20, 20:30] = False
+    np.testing.assert_array_equal(mask, expected)
+    # A diamond with its vertices on pixel centres (32, 22), (22, 32), (32, 42), (42, 32): the rows of
+    # its top and bottom vertices hold nothing; a row through it holds the pixels from just right of
+    # the left edge up to the right edge (a centre on an edge is in when the edge is on its left).
+    diamond = [(22, 32), (32, 22), (42, 32), (32, 42)]
+    mask = chromaticity.polygon_mask(EXACT, [(c / 64, 1 - r / 64) for c, r in diamond])
+    assert not mask[22].any() and not mask[42].any()
+    assert np.nonzero(mask[27])[0].tolist() == list(range(28, 38))
+    assert np.nonzero(mask[32])[0].tolist() == list(range(23, 43))
+
+
+def test_grid_lines_every_tenth_inside_the_ranges(bare):
+    # Above the locus (y = 0.88) the vertical lines x = 0.1 ... 0.7 are grid; x = 0.8, the range's
+    # end, is not a line. Right of the locus (x = 0.76) the horizontal lines y = 0.1 ... 0.8.
+    row = int(FRAME.pixel_index(np.array([0.0, 0.88]))[0])
+    for tick in range(1, 8):
+        assert color_at(bare, (row, 32 + 56 * tick)) == COLORS["grid"], tick
+    assert color_at(bare, (row, 32 + 56 * 8)) == COLORS["background"]
+    assert color_at(bare, (row, 32 + 56 * 7 + 1)) == COLORS["background"]
+    column = int(FRAME.pixel_index(np.array([0.76, 0.0]))[1])
+    for tick in range(1, 9):
+        assert color_at(bare, (536 - 56 * tick, column)) == COLORS["grid"], tick
+        assert color_at(bare, (536 - 56 * tick + 1, column)) == COLORS["background"], tick
+    # A frame ending between ticks: no line in the margin past the ranges' ends (x, y = 0.8); and
+    # one ending on a tick (y = 0.8): no line along that end either.
+    frame = chromaticity.Frame(pixels_per_unit=200.0, margin=20, x_range=(0.1, 0.75), y_range=(0.05, 0.75))
+    canvas = chromaticity.diagram(frame=frame)
+    x_08, y_08 = (int(i) for i in frame.to_pixel(np.array([0.8, 0.8])))
+    assert color_at(canvas, (5, x_08)) == COLORS["background"]
+    assert color_at(canvas, (y_08, frame.width - 5)) == COLORS["background"]
+    assert color_at(canvas, (int(frame.to_pixel(np.array([0.0, 0.6]))[1]), frame.width - 25)) == COLORS["grid"]
+    top = chromaticity.diagram(frame=chromaticity.Frame(y_range=(0.0, 0.8)))
+    assert color_at(top, (32, 32 + 56 * 7 + 28)) == COLORS["background"]
+
+
+def test_axes_run_along_x_0_and_y_0(bare):
+    for x in (0.0, 0.05, 0.4, 0.75, 0.8):
+        assert color_at(bare, FRAME.pixel_index(np.array([x, 0.0]))) == COLORS["axes"], x
+    for y in (0.05, 0.45, 0.9):
+        assert color_at(bare, FRAME.pixel_index(np.array([0.0, y]))) == COLORS["axes"], y
+    # Nowhere else: one pixel row and column.
+    axes = np.all(bare == COLORS["axes"], axis=-1)
+    assert axes.sum() == (FRAME.width - 64) + (FRAME.height - 64) - 1
+
+
+def test_locus_gamut_and_white_point_outlines(bare, colour):
+    # The line of purples closes the locus: its midpoint (between 360 and 830 nm) is drawn.
+    cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
+    locus = colour.XYZ_to_xy(cmfs.values)
+    assert color_at(bare, FRAME.pixel_index((locus[0] + locus[-1]) / 2)) == COLORS["locus"]
+    # The outlines are one pixel thin (width 2.0 stamps only the sampled pixel): nothing locus-coloured
+    # above the locus's highest point, and the pixel right of the red vertex is not the outline.
+    top_row = int(FRAME.pixel_index(locus[np.argmax(locus[:, 1])])[0])
+    locus_rows = np.nonzero(np.all(bare == COLORS["locus"], axis=-1).any(axis=1))[0]
+    assert locus_rows.min() == top_row
+    assert color_at(bare, (PIXEL_RED[0], PIXEL_RED[1] + 1)) != COLORS["gamut"]
+    # The gamut triangle is closed: the midpoints of its three edges are black.
+    primaries = np.array([[0.64, 0.33], [0.30, 0.60], [0.15, 0.06]])
+    for a, b in [(0, 1), (1, 2), (2, 0)]:
+        assert color_at(bare, FRAME.pixel_index((primaries[a] + primaries[b]) / 2)) == COLORS["gamut"], (a, b)
+    # The white point: a white disc of radius 2 (13 pixels) in a black ring out to radius 4 (49 - 13).
+    row, column = PIXEL_D65
+    for dr in range(-5, 6):
+        for dc in range(-5, 6):
+            pixel, squared = (row + dr, column + dc), dr * dr + dc * dc
+            if squared <= 4:
+                assert color_at(bare, pixel) == COLORS["white_point"], (dr, dc)
+            elif squared <= 16:
+                assert color_at(bare, pixel) == COLORS["white_point_ring"], (dr, dc)
+            else:
+                assert color_at(bare, pixel) not in (COLORS["white_point"], COLORS["white_point_ring"]), (dr, dc)
