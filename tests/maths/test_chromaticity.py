@@ -25,18 +25,17 @@ TOLERANCE_CIE_RGB_PRIMARIES = 2e-4
 TOLERANCE_SRGB_XY_FROM_MATRIX = 1e-4
 
 FRAME = chromaticity.Frame()
-# The diagram's look, written out (not read from the module, so a changed colour fails): display-
-# encoded RGBA, all opaque; the gamut outline and the white point's ring black, the point white.
-COLORS = {
-    "background": (0.08, 0.08, 0.08, 1.0),
-    "grid": (0.2, 0.2, 0.2, 1.0),
-    "axes": (0.55, 0.55, 0.55, 1.0),
-    "locus": (0.9, 0.9, 0.9, 1.0),
-    "gamut": (0.0, 0.0, 0.0, 1.0),
-    "points": (1.0, 1.0, 1.0, 1.0),
-    "white_point_ring": (0.0, 0.0, 0.0, 1.0),
-    "white_point": (1.0, 1.0, 1.0, 1.0),
-}
+
+
+# The diagram's look, written out (not read from the module, so a changed colour fails): opaque
+# display-encoded greys; the gamut outline and the white point's ring black, the point white.
+def opaque_grey(value):
+    return (value, value, value, 1.0)
+
+
+BLACK, WHITE = opaque_grey(0.0), opaque_grey(1.0)
+COLORS = dict(background=opaque_grey(0.08), grid=opaque_grey(0.2), axes=opaque_grey(0.55), locus=opaque_grey(0.9),
+              gamut=BLACK, points=WHITE, white_point_ring=BLACK, white_point=WHITE)
 # A frame where every multiple of 1/64 falls exactly on a pixel centre (64 pixels a unit, no
 # margin, 65 x 65 pixels): (x, y) = (k / 64, 1 - j / 64) is pixel (j, k), at continuous
 # coordinates (k + 0.5, j + 0.5) with no rounding.
