@@ -335,9 +335,9 @@ def test_a_frame_not_starting_at_zero():
 
 def test_histogram_at_the_canvas_edges():
     corners = [(0.0, 1.0), (1.0, 1.0), (0.0, 0.0), (1.0, 0.0)]
-    just_outside = [(-1 / 64, 0.5), (65 / 64, 0.5), (0.5, 1 + 1 / 64), (0.5, -1 / 64)]
+    just_outside = [(-1 / 64, 0.5), (65 / 64, 0.5), (0.5, 1 + 1 / 64), (0.5, -1 / 64), (0.5, -2 / 64)]
     counts, outside = chromaticity.chromaticity_histogram(EXACT, corners + just_outside)
-    assert outside == 4
+    assert outside == 5
     assert counts.sum() == 4 and counts[0, 0] == counts[0, 64] == counts[64, 0] == counts[64, 64] == 1
 
 
@@ -393,15 +393,16 @@ def supercover_chords(start, end):
 
 
 def test_polyline_samples_every_quarter_pixel():
-    # A long shallow segment: every pixel it crosses for 0.3 pixel or more (longer than the
-    # 1/4-pixel sampling step) is drawn, and nothing it does not cross.
-    start, end = (3.3, 10.2), (60.1, 27.9)
+    # A long shallow segment: every pixel it crosses for 0.26 pixel or more (longer than the
+    # 1/4-pixel sampling step) is drawn, and nothing it does not cross. (With a 1/3-pixel step,
+    # pixels along this one are missed.)
+    start, end = (2.3, 24.8), (58.9, 49.8)
     canvas = chromaticity.new_canvas(EXACT, (0, 0, 0, 1))
     chromaticity.draw_polyline(canvas, EXACT, [((x - 0.5) / 64, 1 - (y - 0.5) / 64) for x, y in (start, end)],
                                (1, 1, 1, 1))
     drawn = {(int(r), int(c)) for r, c in zip(*np.nonzero(canvas[..., 0]))}
     chords = supercover_chords(start, end)
-    assert {pixel for pixel, length in chords.items() if length >= 0.3} <= drawn <= set(chords)
+    assert {pixel for pixel, length in chords.items() if length >= 0.26} <= drawn <= set(chords)
 
 
 def test_polygon_mask_pixel_centres_by_the_even_odd_rule():
