@@ -441,8 +441,8 @@ def test_grid_lines_every_tenth_inside_the_ranges(bare):
     frame = chromaticity.Frame(pixels_per_unit=200.0, margin=20, x_range=(0.1, 0.75), y_range=(0.05, 0.75))
     canvas = chromaticity.diagram(frame=frame)
     x_08, y_08 = (int(i) for i in frame.to_pixel(np.array([0.8, 0.8])))
-    assert color_at(canvas, (5, x_08)) == COLORS["background"]
-    assert color_at(canvas, (y_08, frame.width - 5)) == COLORS["background"]
+    assert color_at(canvas, (50, x_08)) == COLORS["background"]
+    assert color_at(canvas, (y_08, 90)) == COLORS["background"]
     assert color_at(canvas, (int(frame.to_pixel(np.array([0.0, 0.6]))[1]), frame.width - 25)) == COLORS["grid"]
     top = chromaticity.diagram(frame=chromaticity.Frame(y_range=(0.0, 0.8)))
     assert color_at(top, (32, 32 + 56 * 7 + 28)) == COLORS["background"]
