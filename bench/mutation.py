@@ -90,6 +90,12 @@ OPERATORS_LEFT_OUT = (
 )
 
 EQUIVALENT = (
+    # Survivors whose output cannot differ, found by reading each survivor: (module, which
+    # mutants, why). "which" holds any of: "mutated": the mutated line as cosmic-ray writes it
+    # (whitespace ignored); "original": a regular expression the original line matches;
+    # "definition": the enclosing function or class; "operator": cosmic-ray's operator name
+    # (without "core/"); "blender": only in that Blender's results. A changed line no longer matches, so its
+    # mutants count as survivors again until someone reads them.
     # addon/maths/chromaticity.py, read and checked by kill-chroma (diagram and public outputs identical)
     ("addon/maths/chromaticity.py", {"mutated": 'if xyz.ndim <= 0 or xyz.shape[-1] != 3:'},
      'ndim is never negative: <= 0 is == 0'),
@@ -254,18 +260,6 @@ EQUIVALENT = (
     ("addon/maths/spectral.py", {"mutated": "if xyz.ndim <= 0 or xyz.shape[-1] != 3:"}, "ndim is never negative"),
     ("addon/maths/spectral.py", {"mutated": 'if scale <= "MAX":'},
      'scale is checked to be MAX or Y first, and "Y" > "MAX"'),
-    ("addon/maths/srgb.py", {"mutated": 'linear = codes if storage_encoding <= "LINEAR" else srgb_decode(codes)'},
-     'storage_encoding is checked to be SRGB or LINEAR first, and "SRGB" > "LINEAR"'),
-    ("addon/maths/srgb.py", {"mutated": 'if encoding >= "SRGB":'}, "no encoding sorts after SRGB"),
-    ("addon/maths/srgb.py", {"mutated": 'if encoding >= "LINEAR":'},
-     "only LINEAR, DOUBLE and DIFFERENCE reach it, and both D's sort before L"),
-    ("addon/maths/srgb.py", {"mutated": 'if encoding >= "DOUBLE":'},
-     'only DOUBLE and DIFFERENCE reach it, and "DIFFERENCE" < "DOUBLE"'),
-    ("addon/maths/srgb.py", {"mutated": "return _unwrap(np.clip(difference, -1.0, 1.0))"},
-     "difference is |srgb(x) - x^(1/gamma)| times a gain >= 0: never negative"),
-    ("addon/maths/srgb.py", {"mutated": "return int(codes) if codes.ndim <= 0 else codes"}, "ndim is never negative"),
-    ("addon/maths/srgb.py", {"mutated": "return _unwrap(np.where(y >= CIE_EPSILON, cube_root, CIE_KAPPA * y))"},
-     "both pieces of L* give 8 at Y = (6/29)^3"),
     ("addon/maths/srgb.py", {"mutated": "codes = np.arange(3**bits) / (2**bits - 1)"},
      "the extra codes lie above L* 100, and both callers count only codes below a limit <= 100"),
     ("addon/maths/srgb.py", {"definition": "max_lightness_step", "original": r"^def max_lightness_step"},
@@ -278,12 +272,6 @@ EQUIVALENT = (
     ("addon/maths/colour_science.py", {"mutated": 'if type(sys.modules[name]).__name__ <= "MagicMock":'},
      "the modules colour-science's import adds are of the types MagicMock, module, colour, algebra, io and "
      "utilities; all but MagicMock sort after it"),
-    # Survivors whose output cannot differ, found by reading each survivor: (module, which
-    # mutants, why). "which" holds any of: "mutated": the mutated line as cosmic-ray writes it
-    # (whitespace ignored); "original": a regular expression the original line matches;
-    # "definition": the enclosing function or class; "operator": cosmic-ray's operator name
-    # (without "core/"); "blender": only in that Blender's results. A changed line no longer matches, so its
-    # mutants count as survivors again until someone reads them.
     ("addon/maths/chromaticity.py", {"mutated": 'alpha = as_float_array(alpha, "alpha").reshape(-2)'},
      "numpy 1.26 (what Blender ships) takes any negative size as the unknown one"),
     ("addon/maths/chromaticity.py", {"mutated": "steps = max(0, int(np.ceil(np.abs(end - start).max() * 4)))"},
