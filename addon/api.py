@@ -48,15 +48,22 @@ def update_blinn_phong_material(material, **keywords) -> None:
     materials.apply(node, materials.socket_values(**keywords))
 
 
-def convert_material(material, *, scene=None, **keywords) -> None:
+def convert_material(material, *, scene=None, **keywords) -> list[str]:
     """Turn an existing material into a Blinn-Phong one (blinn_phong_material's keywords but
     name), keeping its nodes: they stay in its node tree, in a frame labelled "Original
-    (Shading Lab)", with their Material Output inactive; restore_material switches back."""
+    (Shading Lab)", with their Material Output inactive; restore_material switches back.
+
+    The coefficients are carried from its Principled, Diffuse or Glossy BSDF or Emission (a
+    link stays a link; the README's material section gives the mapping); keywords given here
+    win. Returns what could not be carried, as Blender's UI names it (e.g. ["Alpha",
+    "Transmission Weight"]; empty when everything was)."""
     if not isinstance(material, bpy.types.Material):
         raise ValueError(f"material={material!r}: expected a bpy.types.Material")
     checks.editable(material, "material")
     scene = checks.editable(scene or bpy.context.scene, "scene")
-    materials.convert(material, scene, materials.socket_values(**keywords))
+    not_carried = []
+    materials.convert(material, scene, materials.socket_values(**keywords), report=not_carried)
+    return not_carried
 
 
 def restore_material(material) -> None:

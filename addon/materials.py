@@ -14,6 +14,7 @@ import json
 import bpy
 
 from . import compat, lights
+from . import convert as conversion
 from .maths import checks
 from ..node_groups import blinn_phong as bp_spec
 
@@ -142,8 +143,12 @@ def is_converted(material) -> bool:
     return material is not None and bool(material.get(ORIGINAL_KEY))
 
 
-def convert(material, scene, values: dict):
-    """Make an existing material Blinn-Phong, keeping its nodes (values already checked)."""
+def convert(material, scene, values: dict, *, fallback=None, report=None):
+    """Make an existing material Blinn-Phong, keeping its nodes (values already checked).
+
+    The coefficients come from the user's surface (addon/convert.py), except those in values;
+    fallback: values for what the surface does not give (e.g. the add-on's preferences).
+    report: a list that gets what could not be carried, in the words of Blender's UI."""
     checks.editable(material, "material")
     if group_node(material) is not None:
         raise ValueError(f"material={material.name!r} is already a Shading Lab Blinn-Phong material")
@@ -153,6 +158,7 @@ def convert(material, scene, values: dict):
     tree = compat.material_node_tree(material)
     compat.set_material_uses_nodes(material, True)
     originals = list(tree.nodes)
+    surface = conversion.surface_output(tree) if record["uses_nodes"] else None
     record["active"] = tree.nodes.active.name if tree.nodes.active is not None else None
     record["nodes"] = {node.name: {"location": list(node.location)} for node in originals if node.parent is None}
     record["outputs"] = {node.name: {"active": node.is_active_output, "target": node.target}
@@ -184,7 +190,10 @@ def convert(material, scene, values: dict):
     output.is_active_output = True
     tree.nodes.active = node
     record["added"] = {"frame": frame.name if frame else None, "group": node.name, "output": output.name}
-    apply(node, socket_values(**DEFAULTS) | values)
+    apply(node, socket_values(**DEFAULTS) | (fallback or {}) | values)
+    not_carried = conversion.carry(tree, surface, node, set(values), ADDED_KEY)
+    if report is not None:
+        report.extend(not_carried)
     configure_render_settings(material)
     material[ORIGINAL_KEY] = json.dumps(record)
     return node

@@ -102,7 +102,7 @@ class SHADING_LAB_OT_material_new(bpy.types.Operator):
 
 
 class SHADING_LAB_OT_material_convert(bpy.types.Operator):
-    """Make the active material Blinn-Phong. Its own nodes are kept, in a frame labelled "Original (Shading Lab)", and Switch Back restores them"""  # noqa: E501
+    """Make the active material Blinn-Phong, carrying its colors, textures, normal map, roughness and emission over. Its own nodes are kept, in a frame labelled "Original (Shading Lab)", and Switch Back restores them"""  # noqa: E501
 
     bl_idname = "shading_lab.material_convert"
     bl_label = "Convert to Blinn-Phong"
@@ -116,11 +116,14 @@ class SHADING_LAB_OT_material_convert(bpy.types.Operator):
         material = active_material(context)
         try:
             values = materials.socket_values(**preferences.material_keywords(context))
-            materials.convert(material, context.scene, values)
+            not_carried = []
+            materials.convert(material, context.scene, {}, fallback=values, report=not_carried)
         except ValueError as error:
             return _report_error(self, error)
-        self.report({"INFO"}, f"Converted {material.name!r}; its original nodes are in the frame "
-                              f"{materials.FRAME_LABEL!r}")
+        carried = f"; not carried: {', '.join(not_carried)}" if not_carried else ""
+        self.report({"WARNING"} if not_carried else {"INFO"},
+                    f"Converted {material.name!r}; its original nodes are in the frame "
+                    f"{materials.FRAME_LABEL!r}{carried}")
         return {"FINISHED"}
 
 
