@@ -236,3 +236,20 @@ def test_undo_of_a_textured_convert(api, scene):
     assert_undo_and_redo(lambda: button("material_convert"))
     bpy.ops.ed.undo()
     assert not materials.is_converted(bpy.data.materials["Textured"])
+
+
+def test_the_buttons_preferences_give_the_options_and_what_the_material_does_not_say(scene):
+    prefs = importlib.import_module(f"{PACKAGE}.addon.preferences").get(bpy.context)
+    material, *_ = single_shader("ShaderNodeBsdfDiffuse", Color=(0.2, 0.5, 0.7, 1.0))
+    plane = helpers.add_plane(scene, material, name="Cube")
+    prefs.diffuse, prefs.ambient_light, prefs.normalize = (0.9, 0.9, 0.9), (0.5, 0.6, 0.7), True
+    try:
+        with bpy.context.temp_override(object=plane, active_object=plane):
+            assert bpy.ops.shading_lab.material_convert() == {"FINISHED"}
+    finally:
+        for key in ("diffuse", "ambient_light", "normalize"):
+            prefs.property_unset(key)
+    node = materials.group_node(material)
+    assert rgb(node.inputs["Diffuse"]) == pytest.approx((0.2, 0.5, 0.7))  # the material's, not the preference's
+    assert rgb(node.inputs["Ambient Light"]) == pytest.approx((0.5, 0.6, 0.7))
+    assert node.inputs["Normalize"].default_value is True

@@ -180,7 +180,9 @@ def test_a_material_preference_seeds_new_and_convert_but_not_the_api(api, scene,
     api_default = socket_value(materials.group_node(api.blinn_phong_material("API before", scene=scene)), socket)
     preference(key, value)
     plane = helpers.add_plane(scene, None, name="New")
-    cube = helpers.add_plane(scene, bpy.data.materials.new("Mine"), name="Mine")
+    # No surface to carry: Convert takes every coefficient from the preferences (tests/test_convert.py:
+    # a material's own coefficients win over them).
+    cube = helpers.add_plane(scene, helpers.new_material("Mine")[0], name="Mine")
     for obj, name in ((plane, "material_new"), (cube, "material_convert")):
         with bpy.context.temp_override(object=obj, active_object=obj):
             assert getattr(bpy.ops.shading_lab, name)() == {"FINISHED"}
