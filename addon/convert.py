@@ -51,7 +51,7 @@ def carry(tree, output, node, keep, added_key) -> list[str]:
     if kind == "BSDF_PRINCIPLED":
         not_carried += [name for name, neutral in _PRINCIPLED_NEUTRAL.items()
                         if name in inputs and _differs(inputs[name], neutral)]
-        not_carried += [f"{name} (linked)" for name in _READ_AS_VALUES if inputs[name].is_linked]
+        not_carried += [f"{name} (linked)" for name in _READ_AS_VALUES if _live_link(inputs[name]) is not None]
         feed("Diffuse", _source(inputs["Base Color"]))
         feed.shininess(inputs["Roughness"].default_value)
         reflectance = mapping.dielectric_reflectance(inputs["IOR"].default_value,
@@ -65,7 +65,7 @@ def carry(tree, output, node, keep, added_key) -> list[str]:
         feed("Emission", _BLACK)
     elif kind == "BSDF_GLOSSY":
         not_carried += ["Anisotropy"] if _differs(inputs["Anisotropy"], 0.0) else []
-        not_carried += ["Roughness (linked)"] if inputs["Roughness"].is_linked else []
+        not_carried += ["Roughness (linked)"] if _live_link(inputs["Roughness"]) is not None else []
         feed("Diffuse", _BLACK)
         feed.shininess(inputs["Roughness"].default_value)
         feed("Specular", _source(inputs["Color"]), feed.specular_scale())
@@ -103,7 +103,7 @@ def _upstream(socket):
 
 
 def _differs(socket, neutral) -> bool:
-    return socket.is_linked or abs(socket.default_value - neutral) > 1e-6
+    return _live_link(socket) is not None or socket.default_value != neutral
 
 
 class _Feeder:
