@@ -32,7 +32,8 @@ NORMAL_MAP_COLOR = (0.8, 0.5, 0.9)  # tangent space (0.6, 0, 0.8): the plane's T
 MAPPED_NORMAL = (0.6, 0.0, 0.8)
 # Socket values are float32 (roughness 0.3 is 0.30000001): p is within 2e-7 of the hand value.
 TOLERANCE_SOCKET = 1e-6
-TOLERANCE_RENDER = helpers.TOLERANCE_HIGH_EXPONENT  # p = 245: float32 n.h error times p (measured: see report)
+TOLERANCE_RENDER = helpers.TOLERANCE_HIGH_EXPONENT  # p = 245: float32 n.h error times p; measured 6.7e-5
+# (a quarter of what this allows) on 4.5.17 and 5.0.1
 
 
 def texture_image():

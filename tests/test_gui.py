@@ -94,16 +94,17 @@ if IS_BINARY:
 
 
     def test_gui_material_panels_show_the_material_values(gui_report):
-        """The user's Principled material before converting; after Convert and for a New
-        Blinn-Phong material, the Shading Lab panel's coefficients (the API's defaults), its
-        three terms on, Blinn-Phong and Classic units selected."""
+        """The user's Principled material before converting; after Convert the coefficients
+        carried from it, for a New Blinn-Phong material the API's defaults; both with the three
+        terms on, Blinn-Phong and Classic units selected."""
         before = screenshot_codes("00-material-before")
         assert any(np.abs(np.array(colour) - srgb_codes(USER_BASE_COLOR)).max() <= TOLERANCE_SWATCH_CODES
                    for colour in swatch_colours(before)), swatch_colours(before)
-        for name in ("01-material-panel", "10-new-material-panel"):
+        for name, coefficients in (("01-material-panel", CONVERTED_COEFFICIENTS),
+                                   ("10-new-material-panel", DEFAULT_COEFFICIENTS)):
             codes = screenshot_codes(name)
             colours = swatch_colours(codes)
-            expected = [srgb_codes(value) for value in DEFAULT_COEFFICIENTS]
+            expected = [srgb_codes(value) for value in coefficients]
             assert contains_in_order(colours, expected), (name, colours)
             fills = widget_fills(codes)[-3:]  # Terms, Specular Model, Light Units: the panel's last rows
             assert np.abs(np.array(fills) - (1.0, 0.5, 0.5)).max() <= TOLERANCE_FILL, (name, fills)
@@ -155,6 +156,10 @@ THEME_ITEM = (71, 114, 179)
 THEME_INNER = (84, 84, 84)
 USER_BASE_COLOR = (0.2, 0.4, 0.8)  # drive_ui.build_scene's Principled material
 DEFAULT_COEFFICIENTS = ((0.1, 0.1, 0.1), (1.0, 1.0, 1.0), (0.8, 0.8, 0.8), (0.5, 0.5, 0.5), (0.0, 0.0, 0.0))
+CONVERTED_COEFFICIENTS = (tuple(c / 4 for c in USER_BASE_COLOR), (1.0, 1.0, 1.0), USER_BASE_COLOR, (0.16,) * 3,
+                          (0.0, 0.0, 0.0))
+"""What Convert carries from that Principled material (README, Converting a material): ka = kd / 4,
+Ia from the preferences, kd = Base Color, ks = 0.04 (p + 2) / 8 = 0.16 at roughness 0.5 (p = 30), no emission."""
 # Colour swatches are drawn as the piecewise sRGB codes of their values: measured 0 codes.
 TOLERANCE_SWATCH_CODES = 1
 # A slider's or a two-button row's fill against its value: the fill's rounded end leaves it up
