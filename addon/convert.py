@@ -16,11 +16,11 @@ SHADERS = ("BSDF_PRINCIPLED", "BSDF_DIFFUSE", "BSDF_GLOSSY", "EMISSION")
 carries; any other shader on the Surface is reported."""
 
 _PRINCIPLED_NEUTRAL = {
-    "Metallic": 0.0, "Alpha": 1.0, "Diffuse Roughness": 0.0, "Subsurface Weight": 0.0, "Anisotropic": 0.0,
+    "Alpha": 1.0, "Diffuse Roughness": 0.0, "Subsurface Weight": 0.0, "Anisotropic": 0.0,
     "Transmission Weight": 0.0, "Coat Weight": 0.0, "Sheen Weight": 0.0, "Thin Film Thickness": 0.0,
 }
 """Principled inputs the classic model has no term for, at the value where they do nothing."""
-_READ_AS_VALUES = ("Roughness", "IOR", "Specular IOR Level")
+_READ_AS_VALUES = ("Metallic", "Roughness", "IOR", "Specular IOR Level")
 """Inputs read as a number: a link into one is not carried (its own value is used)."""
 _BLACK = (0.0, 0.0, 0.0)
 
@@ -52,11 +52,18 @@ def carry(tree, output, node, keep, added_key) -> list[str]:
         not_carried += [name for name, neutral in _PRINCIPLED_NEUTRAL.items()
                         if name in inputs and _differs(inputs[name], neutral)]
         not_carried += [f"{name} (linked)" for name in _READ_AS_VALUES if _live_link(inputs[name]) is not None]
-        feed("Diffuse", _source(inputs["Base Color"]))
+        metallic, ior, level = (inputs[name].default_value for name in ("Metallic", "IOR", "Specular IOR Level"))
+        base, tint = _source(inputs["Base Color"]), _source(inputs["Specular Tint"])
+        feed("Diffuse", base, 1.0 - metallic)
         feed.shininess(inputs["Roughness"].default_value)
-        reflectance = mapping.dielectric_reflectance(inputs["IOR"].default_value,
-                                                     inputs["Specular IOR Level"].default_value)
-        feed("Specular", _source(inputs["Specular Tint"]), reflectance * feed.specular_scale())
+        if metallic == 0.0:  # F0 tint: a linked tint stays linked
+            feed("Specular", tint, mapping.dielectric_reflectance(ior, level) * feed.specular_scale())
+        elif isinstance(base, tuple) and isinstance(tint, tuple):
+            feed("Specular", mapping.principled_reflectance(base, tint, metallic, ior, level), feed.specular_scale())
+        else:  # the metal's F0 is a linked Base Color mixed with the tint: the dielectric part alone
+            not_carried.append("Metallic (with a linked Base Color or Specular Tint)")
+            feed("Specular", tint, (1.0 - metallic) * mapping.dielectric_reflectance(ior, level)
+                 * feed.specular_scale())
         feed("Emission", _source(inputs["Emission Color"]), _source(inputs["Emission Strength"]))
     elif kind == "BSDF_DIFFUSE":
         not_carried += ["Roughness"] if _differs(inputs["Roughness"], 0.0) else []

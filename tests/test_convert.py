@@ -196,6 +196,23 @@ def test_emission_gives_e_and_a_linked_strength_stays_linked(api, scene):
     assert tuple(scale.inputs[0].default_value) == pytest.approx((1.0, 0.5, 0.25))
 
 
+def test_metallic_weights_kd_and_mixes_f0_with_the_base_color(api, scene):
+    base = (0.9, 0.5, 0.1, 1.0)
+    material, tree, shader = single_shader("ShaderNodeBsdfPrincipled", **{
+        "Base Color": base, "Metallic": 0.5, "Roughness": 0.5})
+    assert api.convert_material(material, scene=scene) == []
+    node = materials.group_node(material)
+    assert rgb(node.inputs["Diffuse"]) == pytest.approx((0.45, 0.25, 0.05), rel=TOLERANCE_SOCKET)  # (1 - m) base
+    assert rgb(node.inputs["Ambient"]) == pytest.approx((0.1125, 0.0625, 0.0125), rel=TOLERANCE_SOCKET)
+    # F0 = 0.5 x 0.04 + 0.5 x base = (0.47, 0.27, 0.07); ks = F0 (p + 2) / 8 = 4 F0 at p = 30
+    assert rgb(node.inputs["Specular"]) == pytest.approx((1.88, 1.08, 0.28), rel=TOLERANCE_SOCKET)
+    textured, tree, shader = single_shader("ShaderNodeBsdfPrincipled", Metallic=0.5)
+    tree.links.new(tree.nodes.new("ShaderNodeRGB").outputs[0], shader.inputs["Base Color"])
+    assert api.convert_material(textured, scene=scene) == ["Metallic (with a linked Base Color or Specular Tint)"]
+    scale = linked_from(materials.group_node(textured).inputs["Diffuse"])
+    assert scale.inputs["Scale"].default_value == pytest.approx(0.5)
+
+
 def test_explicit_keywords_win_over_the_carried_values(api, scene):
     material, _tree, _shader = single_shader("ShaderNodeBsdfDiffuse", Color=(0.2, 0.5, 0.7, 1.0))
     api.convert_material(material, scene=scene, diffuse=(0.4, 0.4, 0.4), shininess=8.0)
@@ -207,12 +224,12 @@ def test_explicit_keywords_win_over_the_carried_values(api, scene):
 
 def test_what_cannot_be_carried_is_returned_in_the_uis_words(api, scene):
     material, tree, shader = single_shader("ShaderNodeBsdfPrincipled", **{
-        "Alpha": 0.5, "Transmission Weight": 1.0, "Coat Weight": 0.2, "Metallic": 1.0})
+        "Alpha": 0.5, "Transmission Weight": 1.0, "Coat Weight": 0.2})
     tree.links.new(tree.nodes.new("ShaderNodeValue").outputs[0], shader.inputs["Roughness"])
     output = next(node for node in tree.nodes if node.bl_idname == "ShaderNodeOutputMaterial")
     tree.links.new(tree.nodes.new("ShaderNodeDisplacement").outputs[0], output.inputs["Displacement"])
     assert api.convert_material(material, scene=scene) == [
-        "Displacement", "Metallic", "Alpha", "Transmission Weight", "Coat Weight", "Roughness (linked)"]
+        "Displacement", "Alpha", "Transmission Weight", "Coat Weight", "Roughness (linked)"]
     mixed, tree, mix = single_shader("ShaderNodeMixShader")
     for index in (1, 2):
         tree.links.new(tree.nodes.new("ShaderNodeBsdfDiffuse").outputs[0], mix.inputs[index])

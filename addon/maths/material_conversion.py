@@ -46,6 +46,17 @@ def dielectric_reflectance(ior: float, specular_ior_level: float = 0.5) -> float
     return min(max(fresnel * 2.0 * specular_ior_level, 0.0), 1.0)
 
 
+def principled_reflectance(base_color, specular_tint, metallic: float, ior: float,
+                           specular_ior_level: float = 0.5) -> tuple:
+    """The Principled BSDF's reflectance at normal incidence, per channel: the dielectric F0
+    (:func:`dielectric_reflectance`) times Specular Tint, mixed by Metallic with the metal's
+    F0 = Base Color (Blender's metallic lobe): (1 - metallic) F0 tint + metallic base. Its
+    diffuse is weighted by 1 - metallic in the same way."""
+    dielectric = dielectric_reflectance(ior, specular_ior_level)
+    return tuple((1.0 - metallic) * dielectric * tint + metallic * base
+                 for base, tint in zip(base_color, specular_tint))
+
+
 def specular_scale(shininess: float, normalize: bool) -> float:
     """ks / F0: the factor that makes the classic highlight as bright as the microfacet one.
 

@@ -49,6 +49,17 @@ def test_dielectric_reflectance_is_fresnel_at_normal_incidence_times_twice_the_l
     assert conversion.dielectric_reflectance(ior, level) == pytest.approx(expected, abs=TOLERANCE_FLOAT64)
 
 
+@pytest.mark.parametrize("base, tint, metallic, expected", [
+    ((0.9, 0.5, 0.1), (1.0, 1.0, 1.0), 0.0, (0.04, 0.04, 0.04)),  # a dielectric: F0 alone
+    ((0.9, 0.5, 0.1), (1.0, 0.5, 0.0), 0.0, (0.04, 0.02, 0.0)),   # tinted
+    ((0.9, 0.5, 0.1), (1.0, 1.0, 1.0), 1.0, (0.9, 0.5, 0.1)),     # a metal: its base colour
+    ((0.9, 0.5, 0.1), (1.0, 1.0, 1.0), 0.5, (0.47, 0.27, 0.07)),  # half way: 0.02 + base / 2
+])
+def test_principled_reflectance_mixes_the_dielectric_and_the_metal_by_metallic(base, tint, metallic, expected):
+    assert conversion.principled_reflectance(base, tint, metallic, 1.5, 0.5) == pytest.approx(
+        expected, abs=TOLERANCE_FLOAT64)
+
+
 @pytest.mark.parametrize("shininess, plain, normalized", [
     (8.0, 10.0 / 8.0, math.pi * 10.0 / 16.0),
     (30.0, 4.0, math.pi * 32.0 / 38.0),
