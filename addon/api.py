@@ -8,18 +8,25 @@ from . import chromaticity as chromaticity_setup
 from . import spectral as spectral_setup
 from . import lights, materials
 from .maths import checks
+from .params import color_pass as pass_params
+from .params import material as material_params
 
 __all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light", "convert_material",
            "restore_material", "color_pass", "remove_color_pass", "cvd_sheet", "light_color_from_spectrum",
            "chromaticity_diagram", "batch"]
 
+_MATERIAL = material_params.DEFAULTS  # the defaults, as addon/params declares them
+_PASS = pass_params.DEFAULTS
 
-def blinn_phong_material(name="Blinn-Phong", *, scene=None, ambient=(0.1, 0.1, 0.1),
-                         ambient_light=(1, 1, 1), diffuse=(0.8, 0.8, 0.8), specular=(0.5, 0.5, 0.5),
-                         shininess=32.0, emission=(0, 0, 0), units="CLASSIC",
-                         specular_model="BLINN_PHONG", gate_specular=False, normalize=False,
-                         shading_space="LINEAR", viewer="LOCAL", two_sided=True,
-                         terms=("AMBIENT", "DIFFUSE", "SPECULAR")) -> bpy.types.Material:
+
+def blinn_phong_material(name="Blinn-Phong", *, scene=None, ambient=_MATERIAL["ambient"],
+                         ambient_light=_MATERIAL["ambient_light"], diffuse=_MATERIAL["diffuse"],
+                         specular=_MATERIAL["specular"], shininess=_MATERIAL["shininess"],
+                         emission=_MATERIAL["emission"], units=_MATERIAL["units"],
+                         specular_model=_MATERIAL["specular_model"], gate_specular=_MATERIAL["gate_specular"],
+                         normalize=_MATERIAL["normalize"], shading_space=_MATERIAL["shading_space"],
+                         viewer=_MATERIAL["viewer"], two_sided=_MATERIAL["two_sided"],
+                         terms=_MATERIAL["terms"]) -> bpy.types.Material:
     """A new material shaded by ambient + Lambert + Blinn-Phong, lit by the lights of scene.
 
     L = ka Ia + sum_i [kd I_i max(0, n.l_i) + ks I_i max(0, n.h_i)^p], with ka = ambient,
@@ -29,7 +36,7 @@ def blinn_phong_material(name="Blinn-Phong", *, scene=None, ambient=(0.1, 0.1, 0
     if not isinstance(name, str) or not name:
         raise ValueError(f"name={name!r}: expected a non-empty string")
     scene = checks.editable(scene or bpy.context.scene, "scene")
-    values = materials.socket_values(
+    values = material_params.socket_values(
         ambient=ambient, ambient_light=ambient_light, diffuse=diffuse, specular=specular,
         shininess=shininess, emission=emission, units=units, specular_model=specular_model,
         gate_specular=gate_specular, normalize=normalize, shading_space=shading_space,
@@ -45,7 +52,7 @@ def update_blinn_phong_material(material, **keywords) -> None:
     if node is None:
         raise ValueError(f"material={material.name!r} has no Shading Lab Blinn-Phong node: "
                          "make it with blinn_phong_material or convert_material")
-    materials.apply(node, materials.socket_values(**keywords))
+    materials.apply(node, material_params.socket_values(**keywords))
 
 
 def convert_material(material, *, scene=None, **keywords) -> None:
@@ -56,7 +63,7 @@ def convert_material(material, *, scene=None, **keywords) -> None:
         raise ValueError(f"material={material!r}: expected a bpy.types.Material")
     checks.editable(material, "material")
     scene = checks.editable(scene or bpy.context.scene, "scene")
-    materials.convert(material, scene, materials.socket_values(**keywords))
+    materials.convert(material, scene, material_params.socket_values(**keywords))
 
 
 def restore_material(material) -> None:
@@ -70,26 +77,19 @@ def restore_material(material) -> None:
 def set_classic_light(light_object, *, intensity=1.0, constant=1.0, linear=0.0, quadratic=0.0) -> None:
     """Store the classic intensity I and attenuation 1 / (constant + linear d + quadratic d^2)
     on the light's datablock (shared by every object that uses that datablock)."""
-    if not isinstance(light_object, bpy.types.Object) or light_object.type != "LIGHT":
-        kind = getattr(light_object, "type", type(light_object).__name__)
-        raise ValueError(f"light_object={getattr(light_object, 'name', light_object)!r} is a {kind}, "
-                         "expected a light object")
+    data = lights.light_data(light_object)
     values = {
         "intensity": checks.real(intensity, "intensity", minimum=0.0),
-        "constant": checks.real(constant, "constant", minimum=0.0),
-        "linear": checks.real(linear, "linear", minimum=0.0),
-        "quadratic": checks.real(quadratic, "quadratic", minimum=0.0),
+        **checks.attenuation(constant=constant, linear=linear, quadratic=quadratic),
     }
-    if values["constant"] == values["linear"] == values["quadratic"] == 0.0:
-        raise ValueError(f"constant={constant!r}, linear={linear!r}, quadratic={quadratic!r}: "
-                         "expected at least one attenuation constant > 0")
-    data = checks.editable(light_object.data, "light_object.data")
     for key, value in values.items():
         lights.set_classic_property(data, key, value)
 
 
-def color_pass(scene, *, encoding="SRGB", gamma=2.2, difference_gain=10.0, storage_bits=0,
-               storage_encoding="SRGB", compare=None, deficiency=None, severity=1.0, method="AUTO") -> None:
+def color_pass(scene, *, encoding=_PASS["encoding"], gamma=_PASS["gamma"],
+               difference_gain=_PASS["difference_gain"], storage_bits=_PASS["storage_bits"],
+               storage_encoding=_PASS["storage_encoding"], compare=_PASS["compare"],
+               deficiency=_PASS["deficiency"], severity=_PASS["severity"], method=_PASS["method"]) -> None:
     """Add the colour pass to the scene's compositor, or update it in place.
 
     For each pixel's display-linear value x (the render as the scene's view transform shows

@@ -12,6 +12,7 @@ from ..node_groups import builder
 from ..node_groups import blinn_phong as bp_spec
 from ..node_groups import srgb as srgb_spec
 from .groups import build_for_scene, is_current, kept_name, scene_tree
+from .maths import checks
 
 STATIC_SPECS = (srgb_spec.ENCODE, srgb_spec.DECODE, bp_spec.LIGHT)
 
@@ -92,6 +93,15 @@ def _signature(tree) -> list:
 
 def _ordered(signature: list) -> list:
     return sorted(signature, key=lambda entry: entry[0].as_pointer())
+
+
+def light_data(light_object):
+    """The light datablock of a light object, checked editable; ValueError otherwise."""
+    if not isinstance(light_object, bpy.types.Object) or light_object.type != "LIGHT":
+        kind = getattr(light_object, "type", type(light_object).__name__)
+        raise ValueError(f"light_object={getattr(light_object, 'name', light_object)!r} is a {kind}, "
+                         "expected a light object")
+    return checks.editable(light_object.data, "light_object.data")
 
 
 def ensure_classic_properties(light_data):

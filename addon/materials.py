@@ -1,4 +1,4 @@
-"""Blinn-Phong materials: validating the API's keywords and applying them to the group node;
+"""Blinn-Phong materials: applying the API's keywords (checked by addon/params/material.py) to the group node;
 converting a user's material to Blinn-Phong and switching it back exactly.
 
 Converting keeps every node of the user's surface in the material's own tree, so nothing is
@@ -15,80 +15,8 @@ import bpy
 
 from . import compat, lights
 from .maths import checks
+from .params import material as material_params
 from ..node_groups import blinn_phong as bp_spec
-
-DEFAULTS = {
-    "ambient": (0.1, 0.1, 0.1),
-    "ambient_light": (1.0, 1.0, 1.0),
-    "diffuse": (0.8, 0.8, 0.8),
-    "specular": (0.5, 0.5, 0.5),
-    "shininess": 32.0,
-    "emission": (0.0, 0.0, 0.0),
-    "units": "CLASSIC",
-    "specular_model": "BLINN_PHONG",
-    "gate_specular": False,
-    "normalize": False,
-    "shading_space": "LINEAR",
-    "viewer": "LOCAL",
-    "two_sided": True,
-    "terms": ("AMBIENT", "DIFFUSE", "SPECULAR"),
-}
-
-UNITS = ("CLASSIC", "PHYSICAL")
-SPECULAR_MODELS = ("BLINN_PHONG", "PHONG")
-SHADING_SPACES = ("LINEAR", "GAMMA")
-VIEWERS = ("LOCAL", "INFINITE")
-TERMS = ("AMBIENT", "DIFFUSE", "SPECULAR")
-
-_COLOR_SOCKETS = {
-    "ambient": "Ambient", "ambient_light": "Ambient Light", "diffuse": "Diffuse",
-    "specular": "Specular", "emission": "Emission",
-}
-_CHOICE_SOCKETS = {  # keyword -> (socket, allowed values, the value that sets the socket True)
-    "units": ("Physical Units", UNITS, "PHYSICAL"),
-    "specular_model": ("Phong", SPECULAR_MODELS, "PHONG"),
-    "shading_space": ("Gamma Space", SHADING_SPACES, "GAMMA"),
-    "viewer": ("Infinite Viewer", VIEWERS, "INFINITE"),
-}
-_FLAG_SOCKETS = {"gate_specular": "Gate Specular", "normalize": "Normalize", "two_sided": "Two-Sided"}
-_TERM_SOCKETS = {"AMBIENT": "Use Ambient", "DIFFUSE": "Use Diffuse", "SPECULAR": "Use Specular"}
-
-
-def socket_values(**keywords) -> dict:
-    """Validate API keywords; return {socket name: value} for the group node.
-
-    Raises ValueError naming the first bad keyword (and TypeError for an unknown one).
-    """
-    unknown = set(keywords) - set(DEFAULTS)
-    if unknown:
-        raise TypeError(f"unknown keyword argument(s) {', '.join(map(repr, sorted(unknown)))}; "
-                        f"the keywords are {', '.join(DEFAULTS)}")
-    values = {}
-    for key, value in keywords.items():
-        if key in _COLOR_SOCKETS:
-            values[_COLOR_SOCKETS[key]] = (*checks.color(value, key), 1.0)
-        elif key in _CHOICE_SOCKETS:
-            socket, allowed, true_value = _CHOICE_SOCKETS[key]
-            values[socket] = checks.choice(value, key, allowed) == true_value
-        elif key in _FLAG_SOCKETS:
-            values[_FLAG_SOCKETS[key]] = checks.flag(value, key)
-        elif key == "shininess":
-            values["Shininess"] = checks.real(value, key, minimum=0.0)
-        elif key == "terms":
-            chosen = _terms(value)
-            values.update({socket: term in chosen for term, socket in _TERM_SOCKETS.items()})
-    return values
-
-
-def _terms(value) -> set:
-    try:
-        chosen = None if isinstance(value, str) else set(value)
-    except TypeError:
-        chosen = None
-    if chosen is None or not chosen <= set(TERMS):
-        raise ValueError(f"terms={checks.describe(value)}: expected a collection of {', '.join(map(repr, TERMS))}")
-    return chosen
-
 
 def group_node(material):
     """The material's Blinn-Phong group node, or None."""
@@ -107,6 +35,11 @@ def apply(node, values: dict):
         node.inputs[name].default_value = value
 
 
+def apply_with_defaults(node, values: dict):
+    """A new group node: the API's defaults, then values."""
+    apply(node, material_params.socket_values(**material_params.DEFAULTS) | values)
+
+
 def new_material(name: str, scene, values: dict):
     """A new material whose surface is the scene's Blinn-Phong group (values already checked)."""
     group = lights.ensure_scene_groups(scene)
@@ -120,7 +53,7 @@ def new_material(name: str, scene, values: dict):
     output = tree.nodes.new("ShaderNodeOutputMaterial")
     output.location = (340.0, 0.0)
     tree.links.new(node.outputs["Shader"], output.inputs["Surface"])
-    apply(node, socket_values(**DEFAULTS) | values)
+    apply_with_defaults(node, values)
     configure_render_settings(material)
     return material
 
@@ -184,7 +117,7 @@ def convert(material, scene, values: dict):
     output.is_active_output = True
     tree.nodes.active = node
     record["added"] = {"frame": frame.name if frame else None, "group": node.name, "output": output.name}
-    apply(node, socket_values(**DEFAULTS) | values)
+    apply_with_defaults(node, values)
     configure_render_settings(material)
     material[ORIGINAL_KEY] = json.dumps(record)
     return node

@@ -247,13 +247,12 @@ class SHADING_LAB_OT_light_classic_settings(bpy.types.Operator):
 
     def execute(self, context):
         obj = _active_light_object(context)
-        values = {key: getattr(self, key) for key in bp_spec.CLASSIC_KEYS}
-        if values["constant"] == values["linear"] == values["quadratic"] == 0.0:
-            return _report_error(self, "Constant, Linear and Quadratic are all 0: at least one attenuation "
-                                       "constant must be positive (1 / 0 has no value)")
-        lights.ensure_classic_properties(obj.data)
-        for key, value in values.items():
-            obj.data[bp_spec.CLASSIC_KEYS[key]] = value
+        try:
+            checks.attenuation(constant=self.constant, linear=self.linear, quadratic=self.quadratic)
+        except ValueError as error:
+            return _report_error(self, error)
+        for key in bp_spec.CLASSIC_KEYS:
+            lights.set_classic_property(obj.data, key, getattr(self, key))
         return {"FINISHED"}
 
 

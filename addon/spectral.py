@@ -3,17 +3,8 @@
 
 import bpy
 
-from .maths import checks
+from . import lights
 from .maths import spectral
-
-
-def light_data(light_object):
-    """The light datablock of a light object, checked editable; ValueError otherwise."""
-    if not isinstance(light_object, bpy.types.Object) or light_object.type != "LIGHT":
-        kind = getattr(light_object, "type", type(light_object).__name__)
-        raise ValueError(f"light_object={getattr(light_object, 'name', light_object)!r} is a {kind}, "
-                         "expected a light object")
-    return checks.editable(light_object.data, "light_object.data")
 
 
 def set_light_color(light_object, *, illuminant=None, temperature=None, spd_csv=None,
@@ -21,7 +12,7 @@ def set_light_color(light_object, *, illuminant=None, temperature=None, spd_csv=
     """Compute the colour first (every check), then set light.data.color; with Blender's own
     temperature mode on the light (use_temperature, 4.x/5.x) the rendered colour would be
     color x temperature_color, so it is switched off."""
-    data = light_data(light_object)
+    data = lights.light_data(light_object)
     if isinstance(spd_csv, str) and spd_csv.startswith("//"):
         spd_csv = bpy.path.abspath(spd_csv)
     rgb = spectral.light_color(illuminant=illuminant, temperature=temperature, spd_csv=spd_csv, scale=scale)

@@ -10,6 +10,8 @@ folds the branches that are not taken away at compile time.
 
 import math
 
+from ..addon.params import material as material_params
+from ..addon.params import parameter
 from .builder import Driver, GroupSpec, Socket, Var
 from .srgb import DECODE_NAME, ENCODE_NAME
 
@@ -31,8 +33,8 @@ PHYSICAL_SCALE_LOCAL = 1.0 / (4.0 * math.pi**2)
 # P cos(theta) / pi: c P cos(theta) cos / (pi^2 d^2), whatever its shape, size or scale.
 PHYSICAL_SCALE_AREA = 1.0 / math.pi**2
 
-SHININESS_UI_MAX = 1024.0
-"""The UI's range for p (Blender Internal's hardness went to 511); scripts may set any p >= 0."""
+SHININESS_UI_MAX = material_params.SHININESS_UI_MAX
+_P = material_params.BY_KEYWORD  # the material's parameters: their group inputs' names
 
 CHANNELS = (("R", "X"), ("G", "Y"), ("B", "Z"))
 """The colour channels, and the Separate/Combine XYZ sockets that carry them."""
@@ -48,11 +50,12 @@ SURFACE_INPUTS = (
     Socket("Axis Dot Offset", "FLOAT", 0.0, description="a.o (n.v for Blinn-Phong)", panel="Surface"),
     Socket("Offset Term", "FLOAT", 2.0, description="1 + o.o, so that |l + o|^2 = 2 l.o + 1 + o.o",
            panel="Surface"),
-    Socket("Shininess", "FLOAT", 32.0, 0.0, SHININESS_UI_MAX, "Specular exponent p", panel="Surface"),
-    Socket("Physical Units", "BOOL", False, description="Use Blender's Watts instead of the classic intensity",
+    Socket(_P["shininess"].socket, "FLOAT", 32.0, 0.0, SHININESS_UI_MAX, "Specular exponent p", panel="Surface"),
+    Socket(_P["units"].socket, "BOOL", False, description="Use Blender's Watts instead of the classic intensity",
            panel="Surface"),
-    Socket("Gamma Space", "BOOL", False, description="Replace light colours c by srgb(c)", panel="Surface"),
-    Socket("Gate Specular", "BOOL", False, description="No highlight where n.l <= 0", panel="Surface"),
+    Socket(_P["shading_space"].socket, "BOOL", False, description="Replace light colours c by srgb(c)",
+           panel="Surface"),
+    Socket(_P["gate_specular"].socket, "BOOL", False, description="No highlight where n.l <= 0", panel="Surface"),
 )
 
 # The material's kd and ks (with its term switches and normalisation), as every light uses them.
@@ -226,40 +229,38 @@ LIGHT = GroupSpec(
 )
 
 # Material inputs: API keyword -> socket. Defaults are the API's documented defaults.
-MATERIAL_INPUTS = (
-    Socket("Ambient", "COLOR", (0.1, 0.1, 0.1, 1.0), description="ka: ambient reflection coefficient",
-           panel="Material"),
-    Socket("Ambient Light", "COLOR", (1.0, 1.0, 1.0, 1.0), description="Ia: ambient light intensity",
-           panel="Material"),
-    Socket("Diffuse", "COLOR", (0.8, 0.8, 0.8, 1.0), description="kd: diffuse (Lambert) coefficient",
-           panel="Material"),
-    Socket("Specular", "COLOR", (0.5, 0.5, 0.5, 1.0), description="ks: specular coefficient",
-           panel="Material"),
-    Socket("Shininess", "FLOAT", 32.0, 0.0, SHININESS_UI_MAX, "p: Phong exponent (0 gives a constant highlight)",
-           panel="Material"),
-    Socket("Emission", "COLOR", (0.0, 0.0, 0.0, 1.0), description="Emitted colour added to L",
-           panel="Material"),
-    Socket("Normal", "VECTOR", hide_value=True, description="Shading normal (unlinked: the geometry normal)",
-           panel="Material"),
-    Socket("Use Ambient", "BOOL", True, description="Show the ambient term ka Ia", panel="Terms"),
-    Socket("Use Diffuse", "BOOL", True, description="Show the diffuse term", panel="Terms"),
-    Socket("Use Specular", "BOOL", True, description="Show the specular term", panel="Terms"),
-    Socket("Phong", "BOOL", False, description="Phong (r.v)^p instead of Blinn-Phong (n.h)^p", panel="Options"),
-    Socket("Gate Specular", "BOOL", False, description="No highlight where n.l <= 0 (OpenGL)", panel="Options"),
-    Socket("Normalize", "BOOL", False, panel="Options",
-           description="Energy-normalised lobe: (p + 8) / (8 pi) Blinn-Phong, (p + 2) / (2 pi) Phong"),
-    Socket("Physical Units", "BOOL", False, panel="Options",
-           description="Light intensity from Blender's Watts, exposure and inverse-square falloff"),
-    Socket("Gamma Space", "BOOL", False, panel="Options",
-           description="The classic mistake: shade sRGB-encoded colours and show the result as if encoded"),
-    Socket("Infinite Viewer", "BOOL", False, panel="Options",
-           description="v is the scene camera's +Z axis, the same at every point, instead of the direction "
-                       "from each point to the camera"),
-    Socket("Two-Sided", "BOOL", True, panel="Options",
-           description="On: back faces are shaded with the normal facing the viewer. Off: OpenGL's one-sided "
-                       "lighting: back faces are shaded with the front face's normal, so lights on the far side "
-                       "light them"),
-)
+_RELEASED_ORDER = ("ambient", "ambient_light", "diffuse", "specular", "shininess", "emission", "terms",
+                   "specular_model", "gate_specular", "normalize", "units", "shading_space", "viewer", "two_sided")
+"""The order of the inputs 0.2.0 saved (within each panel); a new parameter goes after them."""
+_NORMAL = Socket("Normal", "VECTOR", hide_value=True, description="Shading normal (unlinked: the geometry normal)",
+                 panel="Material")
+
+
+def parameter_sockets(row) -> tuple:
+    """The group inputs of one row of addon/params/material.py."""
+    if row.kind == parameter.TERMS:
+        return tuple(Socket(item.socket, "BOOL", item.identifier in row.default, description=item.description,
+                            panel=row.group_panel) for item in row.items)
+    if row.kind == parameter.COLOR:
+        return (Socket(row.socket, "COLOR", (*row.default, 1.0), description=row.tooltip, panel=row.group_panel),)
+    if row.kind == parameter.REAL:
+        return (Socket(row.socket, "FLOAT", row.default, row.minimum, row.ui_options["soft_max"], row.tooltip,
+                       panel=row.group_panel),)
+    default = row.default == row.socket_on if row.kind == parameter.CHOICE else row.default
+    return (Socket(row.socket, "BOOL", default, description=row.tooltip, panel=row.group_panel),)
+
+
+def _interface():
+    def position(row):
+        return (material_params.GROUP_PANELS.index(row.group_panel),
+                _RELEASED_ORDER.index(row.keyword) if row.keyword in _RELEASED_ORDER else len(_RELEASED_ORDER))
+
+    sockets = [socket for row in sorted(material_params.MATERIAL, key=position) for socket in parameter_sockets(row)]
+    first_not_material = next(index for index, socket in enumerate(sockets) if socket.panel != "Material")
+    return (*sockets[:first_not_material], _NORMAL, *sockets[first_not_material:])
+
+
+MATERIAL_INPUTS = _interface()
 
 
 def _blinn_phong_graph(g, lights_tree_name: str):

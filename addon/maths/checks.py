@@ -80,6 +80,16 @@ def color(value, name: str) -> tuple:
     return tuple(float(c) for c in components)
 
 
+def attenuation(**constants) -> dict:
+    """The attenuation constants of 1 / (constant + linear d + quadratic d^2), each a finite
+    real >= 0, not all 0 (1 / 0 has no value)."""
+    checked = {name: real(value, name, minimum=0.0) for name, value in constants.items()}
+    if not any(checked.values()):
+        spelled = ", ".join(f"{name}={value!r}" for name, value in constants.items())
+        raise ValueError(f"{spelled}: expected at least one attenuation constant > 0")
+    return checked
+
+
 def editable(datablock, name: str):
     """A datablock that can be changed: not None, not linked from a library."""
     if datablock is None:

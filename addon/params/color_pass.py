@@ -1,0 +1,49 @@
+"""The colour pass's parameters: the keywords of api.color_pass, in the API's order. The
+identifiers are kept by saved scenes (the pass's JSON record) and users' scripts."""
+
+from ..maths import cvd, srgb
+from .parameter import CHOICE, INTEGER, NONE, REAL, Item, Parameter, by_keyword
+
+COLOR_PASS = (
+    Parameter("encoding", CHOICE, "SRGB", "Encoding", "How the display codes are made from display-linear values",
+              items=(Item("SRGB", "sRGB", "The correct piecewise sRGB encoding"),
+                     Item("GAMMA", "Gamma", "A plain power law x^(1/gamma)"),
+                     Item("LINEAR", "Linear (Not Encoded)",
+                          "The classic mistake: linear values shown without encoding"),
+                     Item("DOUBLE", "Double (Encoded Twice)", "The classic mistake: values encoded twice"),
+                     Item("DIFFERENCE", "Difference", "|sRGB(x) - x^(1/gamma)| times the difference gain")),
+              choices=srgb.ENCODINGS, preference=True),
+    Parameter("gamma", REAL, 2.2, "Gamma", "The exponent of the Gamma encoding", "the GAMMA/DIFFERENCE exponent, > 0",
+              minimum=0.0, above_minimum=True,
+              ui_options={"min": 0.1, "max": 10.0, "soft_max": 4.0, "step": 10, "precision": 2}, preference=True),
+    Parameter("difference_gain", REAL, 10.0, "Difference Gain",
+              "How much the difference view magnifies |sRGB(x) - x^(1/gamma)|", ">= 0", minimum=0.0,
+              ui_options={"min": 0.0, "soft_max": 50.0, "precision": 1}),
+    Parameter("storage_bits", INTEGER, 0, "Storage Bits", "Quantize the stored values to this many bits (0: off)",
+              f"0 (off) to {srgb.MAX_STORAGE_BITS}", minimum=0, maximum=srgb.MAX_STORAGE_BITS,
+              ui_options={"min": 0, "max": srgb.MAX_STORAGE_BITS}, preference=True),
+    Parameter("storage_encoding", CHOICE, "SRGB", "Storage Encoding", "How the quantized values are stored",
+              items=(Item("SRGB", "sRGB", "Store sRGB-encoded codes (fine steps in the darks)"),
+                     Item("LINEAR", "Linear", "Store linear codes (visible banding in the darks)")),
+              choices=srgb.STORAGE_ENCODINGS, preference=True),
+    Parameter("compare", REAL, None, "Split Position", "Where the split is, as a fraction of the width",
+              "none or a split position in (0, 1)", minimum=0.0, maximum=1.0, above_minimum=True,
+              below_maximum=True, optional=True, ui_options={"min": 0.01, "max": 0.99, "subtype": "FACTOR"}),
+    Parameter("deficiency", CHOICE, None, "Deficiency", "The colour-vision deficiency to simulate", optional=True,
+              items=(Item(NONE, "Normal Vision", "No colour-vision deficiency"),
+                     Item("PROTAN", "Protanopia", "Missing or weak long-wavelength (L) cones"),
+                     Item("DEUTAN", "Deuteranopia", "Missing or weak medium-wavelength (M) cones"),
+                     Item("TRITAN", "Tritanopia", "Missing or weak short-wavelength (S) cones"),
+                     Item("ACHROMAT", "Achromatopsia", "No colour vision: Rec.709 luminance only")),
+              choices=cvd.DEFICIENCIES, preference=True),
+    Parameter("severity", REAL, 1.0, "Severity", "0: normal vision, 1: dichromacy", "0 to 1",
+              minimum=0.0, maximum=1.0, ui_options={"min": 0.0, "max": 1.0, "subtype": "FACTOR"}, preference=True),
+    Parameter("method", CHOICE, "AUTO", "Method", "The simulation model (see the README)",
+              items=(Item("AUTO", "Automatic", "Brettel for tritanopia, Machado below full severity, Viénot otherwise"),
+                     Item("VIENOT1999", "Viénot 1999", "One 3x3 matrix (protanopia and deuteranopia only)"),
+                     Item("BRETTEL1997", "Brettel 1997", "Two half-planes, each with its own matrix"),
+                     Item("MACHADO2009", "Machado 2009", "Matrices interpolated by severity")),
+              choices=cvd.METHODS, preference=True),
+)
+BY_KEYWORD = by_keyword(COLOR_PASS)
+DEFAULTS = {row.keyword: row.default for row in COLOR_PASS}
