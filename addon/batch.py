@@ -39,6 +39,10 @@ import sys
 import threading
 import time
 
+from .params import color_pass as pass_params
+from .params import material as material_params
+from .params import parameter
+
 PROG = "blender -c shading_lab"
 FORMAT = "shading_lab.batch/1"
 
@@ -96,33 +100,19 @@ class _Parse:
         return None if token.lower() == "none" else _Parse.real(token)
 
 
-MATERIAL_AXES = {
-    "shininess": (_Parse.real, "Blinn-Phong exponent p >= 0, e.g. 8,32,128"),
-    "diffuse": (_Parse.color, "kd, a grey level or R:G:B"),
-    "specular": (_Parse.color, "ks, a grey level or R:G:B"),
-    "ambient": (_Parse.color, "ka, a grey level or R:G:B"),
-    "ambient_light": (_Parse.color, "Ia, a grey level or R:G:B"),
-    "emission": (_Parse.color, "a grey level or R:G:B"),
-    "units": (_Parse.choice, "CLASSIC or PHYSICAL"),
-    "specular_model": (_Parse.choice, "BLINN_PHONG or PHONG"),
-    "shading_space": (_Parse.choice, "LINEAR or GAMMA"),
-    "viewer": (_Parse.choice, "LOCAL or INFINITE"),
-    "gate_specular": (_Parse.flag, "on or off"),
-    "normalize": (_Parse.flag, "on or off"),
-    "two_sided": (_Parse.flag, "on or off"),
-    "terms": (_Parse.terms, "terms joined by +, e.g. AMBIENT+DIFFUSE, or none"),
+_PARSERS = {  # how a --vary token becomes a value of each kind of parameter (addon/params/parameter.py)
+    parameter.COLOR: _Parse.color, parameter.REAL: _Parse.real, parameter.INTEGER: _Parse.integer,
+    parameter.FLAG: _Parse.flag, parameter.CHOICE: _Parse.choice, parameter.TERMS: _Parse.terms,
 }
-PASS_AXES = {
-    "encoding": (_Parse.choice, "SRGB, GAMMA, LINEAR, DOUBLE or DIFFERENCE"),
-    "gamma": (_Parse.real, "the GAMMA/DIFFERENCE exponent, > 0"),
-    "difference_gain": (_Parse.real, ">= 0"),
-    "storage_bits": (_Parse.integer, "0 (off) to 16"),
-    "storage_encoding": (_Parse.choice, "LINEAR or SRGB"),
-    "deficiency": (_Parse.optional_choice, "none, PROTAN, DEUTAN, TRITAN or ACHROMAT"),
-    "severity": (_Parse.real, "0 to 1"),
-    "method": (_Parse.choice, "AUTO, VIENOT1999, BRETTEL1997 or MACHADO2009"),
-    "compare": (_Parse.optional_real, "none or a split position in (0, 1)"),
-}
+_OPTIONAL_PARSERS = {parameter.CHOICE: _Parse.optional_choice, parameter.REAL: _Parse.optional_real}
+
+
+def _axes(rows):
+    return {row.keyword: ((_OPTIONAL_PARSERS if row.optional else _PARSERS)[row.kind], row.help) for row in rows}
+
+
+MATERIAL_AXES = _axes(material_params.MATERIAL)
+PASS_AXES = _axes(pass_params.COLOR_PASS)
 FRAME_AXES = {"frame": (_Parse.integer, "a frame number (or use --frames)")}
 AXES = {**MATERIAL_AXES, **PASS_AXES, **FRAME_AXES}
 
@@ -284,13 +274,13 @@ def parse_axes(vary, frames):
 def validate(axes):
     """Check every value (and every combination of colour pass values) with the API's own
     checks, before anything renders."""
-    from . import color_pass, materials
+    from . import color_pass
 
     for key, values in axes:
         if key in MATERIAL_AXES:
             for token, value in values:
                 try:
-                    materials.socket_values(**{key: value})
+                    material_params.socket_values(**{key: value})
                 except ValueError as error:
                     raise UsageError(f"--vary {key}={token}: {error}") from None
     pass_axes = [(key, values) for key, values in axes if key in PASS_AXES]

@@ -13,7 +13,8 @@ import json
 
 from . import compat
 from .groups import build_for_scene, forget, scene_tree
-from .maths import checks, cvd, srgb
+from .maths import checks, cvd
+from .params import color_pass as pass_params
 from ..node_groups import color_pass as pass_spec
 
 STATE_KEY = "shading_lab_color_pass"
@@ -21,31 +22,16 @@ STATE_KEY = "shading_lab_color_pass"
 NODE_KEY = "shading_lab_color_pass"
 """On the nodes the pass added to the compositor: their role."""
 
-DEFAULTS = {
-    "encoding": "SRGB", "gamma": 2.2, "difference_gain": 10.0, "storage_bits": 0,
-    "storage_encoding": "SRGB", "compare": None, "deficiency": None, "severity": 1.0, "method": "AUTO",
-}
+DEFAULTS = pass_params.DEFAULTS
 VIEW_KEYS = ("view_transform", "look", "exposure", "gamma", "use_curve_mapping")
 STAMP_KEYS = ("use_stamp_note", "stamp_note_text")
 
 
 def check_settings(settings: dict) -> dict:
     """Validate the pass's keywords; return them normalised (ValueError names the bad one)."""
-    checked = dict(settings)
-    checked["encoding"] = checks.choice(settings["encoding"], "encoding", srgb.ENCODINGS)
-    checked["storage_encoding"] = checks.choice(settings["storage_encoding"], "storage_encoding",
-                                                srgb.STORAGE_ENCODINGS)
-    checked["gamma"] = checks.real(settings["gamma"], "gamma", minimum=0.0, above_minimum=True)
-    checked["difference_gain"] = checks.real(settings["difference_gain"], "difference_gain", minimum=0.0)
-    checked["storage_bits"] = checks.integer(settings["storage_bits"], "storage_bits", 0, srgb.MAX_STORAGE_BITS)
-    if settings["compare"] is not None:
-        checked["compare"] = checks.real(settings["compare"], "compare", minimum=0.0, above_minimum=True)
-        if checked["compare"] >= 1.0:
-            raise ValueError(f"compare={settings['compare']!r}: expected None or a split position in (0, 1)")
-    checked["severity"] = checks.real(settings["severity"], "severity", minimum=0.0, maximum=1.0)
-    checked["method"] = checks.choice(settings["method"], "method", cvd.METHODS)
-    if settings["deficiency"] is not None:
-        checked["deficiency"] = checks.choice(settings["deficiency"], "deficiency", cvd.DEFICIENCIES)
+    checked = {key: pass_params.BY_KEYWORD[key].check(value) if key in pass_params.BY_KEYWORD else value
+               for key, value in settings.items()}
+    if checked["deficiency"] is not None:
         cvd.resolve_method(checked["deficiency"], checked["severity"], checked["method"])
     return checked
 

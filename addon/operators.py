@@ -10,6 +10,8 @@ from bl_operators.presets import AddPresetBase
 from bpy.props import EnumProperty, FloatProperty, StringProperty
 
 from . import color_pass, compat, lights, materials, preferences
+from .maths import checks
+from .params import material as material_params
 from ..node_groups import blinn_phong as bp_spec
 from ..node_groups import builder
 from ..node_groups import color_pass as pass_spec
@@ -23,8 +25,10 @@ PRESET_DEFINES = [
     "node = next(n for n in material.node_tree.nodes if n.bl_idname == 'ShaderNodeGroup' and n.node_tree"
     " and n.node_tree.get('shading_lab_group') == 'blinn_phong')",
 ]
-PRESET_SOCKETS = ("Ambient", "Ambient Light", "Diffuse", "Specular", "Shininess", "Emission", "Use Ambient",
-                  "Use Diffuse", "Use Specular", "Phong", "Gate Specular", "Normalize", "Gamma Space")
+_PARAMETER_OF_SOCKET = material_params.by_socket()
+PRESET_SOCKETS = tuple(socket.name for socket in bp_spec.MATERIAL_INPUTS if socket.name in _PARAMETER_OF_SOCKET
+                       and not _PARAMETER_OF_SOCKET[socket.name].preset_exclusion)
+"""What a preset stores: the group inputs of the parameters presets keep, in the group's order."""
 
 
 # -- what the polls need ------------------------------------------------------------------------
@@ -88,7 +92,7 @@ class SHADING_LAB_OT_material_new(bpy.types.Operator):
     def execute(self, context):
         obj = context.object
         try:
-            values = materials.socket_values(**preferences.material_keywords(context))
+            values = material_params.socket_values(**preferences.material_keywords(context))
         except ValueError as error:
             return _report_error(self, f"The add-on preferences are not valid: {error}")
         material = materials.new_material("Blinn-Phong", context.scene, values)
@@ -115,7 +119,7 @@ class SHADING_LAB_OT_material_convert(bpy.types.Operator):
     def execute(self, context):
         material = active_material(context)
         try:
-            values = materials.socket_values(**preferences.material_keywords(context))
+            values = material_params.socket_values(**preferences.material_keywords(context))
             materials.convert(material, context.scene, values)
         except ValueError as error:
             return _report_error(self, error)

@@ -6,6 +6,8 @@ scene's pass record (through addon/properties.py); every change goes through a b
 import bpy
 
 from . import color_pass, lights, materials, properties
+from .maths import checks
+from .params import material as material_params
 from .operators import (SHADING_LAB_MT_material_presets, SHADING_LAB_OT_color_pass_add,
                         SHADING_LAB_OT_color_pass_remove, SHADING_LAB_OT_light_classic_settings,
                         SHADING_LAB_OT_light_select, SHADING_LAB_OT_material_convert, SHADING_LAB_OT_material_new,
@@ -13,22 +15,11 @@ from .operators import (SHADING_LAB_MT_material_presets, SHADING_LAB_OT_color_pa
 from .spectral_operators import SHADING_LAB_OT_light_color_from_spectrum
 from ..node_groups import blinn_phong as bp_spec
 
-COEFFICIENTS = (  # socket, label
-    ("Ambient", "Ambient (ka)"),
-    ("Ambient Light", "Ambient Light (Ia)"),
-    ("Diffuse", "Diffuse (kd)"),
-    ("Specular", "Specular (ks)"),
-    ("Shininess", "Shininess (p)"),
-    ("Emission", "Emission"),
-)
-TERMS = (("Use Ambient", "Ambient"), ("Use Diffuse", "Diffuse"), ("Use Specular", "Specular"))
-FLAGS = (
-    ("Gate Specular", "Gate Specular (n·l > 0)"),
-    ("Normalize", "Energy Normalization"),
-    ("Gamma Space", "Shade in Gamma Space (Mistake)"),
-    ("Infinite Viewer", "Infinite Viewer"),
-    ("Two-Sided", "Two-Sided"),
-)
+COEFFICIENTS = tuple(row for row in material_params.MATERIAL if row.draw in ("color", "slider"))
+TERMS = material_params.BY_KEYWORD["terms"]
+SWITCHES = tuple(row for row in material_params.MATERIAL if row.draw == "either_or")
+FLAGS = tuple(row for row in material_params.MATERIAL if row.draw == "option")
+"""The rows of addon/params/material.py each subpanel draws (with their labels)."""
 CLASSIC_LABELS = {
     "intensity": "Intensity (I)",
     "constant": "Constant (k0)",
@@ -75,8 +66,17 @@ def draw_classic_light(layout, light_data, *, compact=False):
     if light_data.type == "SUN":
         if not compact:
             layout.label(text="A sun is not attenuated", icon="INFO")
-    elif all(light_data[keys[key]] == 0.0 for key in ("constant", "linear", "quadratic")):
+    elif not _attenuates(light_data):
         layout.label(text="Constant, Linear and Quadratic are all 0: set one above 0", icon="ERROR")
+
+
+def _attenuates(light_data) -> bool:
+    keys = bp_spec.CLASSIC_KEYS
+    try:
+        checks.attenuation(**{key: light_data[keys[key]] for key in ("constant", "linear", "quadratic")})
+    except ValueError:
+        return False
+    return True
 
 
 # -- Material tab -------------------------------------------------------------------------------
@@ -133,8 +133,8 @@ class SHADING_LAB_PT_material_coefficients(_MaterialSubpanel, bpy.types.Panel):
         layout = self.layout
         layout.use_property_split = True
         node = blinn_phong_node(context)
-        for name, text in COEFFICIENTS:
-            _socket(layout, node, name, text, slider=name == "Shininess")
+        for row in COEFFICIENTS:
+            _socket(layout, node, row.socket, row.label, slider=row.draw == "slider")
 
 
 class SHADING_LAB_PT_material_terms(_MaterialSubpanel, bpy.types.Panel):
@@ -145,8 +145,8 @@ class SHADING_LAB_PT_material_terms(_MaterialSubpanel, bpy.types.Panel):
     def draw(self, context):
         node = blinn_phong_node(context)
         row = self.layout.row(align=True)
-        for name, text in TERMS:
-            _socket(row, node, name, text, toggle=True)
+        for item in TERMS.items:
+            _socket(row, node, item.socket, item.label, toggle=True)
 
 
 class SHADING_LAB_PT_material_options(_MaterialSubpanel, bpy.types.Panel):
@@ -158,11 +158,12 @@ class SHADING_LAB_PT_material_options(_MaterialSubpanel, bpy.types.Panel):
         layout = self.layout
         layout.use_property_split = True
         node = blinn_phong_node(context)
-        _either_or(layout, node.inputs["Phong"], "Specular Model", "Blinn-Phong", "Phong")
-        _either_or(layout, node.inputs["Physical Units"], "Light Units", "Classic", "Physical (W)")
+        for row in SWITCHES:
+            off, on = sorted(row.items, key=lambda item: item.identifier == row.socket_on)
+            _either_or(layout, node.inputs[row.socket], row.label, off.label, on.label)
         column = layout.column(heading="Options")
-        for name, text in FLAGS:
-            _socket(column, node, name, text)
+        for row in FLAGS:
+            _socket(column, node, row.socket, row.label)
 
 
 class SHADING_LAB_PT_material_lights(_MaterialSubpanel, bpy.types.Panel):
@@ -176,7 +177,7 @@ class SHADING_LAB_PT_material_lights(_MaterialSubpanel, bpy.types.Panel):
         if not found:
             layout.label(text="No lights: the material shows its ambient term only", icon="INFO")
             return
-        physical = blinn_phong_node(context).inputs["Physical Units"].default_value
+        physical = blinn_phong_node(context).inputs[material_params.BY_KEYWORD["units"].socket].default_value
         if physical:
             layout.label(text="Physical units: the lights' Power (W) is used", icon="INFO")
         for obj in found:

@@ -13,7 +13,8 @@ import bpy
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, PointerProperty
 
 from . import color_pass, preferences
-from .maths import srgb
+from .params import color_pass as pass_params
+from .params import parameter
 
 LAST_ERROR = {}
 """Scene name -> why the last change from the UI was refused (shown in the panel)."""
@@ -68,6 +69,19 @@ def _plain(kind, key, **keywords):
     return kind(get=get, set=set_, **keywords)
 
 
+def _setting(key):
+    """The property of one pass parameter, as addon/params/color_pass.py declares it."""
+    row = pass_params.BY_KEYWORD[key]
+    if row.kind == parameter.CHOICE:
+        return _enum(key, parameter.enum_items(row), none_value=parameter.NONE if row.optional else None,
+                     name=row.label, description=row.tooltip)
+    kind = IntProperty if row.kind == parameter.INTEGER else FloatProperty
+    return _plain(kind, key, name=row.label, description=row.tooltip, **row.ui_options)
+
+
+_COMPARE = pass_params.BY_KEYWORD["compare"]
+
+
 def _get_use_compare(self):
     return settings(self.id_data)["compare"] is not None
 
@@ -89,28 +103,18 @@ def _set_compare(self, value):
 class SHADING_LAB_PG_color_pass(bpy.types.PropertyGroup):
     """The scene's colour pass settings, read from and written to its pass record."""
 
-    encoding: _enum("encoding", preferences.ENCODING_ITEMS, name="Encoding",
-                    description="How the display codes are made from display-linear values")
-    gamma: _plain(FloatProperty, "gamma", name="Gamma", description="The exponent of the Gamma encoding",
-                  min=0.1, max=10.0, soft_max=4.0, step=10, precision=2)
-    difference_gain: _plain(FloatProperty, "difference_gain", name="Difference Gain",
-                            description="How much the difference view magnifies |sRGB(x) - x^(1/gamma)|",
-                            min=0.0, soft_max=50.0, precision=1)
-    storage_bits: _plain(IntProperty, "storage_bits", name="Storage Bits",
-                         description="Quantize the stored values to this many bits (0: off)",
-                         min=0, max=srgb.MAX_STORAGE_BITS)
-    storage_encoding: _enum("storage_encoding", preferences.STORAGE_ENCODING_ITEMS, name="Storage Encoding",
-                            description="How the quantized values are stored")
-    deficiency: _enum("deficiency", preferences.DEFICIENCY_ITEMS, none_value="NONE", name="Deficiency",
-                      description="The colour-vision deficiency to simulate")
-    severity: _plain(FloatProperty, "severity", name="Severity", description="0: normal vision, 1: dichromacy",
-                     min=0.0, max=1.0, subtype="FACTOR")
-    method: _enum("method", preferences.METHOD_ITEMS, name="Method",
-                  description="The simulation model (see the README)")
+    encoding: _setting("encoding")
+    gamma: _setting("gamma")
+    difference_gain: _setting("difference_gain")
+    storage_bits: _setting("storage_bits")
+    storage_encoding: _setting("storage_encoding")
+    deficiency: _setting("deficiency")
+    severity: _setting("severity")
+    method: _setting("method")
     use_compare: BoolProperty(name="Comparison Split", get=_get_use_compare, set=_set_use_compare,
                               description="Show the image without the pass on the left of a split")
-    compare: FloatProperty(name="Split Position", get=_get_compare, set=_set_compare, min=0.01, max=0.99,
-                           subtype="FACTOR", description="Where the split is, as a fraction of the width")
+    compare: FloatProperty(name=_COMPARE.label, description=_COMPARE.tooltip, get=_get_compare, set=_set_compare,
+                           **_COMPARE.ui_options)
 
 
 CLASSES = (SHADING_LAB_PG_color_pass,)
