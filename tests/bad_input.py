@@ -13,3 +13,8 @@ def named(param, value, allowed=""):
 def named_argument(function, args, kwargs, param, allowed=""):
     """:func:`named` for the value ``param`` has in the call ``function(*args, **kwargs)``."""
     return named(param, inspect.signature(function).bind(*args, **kwargs).arguments[param], allowed)
+
+
+OF_KIND = {  # a value each kind of parameter (addon/params/parameter.py KINDS) refuses
+    "COLOR": (1.0, 0.0), "REAL": "high", "INTEGER": 1.5, "FLAG": "on", "CHOICE": "NOT_AN_ITEM", "TERMS": "AMBIENT",
+}

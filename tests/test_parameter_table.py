@@ -27,10 +27,6 @@ preferences = importlib.import_module(f"{PACKAGE}.addon.preferences")
 MATERIAL_ROWS = material_params.MATERIAL
 PASS_ROWS = pass_params.COLOR_PASS
 FLOAT32_TOLERANCE = 1e-7  # interface defaults are float32: 0.1 is stored as 0.10000000149
-BAD_VALUE = {
-    parameter.COLOR: (1.0, 0.0), parameter.REAL: "high", parameter.INTEGER: 1.5, parameter.FLAG: "on",
-    parameter.CHOICE: "NOT_AN_ITEM", parameter.TERMS: "AMBIENT",
-}
 
 
 def ids(rows):
@@ -85,7 +81,7 @@ def test_the_api_takes_each_material_keyword_and_refuses_a_bad_value(api, made, 
     material, node = made
     api.update_blinn_phong_material(material, **{row.keyword: row.default})
     before = inputs_of(node)
-    bad = BAD_VALUE[row.kind]
+    bad = bad_input.OF_KIND[row.kind]
     with pytest.raises(ValueError, match="^" + bad_input.named(row.keyword, bad, "expected")):
         api.update_blinn_phong_material(material, **{row.keyword: bad})
     with pytest.raises(ValueError, match="^" + bad_input.named(row.keyword, bad, "expected")):
@@ -100,7 +96,7 @@ def test_the_api_takes_each_pass_keyword_and_refuses_a_bad_value(api, scene, row
     api.color_pass(scene, **{row.keyword: row.default})
     before = dict(color_pass.state(scene)["settings"])
     assert before[row.keyword] == row.default
-    bad = BAD_VALUE[row.kind]
+    bad = bad_input.OF_KIND[row.kind]
     with pytest.raises(ValueError, match="^" + bad_input.named(row.keyword, bad, "expected")):
         api.color_pass(scene, **{row.keyword: bad})
     assert color_pass.state(scene)["settings"] == before

@@ -36,10 +36,6 @@ API_PASS_DEFAULTS = {
     "encoding": "SRGB", "gamma": 2.2, "difference_gain": 10.0, "storage_bits": 0, "storage_encoding": "SRGB",
     "compare": None, "deficiency": None, "severity": 1.0, "method": "AUTO",
 }
-BAD_VALUE = {  # a value each kind refuses
-    parameter.COLOR: (1.0, 0.0), parameter.REAL: "high", parameter.INTEGER: 1.5, parameter.FLAG: "on",
-    parameter.CHOICE: "NOT_AN_ITEM", parameter.TERMS: "AMBIENT",
-}
 
 
 def ids(rows):
@@ -79,7 +75,8 @@ def test_every_row_is_complete_and_its_default_passes_its_own_check(row):
 
 @pytest.mark.parametrize("row", ALL_ROWS, ids=ids(ALL_ROWS))
 def test_every_row_refuses_a_bad_value_naming_it(row):
-    bad = BAD_VALUE[row.kind]
+    assert set(bad_input.OF_KIND) == set(parameter.KINDS)
+    bad = bad_input.OF_KIND[row.kind]
     with pytest.raises(ValueError, match="^" + bad_input.named(row.keyword, bad, "expected")):
         row.check(bad)
 
