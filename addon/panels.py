@@ -159,7 +159,7 @@ class SHADING_LAB_PT_material_options(_MaterialSubpanel, bpy.types.Panel):
         layout.use_property_split = True
         node = blinn_phong_node(context)
         for row in SWITCHES:
-            off, on = sorted(row.items, key=lambda item: item.identifier == row.socket_on)
+            off, on = row.off_on
             _either_or(layout, node.inputs[row.socket], row.label, off.label, on.label)
         column = layout.column(heading="Options")
         for row in FLAGS:

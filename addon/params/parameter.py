@@ -89,6 +89,12 @@ class Parameter:
         return ", ".join(names[:-1]) + " or " + names[-1]
 
     @property
+    def off_on(self) -> tuple[Item, Item]:
+        """A CHOICE that sets one boolean input: (the item that sets it False, the one that sets it True)."""
+        off, on = sorted(self.items, key=lambda item: item.identifier == self.socket_on)
+        return off, on
+
+    @property
     def sockets(self) -> tuple[str, ...]:
         """Every group input this keyword sets."""
         if self.kind == TERMS:
