@@ -7,12 +7,12 @@ anywhere.
 
 
 def register():
-    from .addon import registration
+    from .addon.ui import registration
 
     registration.register()
 
 
 def unregister():
-    from .addon import registration
+    from .addon.ui import registration
 
     registration.unregister()

@@ -3,10 +3,10 @@ ValueError naming the parameter, its value and what is allowed, and changes noth
 
 import bpy
 
-from . import color_pass as color_pass_setup
-from . import chromaticity as chromaticity_setup
-from . import spectral as spectral_setup
-from . import lights, materials
+from .scene import color_pass as color_pass_setup
+from .scene import chromaticity as chromaticity_setup
+from .scene import spectral as spectral_setup
+from .scene import lights, materials
 from .maths import checks
 
 __all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light", "convert_material",
@@ -112,7 +112,7 @@ def cvd_sheet(scene, filepath, *, deficiencies=(None, "PROTAN", "DEUTAN", "TRITA
     """Render the scene once per deficiency (None: normal vision) through the colour pass and
     write them side by side with labels as a PNG; return the path written. The scene's own
     colour pass (or none) is put back afterwards."""
-    from . import comparison
+    from .scene import comparison
 
     return comparison.cvd_sheet(scene, filepath, deficiencies, severity, method)
 
@@ -126,7 +126,7 @@ def batch(argv) -> int:
     """Run the batch command line (as `blender -c shading_lab ARGV...`, e.g. ["render", "--demo",
     "--out", DIR, "--vary", "shininess=8,64"]; ["--help"] documents it); return the exit code.
     Rendering opens files, so it runs only in a headless Blender."""
-    from . import batch as batch_command
+    from .batch import runner as batch_command
 
     return batch_command.main(argv)
 

@@ -274,7 +274,7 @@ def fig_difference():
 
 def demo_scene(width=448, height=252, samples=8):
     scene = new_scene(width, height, samples)
-    importlib.import_module(api.__name__.rsplit(".", 1)[0] + ".addon.demo").build_demo_scene(
+    importlib.import_module(api.__name__.rsplit(".", 1)[0] + ".addon.scene.demo").build_demo_scene(
         scene, resolution=(width, height))
     scene.cycles.samples = samples
     return scene

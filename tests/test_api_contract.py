@@ -15,7 +15,7 @@ import pytest
 import helpers
 from conftest import PACKAGE
 
-materials = importlib.import_module(f"{PACKAGE}.addon.materials")
+materials = importlib.import_module(f"{PACKAGE}.addon.scene.materials")
 
 README = pathlib.Path(__file__).resolve().parents[1] / "README.md"
 SAME_KEYWORDS = ("**the same keywords", "**blinn_phong_material's keywords")

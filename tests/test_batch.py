@@ -1,4 +1,4 @@
-"""The batch command (addon/batch.py): `blender -c shading_lab render ...` and api.batch(argv).
+"""The batch command (addon/batch/runner.py): `blender -c shading_lab render ...` and api.batch(argv).
 
 Renders run in fresh Blender processes (tests/scripts/batch_run.py: the add-on enabled from
 the checkout, then api.batch), tiny: 64x36 pixels, 4 samples. Usage checks run in-process.
@@ -29,14 +29,14 @@ GRID_2X3 = ("--vary", "shininess=8,128", "--vary", "encoding=SRGB,GAMMA,DOUBLE")
 def batch_module():
     import importlib
 
-    return importlib.import_module(f"{PACKAGE}.addon.batch")
+    return importlib.import_module(f"{PACKAGE}.addon.batch.runner")
 
 
 @pytest.fixture(scope="module")
 def sheet_module():
     import importlib
 
-    return importlib.import_module(f"{PACKAGE}.addon.sheet")
+    return importlib.import_module(f"{PACKAGE}.addon.maths.sheet")
 
 
 def fresh_env():
@@ -95,9 +95,9 @@ def test_help_documents_every_option(api, batch_module, capsys):
 def test_cli_command_is_registered_and_runs(sl, capsys):
     """Where this Blender has no `blender -c` (the bpy module), the registered command's callback
     is called directly; test_blender_c_help_in_an_installed_blender runs the real one."""
-    cli = sys.modules[f"{PACKAGE}.addon.cli"] if f"{PACKAGE}.addon.cli" in sys.modules else None
+    cli = sys.modules[f"{PACKAGE}.addon.ui.cli"] if f"{PACKAGE}.addon.ui.cli" in sys.modules else None
     assert cli is not None and cli._handle is not None, \
-        "addon.cli must be in registration.MODULES: the add-on registers `-c shading_lab`"
+        "addon.ui.cli must be in registration.MODULES: the add-on registers `-c shading_lab`"
     assert cli.COMMAND_ID == "shading_lab"
     assert cli.execute(["--help"]) == 0
     assert "render" in capsys.readouterr().out

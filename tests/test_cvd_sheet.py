@@ -10,8 +10,8 @@ import bad_input
 import helpers
 from conftest import PACKAGE
 
-sheet = importlib.import_module(f"{PACKAGE}.addon.sheet")
-batch = importlib.import_module(f"{PACKAGE}.addon.batch")
+sheet = importlib.import_module(f"{PACKAGE}.addon.maths.sheet")
+batch = importlib.import_module(f"{PACKAGE}.addon.batch.runner")
 
 SIZE = (40, 24)
 

@@ -18,8 +18,8 @@ import cvd_reference
 from conftest import PACKAGE
 
 EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / "examples"
-sheet = importlib.import_module(f"{PACKAGE}.addon.sheet")
-comparison = importlib.import_module(f"{PACKAGE}.addon.comparison")
+sheet = importlib.import_module(f"{PACKAGE}.addon.maths.sheet")
+comparison = importlib.import_module(f"{PACKAGE}.addon.scene.comparison")
 colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
 
 # Flat emission patches at 1 sample: the code is exact up to rounding.

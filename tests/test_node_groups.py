@@ -13,7 +13,7 @@ from helpers import TOLERANCE_FLOAT32, make, stage
 
 builder = importlib.import_module(f"{PACKAGE}.node_groups.builder")
 bp_spec = importlib.import_module(f"{PACKAGE}.node_groups.blinn_phong")
-lights = importlib.import_module(f"{PACKAGE}.addon.lights")
+lights = importlib.import_module(f"{PACKAGE}.addon.scene.lights")
 srgb_spec = importlib.import_module(f"{PACKAGE}.node_groups.srgb")
 
 

@@ -17,10 +17,12 @@ import pytest
 import helpers
 from conftest import PACKAGE
 
-registration = importlib.import_module(f"{PACKAGE}.addon.registration")
-operators = importlib.import_module(f"{PACKAGE}.addon.operators")
+registration = importlib.import_module(f"{PACKAGE}.addon.ui.registration")
+operators = importlib.import_module(f"{PACKAGE}.addon.ui.operators")
 
-ADDON = pathlib.Path(operators.__file__).parent
+ADDON = pathlib.Path(operators.__file__).parents[1]
+MODULE_PATHS = sorted(path for path in ADDON.rglob("*.py") if "presets" not in path.relative_to(ADDON).parts)
+"""Every module of addon/ (the preset files are scripts Blender runs, not modules)."""
 
 NOT_UNDOABLE = {
     "shading_lab.material_preset_add": "writes or deletes a preset file in the user's scripts folder, not the .blend",
@@ -34,8 +36,9 @@ def extension_operators():
 
 def test_every_operator_of_the_extension_is_registered():
     defined = set()
-    for path in sorted(ADDON.glob("*.py")):
-        module = importlib.import_module(f"{PACKAGE}.addon.{path.stem}")
+    for path in MODULE_PATHS:
+        name = ".".join(path.relative_to(ADDON).with_suffix("").parts).removesuffix("__init__").rstrip(".")
+        module = importlib.import_module(f"{PACKAGE}.addon" + (f".{name}" if name else ""))
         defined |= {cls for _name, cls in inspect.getmembers(module, inspect.isclass)
                     if issubclass(cls, bpy.types.Operator) and cls.__module__ == module.__name__}
     assert defined == set(extension_operators())
@@ -195,7 +198,7 @@ def poll_message_patterns():
     """Every poll_message_set call in the extension's source, as a regex of each text it can
     make (an f-string's fields match any text)."""
     patterns = []
-    for path in sorted(ADDON.glob("*.py")):
+    for path in MODULE_PATHS:
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.Call) and getattr(node.func, "attr", None) == "poll_message_set":
                 texts = [text for text in ast.walk(node.args[0]) if isinstance(text, ast.JoinedStr)]

@@ -13,11 +13,11 @@ import helpers
 from conftest import PACKAGE
 from test_ui import CheckingLayout, context_for
 
-panels = importlib.import_module(f"{PACKAGE}.addon.panels")
-operators = importlib.import_module(f"{PACKAGE}.addon.operators")
-materials = importlib.import_module(f"{PACKAGE}.addon.materials")
-preferences = importlib.import_module(f"{PACKAGE}.addon.preferences")
-color_pass = importlib.import_module(f"{PACKAGE}.addon.color_pass")
+panels = importlib.import_module(f"{PACKAGE}.addon.ui.panels")
+operators = importlib.import_module(f"{PACKAGE}.addon.ui.operators")
+materials = importlib.import_module(f"{PACKAGE}.addon.scene.materials")
+preferences = importlib.import_module(f"{PACKAGE}.addon.ui.preferences")
+color_pass = importlib.import_module(f"{PACKAGE}.addon.scene.color_pass")
 
 
 class RecordingLayout(CheckingLayout):

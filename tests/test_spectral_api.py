@@ -1,5 +1,5 @@
 """Spectral light colours and the chromaticity diagram through the API and the operators
-(addon/spectral.py, addon/chromaticity.py, addon/spectral_operators.py)."""
+(addon/scene/spectral.py, addon/scene/chromaticity.py, addon/ui/spectral_operators.py)."""
 
 import importlib
 import os
@@ -15,7 +15,7 @@ from conftest import PACKAGE
 spectral = importlib.import_module(f"{PACKAGE}.addon.maths.spectral")
 chromaticity = importlib.import_module(f"{PACKAGE}.addon.maths.chromaticity")
 srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
-operators = importlib.import_module(f"{PACKAGE}.addon.spectral_operators")
+operators = importlib.import_module(f"{PACKAGE}.addon.ui.spectral_operators")
 colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
 
 TOLERANCE_FLOAT32 = 1e-6  # light.color is stored in float32
@@ -265,7 +265,7 @@ def test_image_without_pixels(api, scene, tmp_path):
 
 
 def test_default_path_is_next_to_the_image(scene, tmp_path):
-    setup = importlib.import_module(f"{PACKAGE}.addon.chromaticity")
+    setup = importlib.import_module(f"{PACKAGE}.addon.scene.chromaticity")
     source = saved_png(new_image("Photo", pure(0)), tmp_path / "photo.png")
     image = bpy.data.images.load(str(source))
     assert setup.default_path(image) == str(tmp_path / "photo_chromaticity.png")

@@ -14,13 +14,13 @@ import bad_input
 import helpers
 from conftest import PACKAGE
 
-panels = importlib.import_module(f"{PACKAGE}.addon.panels")
-operators = importlib.import_module(f"{PACKAGE}.addon.operators")
-menus = importlib.import_module(f"{PACKAGE}.addon.menus")
-materials = importlib.import_module(f"{PACKAGE}.addon.materials")
+panels = importlib.import_module(f"{PACKAGE}.addon.ui.panels")
+operators = importlib.import_module(f"{PACKAGE}.addon.ui.operators")
+menus = importlib.import_module(f"{PACKAGE}.addon.ui.menus")
+materials = importlib.import_module(f"{PACKAGE}.addon.scene.materials")
 compat = importlib.import_module(f"{PACKAGE}.addon.compat")
-properties = importlib.import_module(f"{PACKAGE}.addon.properties")
-preferences = importlib.import_module(f"{PACKAGE}.addon.preferences")
+properties = importlib.import_module(f"{PACKAGE}.addon.ui.properties")
+preferences = importlib.import_module(f"{PACKAGE}.addon.ui.preferences")
 
 
 class CheckingLayout:
@@ -156,7 +156,7 @@ def test_color_pass_properties_read_and_write_the_pass_record(api, scene):
     settings.severity = 0.5
     settings.use_compare = True
     settings.compare = 0.25
-    record = importlib.import_module(f"{PACKAGE}.addon.color_pass").state(scene)["settings"]
+    record = importlib.import_module(f"{PACKAGE}.addon.scene.color_pass").state(scene)["settings"]
     assert (record["storage_bits"], record["deficiency"], record["severity"], record["compare"]) == (5, "PROTAN", 0.5,
                                                                                                       0.25)
     settings.deficiency = "TRITAN"

@@ -17,8 +17,8 @@ import pytest
 import helpers
 from conftest import PACKAGE
 
-color_pass = importlib.import_module(f"{PACKAGE}.addon.color_pass")
-operators = importlib.import_module(f"{PACKAGE}.addon.operators")
+color_pass = importlib.import_module(f"{PACKAGE}.addon.scene.color_pass")
+operators = importlib.import_module(f"{PACKAGE}.addon.ui.operators")
 
 
 DRIVEN_INPUT = re.compile(r'nodes\["(?P<node>.+)"\]\.inputs\[(?P<index>\d+)\]\.default_value')

@@ -238,7 +238,7 @@ def step_material_after():
 def step_preset():
     import os
 
-    operators = sys.modules[f"{extension_loader.PACKAGE}.addon.operators"]
+    operators = sys.modules[f"{extension_loader.PACKAGE}.addon.ui.operators"]
     preset = os.path.join(operators.PRESETS_ROOT, "presets", operators.PRESET_SUBDIR, "Plastic.py")
     run_with_undo("Preset Plastic", "PROPERTIES", bpy.ops.shading_lab.material_preset_apply,
                   lambda b, a: a["material_tree"] != b["material_tree"], filepath=preset,

@@ -7,10 +7,10 @@ make (New Blinn-Phong Material, Convert to Blinn-Phong, Add Color Pass).
 import bpy
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, FloatVectorProperty, IntProperty
 
-from . import color_pass, materials
-from .maths import srgb
+from ..scene import color_pass, materials
+from ..maths import srgb
 
-ADDON_PACKAGE = __package__.rpartition(".")[0]
+ADDON_PACKAGE = __package__.rsplit(".", 2)[0]
 """The extension's package (``bl_ext.<repo>.shading_lab``): the preferences' bl_idname."""
 
 DEFICIENCY_ITEMS = (

@@ -1,5 +1,5 @@
 """`blender -c shading_lab ...`: Shading Lab's command line, registered while the add-on is
-enabled (bpy.utils.register_cli_command, Blender 4.2+). The command itself is batch.main;
+enabled (bpy.utils.register_cli_command, Blender 4.2+). The command itself is batch.runner.main;
 it is imported on first use so that enabling the add-on stays cheap."""
 
 import bpy
@@ -11,9 +11,9 @@ _handle = None
 
 def execute(argv) -> int:
     """The command's callback: the arguments after `-c shading_lab`; returns the exit code."""
-    from . import batch
+    from ..batch import runner
 
-    return batch.main(argv)
+    return runner.main(argv)
 
 
 def register():

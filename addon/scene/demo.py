@@ -7,7 +7,7 @@ import math
 import bmesh
 import bpy
 
-from . import api
+from .. import api
 
 SPHERES = (  # name, location, diffuse kd, specular ks, shininess p
     ("Red Plastic", (-2.2, 0.0, 1.0), (0.8, 0.08, 0.05), (0.6, 0.6, 0.6), 64.0),

@@ -12,8 +12,9 @@ show the preferences' defaults and the setters do nothing (the panel hides them 
 import bpy
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, PointerProperty
 
-from . import color_pass, preferences
-from .maths import srgb
+from ..scene import color_pass
+from . import preferences
+from ..maths import srgb
 
 LAST_ERROR = {}
 """Scene name -> why the last change from the UI was refused (shown in the panel)."""

@@ -5,13 +5,14 @@ scene's pass record (through addon/properties.py); every change goes through a b
 
 import bpy
 
-from . import color_pass, lights, materials, properties
+from ..scene import color_pass, lights, materials
+from . import properties
 from .operators import (SHADING_LAB_MT_material_presets, SHADING_LAB_OT_color_pass_add,
                         SHADING_LAB_OT_color_pass_remove, SHADING_LAB_OT_light_classic_settings,
                         SHADING_LAB_OT_light_select, SHADING_LAB_OT_material_convert, SHADING_LAB_OT_material_new,
                         SHADING_LAB_OT_material_preset_add, SHADING_LAB_OT_material_restore, active_material)
 from .spectral_operators import SHADING_LAB_OT_light_color_from_spectrum
-from ..node_groups import blinn_phong as bp_spec
+from ...node_groups import blinn_phong as bp_spec
 
 COEFFICIENTS = (  # socket, label
     ("Ambient", "Ambient (ka)"),

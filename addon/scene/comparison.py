@@ -8,9 +8,9 @@ import tempfile
 import bpy
 
 from . import color_pass
-from .batch import load_png
-from .maths import checks, cvd
-from . import sheet
+from ..batch.runner import load_png
+from ..maths import checks, cvd
+from ..maths import sheet
 
 NAMES = {  # deficiency: (the dichromacy, the anomalous trichromacy)
     "PROTAN": ("Protanopia", "Protanomaly"), "DEUTAN": ("Deuteranopia", "Deuteranomaly"),

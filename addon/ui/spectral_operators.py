@@ -3,8 +3,8 @@
 
 import bpy
 
-from . import api
-from . import chromaticity as chromaticity_setup
+from .. import api
+from ..scene import chromaticity as chromaticity_setup
 
 # colour-science 0.4.7's SDS_ILLUMINANTS keys, sorted (the enum cannot import colour-science
 # when the add-on registers; tests check this list against it).

@@ -11,10 +11,10 @@ it survives saving) and :func:`remove` puts it back.
 import json
 
 
-from . import compat
+from .. import compat
 from .groups import build_for_scene, forget, scene_tree
-from .maths import checks, cvd, srgb
-from ..node_groups import color_pass as pass_spec
+from ..maths import checks, cvd, srgb
+from ...node_groups import color_pass as pass_spec
 
 STATE_KEY = "shading_lab_color_pass"
 """On the scene: JSON of the pass's settings and of what it changed."""

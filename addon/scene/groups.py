@@ -5,7 +5,7 @@ upset Blender's user counts on undo.)"""
 
 import bpy
 
-from ..node_groups import builder
+from ...node_groups import builder
 
 SCENE_KEY_PREFIX = "shading_lab_group_"
 

@@ -3,8 +3,8 @@
 
 import bpy
 
-from .maths import checks
-from .maths import spectral
+from ..maths import checks
+from ..maths import spectral
 
 
 def light_data(light_object):

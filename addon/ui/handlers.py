@@ -6,7 +6,7 @@ reported once on the console and the render goes on."""
 import bpy
 from bpy.app.handlers import persistent
 
-from . import lights
+from ..scene import lights
 
 _LOG_PREFIX = "Shading Lab:"
 

@@ -9,11 +9,13 @@ import bpy
 from bl_operators.presets import AddPresetBase
 from bpy.props import EnumProperty, FloatProperty, StringProperty
 
-from . import color_pass, compat, lights, materials, preferences
-from ..node_groups import blinn_phong as bp_spec
-from ..node_groups import builder
-from ..node_groups import color_pass as pass_spec
-from ..node_groups import srgb as srgb_spec
+from ..scene import color_pass, lights, materials
+from .. import compat
+from . import preferences
+from ...node_groups import blinn_phong as bp_spec
+from ...node_groups import builder
+from ...node_groups import color_pass as pass_spec
+from ...node_groups import srgb as srgb_spec
 
 PRESET_SUBDIR = os.path.join("shading_lab", "material")
 PRESETS_ROOT = os.path.dirname(os.path.abspath(__file__))

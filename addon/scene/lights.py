@@ -8,9 +8,9 @@ time and before each render.
 
 import bpy
 
-from ..node_groups import builder
-from ..node_groups import blinn_phong as bp_spec
-from ..node_groups import srgb as srgb_spec
+from ...node_groups import builder
+from ...node_groups import blinn_phong as bp_spec
+from ...node_groups import srgb as srgb_spec
 from .groups import build_for_scene, is_current, kept_name, scene_tree
 
 STATIC_SPECS = (srgb_spec.ENCODE, srgb_spec.DECODE, bp_spec.LIGHT)

@@ -7,8 +7,8 @@ import os
 import bpy
 import numpy as np
 
-from .maths import checks
-from .maths import chromaticity
+from ..maths import checks
+from ..maths import chromaticity
 
 # Byte-image colour spaces and how their stored values (codes / 255) become linear Rec.709.
 BYTE_TRANSFERS = {"sRGB": "SRGB", "Linear Rec.709": "LINEAR", "Linear": "LINEAR", "Non-Color": "LINEAR"}

@@ -284,7 +284,7 @@ def parse_axes(vary, frames):
 def validate(axes):
     """Check every value (and every combination of colour pass values) with the API's own
     checks, before anything renders."""
-    from . import color_pass, materials
+    from ..scene import color_pass, materials
 
     for key, values in axes:
         if key in MATERIAL_AXES:
@@ -354,7 +354,7 @@ def share(variants, part):
 def open_source(args):
     import bpy
 
-    from . import demo
+    from ..scene import demo
 
     if args.demo:
         bpy.ops.wm.read_homefile(use_factory_startup=True, use_empty=True)
@@ -377,7 +377,7 @@ def open_source(args):
 def target_materials(scene, names):
     import bpy
 
-    from . import materials
+    from ..scene import materials
 
     if names:
         found = []
@@ -417,7 +417,7 @@ def configure(scene, args):
 
 
 def apply_variant(scene, variant, targets, base_pass):
-    from . import api
+    from .. import api
 
     parameters = variant["parameters"]
     material_values = {k: tuple(v) if isinstance(v, list) else v for k, v in parameters.items() if k in MATERIAL_AXES}
@@ -575,7 +575,7 @@ def manifest(args, argv, base, axes, variants, out, *, cells=None, sheet=None):
 
 
 def write_json(path, data):
-    from . import sheet
+    from ..maths import sheet
 
     sheet.write_atomic(path, (json.dumps(data, indent=2) + "\n").encode())
 
@@ -597,7 +597,7 @@ def load_png(path):
 
 def write_sheet(args, axes, variants, out):
     """Compose sheet.png; return the cell of each variant {index: {tile: [x, y, w, h], label: [x, y]}}."""
-    from . import sheet
+    from ..maths import sheet
 
     tiles = [sheet.downscale(load_png(variant_files(v, out, False)[0]), args.thumb_width) for v in variants]
     columns = args.columns or (len(axes[-1][1]) if axes and len(axes[-1][1]) > 1 else
@@ -678,7 +678,7 @@ def _render(args, argv):
             scene = open_source(args)
             needs_materials = any(key in MATERIAL_AXES for key, _ in axes)
             targets = target_materials(scene, args.materials) if needs_materials else []
-            from . import color_pass
+            from ..scene import color_pass
 
             record = color_pass.state(scene)
             base_pass = dict(record["settings"]) if record else dict(color_pass.DEFAULTS)

@@ -13,9 +13,10 @@ import json
 
 import bpy
 
-from . import compat, lights
-from .maths import checks
-from ..node_groups import blinn_phong as bp_spec
+from .. import compat
+from . import lights
+from ..maths import checks
+from ...node_groups import blinn_phong as bp_spec
 
 DEFAULTS = {
     "ambient": (0.1, 0.1, 0.1),

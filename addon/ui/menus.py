@@ -4,7 +4,7 @@ Pass); the Image editor's Image menu gets the chromaticity diagram."""
 
 import bpy
 
-from . import compat
+from .. import compat
 from .operators import NODE_GROUPS, SHADING_LAB_OT_node_group_add
 from .spectral_operators import SHADING_LAB_OT_chromaticity_diagram
 

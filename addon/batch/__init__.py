@@ -1,0 +1,1 @@
+"""The batch command (`blender -c shading_lab render ...`, api.batch): runner.main is its entry point."""

@@ -1,0 +1,1 @@
+"""The user interface layer: operators, panels, menus, properties, preferences, presets, handlers, registration."""
