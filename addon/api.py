@@ -40,12 +40,7 @@ def blinn_phong_material(name="Blinn-Phong", *, scene=None, ambient=(0.1, 0.1, 0
 
 def update_blinn_phong_material(material, **keywords) -> None:
     """Change any of blinn_phong_material's keywords (except name and scene) on material."""
-    checks.editable(material, "material")
-    node = materials.group_node(material)
-    if node is None:
-        raise ValueError(f"material={material.name!r} has no Shading Lab Blinn-Phong node: "
-                         "make it with blinn_phong_material or convert_material")
-    materials.apply(node, materials.socket_values(**keywords))
+    materials.update(material, keywords)
 
 
 def convert_material(material, *, scene=None, **keywords) -> None:
@@ -70,22 +65,8 @@ def restore_material(material) -> None:
 def set_classic_light(light_object, *, intensity=1.0, constant=1.0, linear=0.0, quadratic=0.0) -> None:
     """Store the classic intensity I and attenuation 1 / (constant + linear d + quadratic d^2)
     on the light's datablock (shared by every object that uses that datablock)."""
-    if not isinstance(light_object, bpy.types.Object) or light_object.type != "LIGHT":
-        kind = getattr(light_object, "type", type(light_object).__name__)
-        raise ValueError(f"light_object={getattr(light_object, 'name', light_object)!r} is a {kind}, "
-                         "expected a light object")
-    values = {
-        "intensity": checks.real(intensity, "intensity", minimum=0.0),
-        "constant": checks.real(constant, "constant", minimum=0.0),
-        "linear": checks.real(linear, "linear", minimum=0.0),
-        "quadratic": checks.real(quadratic, "quadratic", minimum=0.0),
-    }
-    if values["constant"] == values["linear"] == values["quadratic"] == 0.0:
-        raise ValueError(f"constant={constant!r}, linear={linear!r}, quadratic={quadratic!r}: "
-                         "expected at least one attenuation constant > 0")
-    data = checks.editable(light_object.data, "light_object.data")
-    for key, value in values.items():
-        lights.set_classic_property(data, key, value)
+    lights.set_classic_light(light_object, intensity=intensity, constant=constant, linear=linear,
+                            quadratic=quadratic)
 
 
 def color_pass(scene, *, encoding="SRGB", gamma=2.2, difference_gain=10.0, storage_bits=0,

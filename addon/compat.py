@@ -6,9 +6,6 @@ import bpy
 
 IS_5 = bpy.app.version >= (5, 0, 0)
 
-EEVEE_ENGINE = "BLENDER_EEVEE" if IS_5 else "BLENDER_EEVEE_NEXT"
-"""The EEVEE render engine id (4.2-4.5 call EEVEE Next by its own id)."""
-
 
 def material_node_tree(material):
     """The material's node tree, creating it where Blender does not (4.5's use_nodes)."""
@@ -130,15 +127,12 @@ def view_unsupported_reason(view_settings, display_device):
     return None
 
 
-def record_split(g, *, left, right, position):
-    """Record a Split node showing left | right at position (0..1 of the width)."""
+def split_node_settings(*, left, right, position):
+    """(inputs, properties) of a Split node showing left | right at position (0..1 of the width)."""
     if IS_5:
-        node = g.add("CompositorNodeSplit", {"Image": left, "Image_001": right,
-                                             "Position": (position, 0.5), "Rotation": math.pi / 2})
-    else:  # 4.5: an integer percentage; its first image is on the right
-        node = g.add("CompositorNodeSplit", {"Image": right, "Image_001": left}, axis="X",
-                     factor=round(position * 100))
-    return node.out
+        return {"Image": left, "Image_001": right, "Position": (position, 0.5), "Rotation": math.pi / 2}, {}
+    # 4.5: an integer percentage; its first image is on the right
+    return {"Image": right, "Image_001": left}, {"axis": "X", "factor": round(position * 100)}
 
 
 # -- materials ----------------------------------------------------------------------------------
@@ -155,12 +149,14 @@ def set_material_uses_nodes(material, value: bool):
         material.use_nodes = value
 
 
-# -- the user interface -------------------------------------------------------------------------
-def node_add_menu():
-    """The node editor's Add (Shift+A) menu class, to which the add-on appends its submenu."""
-    return bpy.types.NODE_MT_add
+# -- rendering and files --------------------------------------------------------------------
+def set_still_image_output(image_settings):
+    """Make the output a still image (5.x's media_type; 4.5 has only file formats)."""
+    if hasattr(image_settings, "media_type"):
+        image_settings.media_type = "IMAGE"
 
 
-def group_node_type(tree_type: str) -> str:
-    """The group node's bl_idname for a node tree type (the same in 4.5 and 5.x)."""
-    return {"ShaderNodeTree": "ShaderNodeGroup", "CompositorNodeTree": "CompositorNodeGroup"}[tree_type]
+def working_space() -> str:
+    """The blend file's scene-linear working space (5.0 can change it; 4.5: Linear Rec.709)."""
+    colorspace = getattr(bpy.data, "colorspace", None)
+    return getattr(colorspace, "working_space", None) or "Linear Rec.709"

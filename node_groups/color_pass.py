@@ -86,7 +86,8 @@ def _color_pass_graph(g, *, encoded_input, encoding, gamma, difference_gain, sto
     shown = _shown(g, x, encoding, gamma, difference_gain)
     if compare is not None:
         g.frame("Comparison: without the pass | with it")
-        shown = compat.record_split(g, left=unprocessed, right=shown, position=compare)
+        inputs, properties = compat.split_node_settings(left=unprocessed, right=shown, position=compare)
+        shown = g.add("CompositorNodeSplit", inputs, **properties).out
     g.frame(None)
     g.output(Image=shown)
 

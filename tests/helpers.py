@@ -17,6 +17,9 @@ from scratch import scratch_dir  # noqa: E402
 
 OUT = pathlib.Path(scratch_dir("shading-lab-renders-"))
 
+EEVEE_ENGINE = "BLENDER_EEVEE" if bpy.app.version >= (5, 0, 0) else "BLENDER_EEVEE_NEXT"
+"""The EEVEE render engine id (4.5 calls EEVEE Next by its own id); only tests render with EEVEE."""
+
 
 def exact_cycles(scene, width=64, height=64):
     """Cycles settings under which a render is the shader evaluated once at each pixel centre."""

@@ -11,7 +11,7 @@ import helpers
 from conftest import PACKAGE
 
 sheet = importlib.import_module(f"{PACKAGE}.addon.maths.sheet")
-batch = importlib.import_module(f"{PACKAGE}.addon.batch.runner")
+png_io = importlib.import_module(f"{PACKAGE}.addon.maths.png_io")
 
 SIZE = (40, 24)
 
@@ -41,7 +41,7 @@ def test_panels_equal_the_pass_and_the_scene_is_restored(api, scene, tmp_path):
     path = api.cvd_sheet(scene, str(tmp_path / "cvd.png"), deficiencies=deficiencies)
     assert helpers.dump_compositing(scene) == before
     assert (helpers.dump_rna(scene.render.image_settings), scene.render.filepath) == render_settings
-    image = batch.load_png(path)
+    image = png_io.read_png(path)
     labels = [["Normal vision"], ["Protanopia", "VIENOT1999"], ["Deuteranopia", "VIENOT1999"],
               ["Tritanopia", "BRETTEL1997"]]
     _, _, tiles, texts = sheet.layout(SIZE, labels, columns=4)

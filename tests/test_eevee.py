@@ -114,9 +114,8 @@ def test_eevee_process_uses_the_engine_id_of_this_blender(sl, eevee_renders):
     out, result = eevee_renders
     if out is None:
         pytest.fail(result)
-    compat = importlib.import_module(f"{sl.__name__}.addon.compat")
     assert result["version"] == bpy.app.version_string
-    assert result["engine"] == compat.EEVEE_ENGINE
+    assert result["engine"] == helpers.EEVEE_ENGINE
 
 
 def compare_with_cycles(api, scene, renders, case):

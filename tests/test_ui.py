@@ -310,7 +310,7 @@ def test_a_blinn_phong_node_from_the_add_menu_starts_at_the_documented_defaults(
 
 
 def compat_add_menu():
-    return importlib.import_module(f"{PACKAGE}.addon.compat").node_add_menu()
+    return menus.node_add_menu()
 
 
 def test_preferences_seed_the_ui_defaults(scene):

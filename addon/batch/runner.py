@@ -398,6 +398,8 @@ def target_materials(scene, names):
 
 
 def configure(scene, args):
+    from .. import compat
+
     render = scene.render
     if args.resolution:
         render.resolution_x, render.resolution_y = args.resolution
@@ -408,8 +410,7 @@ def configure(scene, args):
         elif hasattr(scene, "eevee"):
             scene.eevee.taa_render_samples = args.samples
     settings = render.image_settings
-    if hasattr(settings, "media_type"):
-        settings.media_type = "IMAGE"
+    compat.set_still_image_output(settings)
     settings.file_format = "PNG"
     settings.color_mode = "RGB"
     settings.color_depth = "8"
@@ -417,15 +418,15 @@ def configure(scene, args):
 
 
 def apply_variant(scene, variant, targets, base_pass):
-    from .. import api
+    from ..scene import color_pass, materials
 
     parameters = variant["parameters"]
     material_values = {k: tuple(v) if isinstance(v, list) else v for k, v in parameters.items() if k in MATERIAL_AXES}
     for material in targets if material_values else ():
-        api.update_blinn_phong_material(material, **material_values)
+        materials.update(material, material_values)
     pass_values = {k: v for k, v in parameters.items() if k in PASS_AXES}
     if pass_values:
-        api.color_pass(scene, **(base_pass | pass_values))
+        color_pass.apply(scene, base_pass | pass_values)
     if "frame" in parameters:
         # Evaluate first: a frame change on a scene not evaluated yet (just built or opened)
         # runs the light drivers before the lights' transforms exist, and the render keeps that.
@@ -575,37 +576,22 @@ def manifest(args, argv, base, axes, variants, out, *, cells=None, sheet=None):
 
 
 def write_json(path, data):
-    from ..maths import sheet
+    from ..maths import png_io
 
-    sheet.write_atomic(path, (json.dumps(data, indent=2) + "\n").encode())
-
-
-def load_png(path):
-    """An 8-bit PNG's codes as uint8 H x W x 3, row 0 top (through Blender's image loader)."""
-    import bpy
-    import numpy as np
-
-    image = bpy.data.images.load(path, check_existing=False)
-    try:
-        width, height = image.size
-        pixels = np.empty(width * height * 4, dtype=np.float32)
-        image.pixels.foreach_get(pixels)
-    finally:
-        bpy.data.images.remove(image)
-    return np.rint(pixels.reshape(height, width, 4)[::-1, :, :3] * 255.0).astype(np.uint8)
+    png_io.write_atomic(path, (json.dumps(data, indent=2) + "\n").encode())
 
 
 def write_sheet(args, axes, variants, out):
     """Compose sheet.png; return the cell of each variant {index: {tile: [x, y, w, h], label: [x, y]}}."""
-    from ..maths import sheet
+    from ..maths import png_io, sheet
 
-    tiles = [sheet.downscale(load_png(variant_files(v, out, False)[0]), args.thumb_width) for v in variants]
+    tiles = [sheet.downscale(png_io.read_png(variant_files(v, out, False)[0]), args.thumb_width) for v in variants]
     columns = args.columns or (len(axes[-1][1]) if axes and len(axes[-1][1]) > 1 else
                                max(1, round(len(variants) ** 0.5)))
     columns = min(columns, len(variants))
     scale = 2 if tiles[0].shape[1] >= 240 else 1
     image, (tile_xy, text_xy, size) = sheet.compose(tiles, [v["label"] for v in variants], columns, scale=scale)
-    sheet.write_atomic(os.path.join(out, "sheet.png"), sheet.png_bytes(image))
+    png_io.write_atomic(os.path.join(out, "sheet.png"), png_io.png_bytes(image))
     return {v["index"]: {"tile": [*tile_xy[i], *size], "label": list(text_xy[i]), "font_scale": scale}
             for i, v in enumerate(variants)}
 

@@ -1,15 +1,11 @@
 """The batch command's contact sheet: variant images in a grid, each labelled with its
 parameters in a tiny built-in 3x5 bitmap font, composed with numpy and written as an 8-bit
-RGB PNG by a small zlib writer (no Pillow, no Blender image: the codes written are exactly
-the codes read, whatever the colour management).
+RGB PNG by png_io (no Pillow, no Blender image).
 
 Images are uint8 arrays H x W x 3 with row 0 at the TOP.
 """
 
 import math
-import os
-import struct
-import zlib
 
 import numpy as np
 
@@ -125,32 +121,3 @@ def compose(tiles, labels, columns, *, scale=1):
         region = sheet[ty:ty + mask.shape[0], tx:tx + mask.shape[1]]
         region[mask] = INK
     return sheet, (tile_xy, text_xy, size)
-
-
-def png_bytes(image):
-    """An 8-bit RGB PNG of a uint8 H x W x 3 array (row 0 top)."""
-    image = np.ascontiguousarray(image, dtype=np.uint8)
-    height, width = image.shape[:2]
-    raw = np.concatenate([np.zeros((height, 1), dtype=np.uint8), image.reshape(height, width * 3)], axis=1)
-
-    def chunk(kind, data):
-        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
-
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0))
-            + chunk(b"IDAT", zlib.compress(raw.tobytes(), 6)) + chunk(b"IEND", b""))
-
-
-def write_atomic(path, data: bytes):
-    """Write data to path through a temporary name in the same folder, then rename."""
-    path = os.fspath(path)
-    folder, name = os.path.split(path)
-    temporary = os.path.join(folder, f".partial-{os.getpid()}-{name}")
-    try:
-        with open(temporary, "wb") as file:
-            file.write(data)
-            file.flush()
-            os.fsync(file.fileno())
-        os.replace(temporary, path)
-    finally:
-        if os.path.exists(temporary):
-            os.remove(temporary)

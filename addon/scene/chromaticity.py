@@ -7,6 +7,7 @@ import os
 import bpy
 import numpy as np
 
+from .. import compat
 from ..maths import checks
 from ..maths import chromaticity
 
@@ -17,17 +18,11 @@ REC709_WORKING_SPACES = ("Linear Rec.709",)
 SUFFIX = "_chromaticity.png"
 
 
-def working_space() -> str:
-    """The blend file's scene-linear working space (5.0 can change it; 4.5: Linear Rec.709)."""
-    colorspace = getattr(bpy.data, "colorspace", None)
-    return getattr(colorspace, "working_space", None) or "Linear Rec.709"
-
-
 def _transfer(image) -> str:
     """How the image's pixel values become linear Rec.709, or ValueError."""
     space = image.colorspace_settings.name
     if image.is_float or space == "Working Space":
-        current = working_space()
+        current = compat.working_space()
         if current not in REC709_WORKING_SPACES:
             raise ValueError(f"image={image.name!r}: its float pixels are in the working space {current!r}; "
                              f"expected one of {', '.join(REC709_WORKING_SPACES)} (color_space 'sRGB')")

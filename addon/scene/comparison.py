@@ -8,9 +8,7 @@ import tempfile
 import bpy
 
 from . import color_pass
-from ..batch.runner import load_png
-from ..maths import checks, cvd
-from ..maths import sheet
+from ..maths import checks, cvd, png_io, sheet
 
 NAMES = {  # deficiency: (the dichromacy, the anomalous trichromacy)
     "PROTAN": ("Protanopia", "Protanomaly"), "DEUTAN": ("Deuteranopia", "Deuteranomaly"),
@@ -71,7 +69,7 @@ def cvd_sheet(scene, filepath, deficiencies, severity, method) -> str:
                 color_pass.apply(scene, dict(base, deficiency=deficiency, severity=severity, method=method))
                 scene.render.filepath = os.path.join(folder, f"panel-{index}.png")
                 bpy.ops.render.render(write_still=True, scene=scene.name)
-                tiles.append(load_png(scene.render.filepath))
+                tiles.append(png_io.read_png(scene.render.filepath))
                 labels.append(label(deficiency, severity, method))
         finally:
             if before:
@@ -80,5 +78,5 @@ def cvd_sheet(scene, filepath, deficiencies, severity, method) -> str:
                 color_pass.remove(scene)
     image, _cells = sheet.compose(tiles, labels, columns=len(tiles), scale=2 if tiles[0].shape[1] >= 240 else 1)
     path = os.path.abspath(bpy.path.abspath(os.fspath(filepath)))
-    sheet.write_atomic(path, sheet.png_bytes(image))
+    png_io.write_atomic(path, png_io.png_bytes(image))
     return path

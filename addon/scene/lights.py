@@ -8,6 +8,7 @@ time and before each render.
 
 import bpy
 
+from ..maths import checks
 from ...node_groups import builder
 from ...node_groups import blinn_phong as bp_spec
 from ...node_groups import srgb as srgb_spec
@@ -101,6 +102,26 @@ def ensure_classic_properties(light_data):
     missing = [key for key, prop in bp_spec.CLASSIC_KEYS.items() if prop not in light_data]
     for key in missing:
         set_classic_property(light_data, key, bp_spec.CLASSIC_DEFAULTS[key])
+
+
+def set_classic_light(light_object, *, intensity, constant, linear, quadratic):
+    """api.set_classic_light: check the four values, then store them on the light's datablock."""
+    if not isinstance(light_object, bpy.types.Object) or light_object.type != "LIGHT":
+        kind = getattr(light_object, "type", type(light_object).__name__)
+        raise ValueError(f"light_object={getattr(light_object, 'name', light_object)!r} is a {kind}, "
+                         "expected a light object")
+    values = {
+        "intensity": checks.real(intensity, "intensity", minimum=0.0),
+        "constant": checks.real(constant, "constant", minimum=0.0),
+        "linear": checks.real(linear, "linear", minimum=0.0),
+        "quadratic": checks.real(quadratic, "quadratic", minimum=0.0),
+    }
+    if values["constant"] == values["linear"] == values["quadratic"] == 0.0:
+        raise ValueError(f"constant={constant!r}, linear={linear!r}, quadratic={quadratic!r}: "
+                         "expected at least one attenuation constant > 0")
+    data = checks.editable(light_object.data, "light_object.data")
+    for key, value in values.items():
+        set_classic_property(data, key, value)
 
 
 def set_classic_property(light_data, key, value):

@@ -108,6 +108,16 @@ def apply(node, values: dict):
         node.inputs[name].default_value = value
 
 
+def update(material, keywords: dict):
+    """Change blinn_phong_material's keywords (except name and scene) on a Blinn-Phong material."""
+    checks.editable(material, "material")
+    node = group_node(material)
+    if node is None:
+        raise ValueError(f"material={material.name!r} has no Shading Lab Blinn-Phong node: "
+                         "make it with blinn_phong_material or convert_material")
+    apply(node, socket_values(**keywords))
+
+
 def new_material(name: str, scene, values: dict):
     """A new material whose surface is the scene's Blinn-Phong group (values already checked)."""
     group = lights.ensure_scene_groups(scene)

@@ -4,7 +4,6 @@ Pass); the Image editor's Image menu gets the chromaticity diagram."""
 
 import bpy
 
-from .. import compat
 from .operators import NODE_GROUPS, SHADING_LAB_OT_node_group_add
 from .spectral_operators import SHADING_LAB_OT_chromaticity_diagram
 
@@ -47,11 +46,16 @@ def draw_image_menu(self, _context):
 CLASSES = (SHADING_LAB_MT_node_add,)
 
 
+def node_add_menu():
+    """The node editor's Add (Shift+A) menu class, to which the add-on appends its submenu."""
+    return bpy.types.NODE_MT_add
+
+
 def register():
-    compat.node_add_menu().append(draw_add_menu)
+    node_add_menu().append(draw_add_menu)
     bpy.types.IMAGE_MT_image.append(draw_image_menu)
 
 
 def unregister():
     bpy.types.IMAGE_MT_image.remove(draw_image_menu)
-    compat.node_add_menu().remove(draw_add_menu)
+    node_add_menu().remove(draw_add_menu)

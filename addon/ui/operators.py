@@ -10,7 +10,6 @@ from bl_operators.presets import AddPresetBase
 from bpy.props import EnumProperty, FloatProperty, StringProperty
 
 from ..scene import color_pass, lights, materials
-from .. import compat
 from . import preferences
 from ...node_groups import blinn_phong as bp_spec
 from ...node_groups import builder
@@ -348,6 +347,9 @@ class SHADING_LAB_OT_color_pass_remove(bpy.types.Operator):
 
 
 # -- the node editors' Add menu -------------------------------------------------------------------
+GROUP_NODE_TYPES = {"ShaderNodeTree": "ShaderNodeGroup", "CompositorNodeTree": "CompositorNodeGroup"}
+"""The group node's bl_idname for each node tree type."""
+
 NODE_GROUPS = {
     # id: (label, tree type, description)
     "BLINN_PHONG": ("Blinn-Phong", "ShaderNodeTree", bp_spec.BLINN_PHONG.description),
@@ -415,7 +417,7 @@ class SHADING_LAB_OT_node_group_add(bpy.types.Operator):
             return _report_error(self, error)
         for node in tree.nodes:
             node.select = False
-        node = tree.nodes.new(compat.group_node_type(tree_type))
+        node = tree.nodes.new(GROUP_NODE_TYPES[tree_type])
         node.node_tree = group
         node.location = space.cursor_location
         node.select = True

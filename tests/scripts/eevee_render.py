@@ -180,8 +180,7 @@ def load_extension():
     extension_loader.add_checkout_repository()
     extension_loader.enable()
     api = importlib.import_module(f"{extension_loader.PACKAGE}.api")
-    compat = importlib.import_module(f"{extension_loader.PACKAGE}.addon.compat")
-    return api, compat.EEVEE_ENGINE
+    return api, helpers.EEVEE_ENGINE
 
 
 def fresh_scene():
