@@ -6,7 +6,6 @@ loads extensions: a temporary local extension repository holds a link to the che
 the add-on is enabled as ``bl_ext.shading_lab_dev.shading_lab``.
 """
 
-import importlib
 import os
 import sys
 
@@ -20,7 +19,7 @@ import bpy  # noqa: E402
 import pytest  # noqa: E402
 
 import extension_loader  # noqa: E402
-from extension_loader import PACKAGE  # noqa: E402,F401  (tests import it from here)
+from extension_loader import PACKAGE, extension_module  # noqa: E402,F401  (tests import them from here)
 
 extension_loader.add_checkout_repository()
 extension_loader.enable()
@@ -43,7 +42,7 @@ def sl():
 
 @pytest.fixture(scope="session")
 def api():
-    return importlib.import_module(f"{PACKAGE}.api")
+    return extension_module("api")
 
 
 @pytest.fixture

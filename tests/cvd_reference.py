@@ -1,12 +1,10 @@
 """Reference data shared by the CVD tests: the test colours and DaltonLens 0.1.5's output."""
 
-import importlib
-
 import numpy as np
 
-from conftest import PACKAGE
+from conftest import extension_module
 
-srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
+srgb = extension_module("addon.maths.srgb")
 
 TOLERANCE_CODES_VIENOT_VS_DALTONLENS = 2
 TOLERANCE_CODES_BRETTEL_VS_DALTONLENS = 2

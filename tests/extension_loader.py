@@ -1,6 +1,7 @@
 """Load the extension from this checkout the way Blender loads extensions: a temporary local
 extension repository holds a link to the checkout, and the add-on is enabled from it."""
 
+import importlib
 import pathlib
 import sys
 
@@ -11,6 +12,11 @@ from scratch import scratch_dir
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 REPO_MODULE = "shading_lab_dev"
 PACKAGE = f"bl_ext.{REPO_MODULE}.shading_lab"
+
+
+def extension_module(name):
+    """The extension's module name (e.g. "addon.scene.materials") as Blender imported it."""
+    return importlib.import_module(f"{PACKAGE}.{name}")
 
 
 def add_checkout_repository():

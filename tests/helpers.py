@@ -1,7 +1,6 @@
 """Shared test helpers: building small scenes, exact Cycles settings, rendering to files and
 reading the pixels back into numpy (row 0 = top)."""
 
-import importlib
 import math
 import os
 import pathlib
@@ -13,6 +12,7 @@ import bmesh
 import bpy
 import numpy as np
 
+from extension_loader import extension_module
 from scratch import scratch_dir  # noqa: E402
 
 OUT = pathlib.Path(scratch_dir("shading-lab-renders-"))
@@ -284,7 +284,7 @@ def reference_light(obj):
 # -- Blinn-Phong scenes and their check against the reference --------------------------------
 def reference_model():
     """addon/maths/blinn_phong.py of the extension loaded from the checkout."""
-    return importlib.import_module("bl_ext.shading_lab_dev.shading_lab.addon.maths.blinn_phong")
+    return extension_module("addon.maths.blinn_phong")
 
 TOLERANCE_FLOAT32 = 1e-5
 """|error| <= TOLERANCE_FLOAT32 * max(1, |L|) for p <= 32: float32 rounding in Cycles."""

@@ -4,7 +4,6 @@ as blinn_phong_material sets it, a material's switches default as the shading mo
 says, and set_classic_light writes the datablock that objects share."""
 
 import ast
-import importlib
 import inspect
 import pathlib
 import re
@@ -13,9 +12,9 @@ import bpy
 import pytest
 
 import helpers
-from conftest import PACKAGE
+from conftest import extension_module
 
-materials = importlib.import_module(f"{PACKAGE}.addon.scene.materials")
+materials = extension_module("addon.scene.materials")
 
 README = pathlib.Path(__file__).resolve().parents[1] / "README.md"
 SAME_KEYWORDS = ("**the same keywords", "**blinn_phong_material's keywords")

@@ -19,24 +19,15 @@ import pytest
 
 import helpers
 from scratch import scratch_dir
-from conftest import PACKAGE
+from conftest import PACKAGE, extension_module
 
 TINY = ("--resolution", "64x36", "--samples", "4")
 GRID_2X3 = ("--vary", "shininess=8,128", "--vary", "encoding=SRGB,GAMMA,DOUBLE")
 
 
 @pytest.fixture(scope="module")
-def batch_module():
-    import importlib
-
-    return importlib.import_module(f"{PACKAGE}.addon.batch.runner")
-
-
-@pytest.fixture(scope="module")
 def sheet_module():
-    import importlib
-
-    return importlib.import_module(f"{PACKAGE}.addon.maths.sheet")
+    return extension_module("addon.maths.sheet")
 
 
 def fresh_env():
@@ -76,16 +67,16 @@ def progress_lines(stderr):
 
 
 # -- usage ---------------------------------------------------------------------------------------
-def test_help_documents_every_option(api, batch_module, capsys):
+def test_help_documents_every_option(api, capsys):
     assert api.batch(["--help"]) == 0
     text = capsys.readouterr().out
     assert text.startswith("usage: blender -c shading_lab")
-    _, render = batch_module.build_parser()
+    _, render = extension_module("addon.batch.arguments").build_parser()
     options = [o for action in render._actions for o in action.option_strings]
     assert len(options) > 12
     for option in options:
         assert option in text, f"--help should document {option}"
-    for key in batch_module.AXES:
+    for key in extension_module("addon.batch.grid").AXES:
         assert f"    {key} " in text, f"--help should document --vary {key}"
     assert "exit codes" in text
     assert api.batch(["render", "--help"]) == 0

@@ -1,16 +1,15 @@
 """The colour pass (sRGB / gamma / quantisation) in the compositor, checked on rendered pixels
 against the contract computed with colour-science's own sRGB functions."""
 
-import importlib
 
 import numpy as np
 import pytest
 
 import helpers
-from conftest import PACKAGE
+from conftest import extension_module
 
-colour = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science").import_colour()
-compat = importlib.import_module(f"{PACKAGE}.addon.compat")
+colour = extension_module("addon.maths.colour_science").import_colour()
+compat = extension_module("addon.compat")
 
 TOLERANCE_CODES = 1
 """The pass's 8-bit codes against the contract in float64: measured 1 code at a few channel values

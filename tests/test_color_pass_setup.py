@@ -2,7 +2,6 @@
 it marks files written under it; files render the same without the add-on; bad input is
 refused without changing anything."""
 
-import importlib
 import math
 import struct
 
@@ -13,9 +12,9 @@ from PIL import Image as PILImage
 
 import bad_input
 import helpers
-from conftest import PACKAGE
+from conftest import extension_module
 
-compat = importlib.import_module(f"{PACKAGE}.addon.compat")
+compat = extension_module("addon.compat")
 
 
 def user_compositor(scene, *, effects=True):

@@ -4,7 +4,6 @@ Blender's own output of the same scene with the pass off, and Standard also agai
 display processor written out by hand; what it cannot reproduce (4.5: other views, looks) is
 refused with nothing changed; Remove puts the view back exactly."""
 
-import importlib
 import pathlib
 import re
 
@@ -13,11 +12,11 @@ import numpy as np
 import pytest
 
 import helpers
-from conftest import PACKAGE
+from conftest import extension_module
 from test_color_pass_setup import user_compositor
 
-colour = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science").import_colour()
-compat = importlib.import_module(f"{PACKAGE}.addon.compat")
+colour = extension_module("addon.maths.colour_science").import_colour()
+compat = extension_module("addon.compat")
 
 SRGB_DISPLAY_VIEWS = ("Standard", "Khronos PBR Neutral", "AgX", "Filmic", "Filmic Log", "False Color", "Raw") + (
     ("ACES 1.3", "ACES 2.0") if compat.IS_5 else ())

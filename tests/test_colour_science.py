@@ -22,18 +22,18 @@ import pytest
 
 import extension_loader
 import helpers
-from conftest import PACKAGE
+from conftest import extension_module
 
-colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
-spectral = importlib.import_module(f"{PACKAGE}.addon.maths.spectral")
-cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
-reflectance = importlib.import_module(f"{PACKAGE}.addon.maths.reflectance")
-metamers = importlib.import_module(f"{PACKAGE}.addon.maths.metamers")
-colour_matching = importlib.import_module(f"{PACKAGE}.addon.maths.colour_matching")
-closest_light = importlib.import_module(f"{PACKAGE}.addon.maths.closest_light")
-srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
-legibility = importlib.import_module(f"{PACKAGE}.addon.maths.legibility")
-legibility_fixes = importlib.import_module(f"{PACKAGE}.addon.maths.legibility_fixes")
+colour_science = extension_module("addon.maths.colour_science")
+spectral = extension_module("addon.maths.spectral")
+cvd = extension_module("addon.maths.cvd")
+reflectance = extension_module("addon.maths.reflectance")
+metamers = extension_module("addon.maths.metamers")
+colour_matching = extension_module("addon.maths.colour_matching")
+closest_light = extension_module("addon.maths.closest_light")
+srgb = extension_module("addon.maths.srgb")
+legibility = extension_module("addon.maths.legibility")
+legibility_fixes = extension_module("addon.maths.legibility_fixes")
 
 ROOT = extension_loader.ROOT
 # Every colour-science name the extension reads (as import_colour().NAME in addon/).

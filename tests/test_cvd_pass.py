@@ -2,19 +2,18 @@
 8-bit sRGB codes plus the greys, rendered through the pass to 8-bit PNG and EXR, against
 colour-science, DaltonLens 0.1.5 and the bpy-free numpy models."""
 
-import importlib
 
 import numpy as np
 import pytest
 
 import helpers
-from conftest import PACKAGE
+from conftest import extension_module
 from cvd_reference import (BRETTEL_VS_DALTONLENS_0_1_5, CODES, LINEAR, TOLERANCE_CODES_BRETTEL_VS_DALTONLENS,
                            TOLERANCE_CODES_VIENOT_VS_DALTONLENS, daltonlens_linear)
 
-cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
-srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
-colour = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science").import_colour()
+cvd = extension_module("addon.maths.cvd")
+srgb = extension_module("addon.maths.srgb")
+colour = extension_module("addon.maths.colour_science").import_colour()
 
 TOLERANCE_CODES = 1
 """8-bit codes against a float64 model: measured 1 code at up to 9 of 4352 colours (float32 in the

@@ -1,17 +1,16 @@
 """api.cvd_sheet: one labelled panel per deficiency, equal to what the colour pass renders,
 and the scene's own pass (or none) put back."""
 
-import importlib
 
 import numpy as np
 import pytest
 
 import bad_input
 import helpers
-from conftest import PACKAGE
+from conftest import extension_module
 
-sheet = importlib.import_module(f"{PACKAGE}.addon.maths.sheet")
-png_io = importlib.import_module(f"{PACKAGE}.addon.maths.png_io")
+sheet = extension_module("addon.maths.sheet")
+png_io = extension_module("addon.maths.png_io")
 
 SIZE = (40, 24)
 

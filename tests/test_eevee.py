@@ -13,7 +13,6 @@ TOLERANCE_BEYOND_FILM: what the measured positions and normals add to it, which 
 Quality Normals exceeds in every case.
 """
 
-import importlib
 import json
 import sys
 

@@ -15,12 +15,12 @@ import pytest
 from PIL import Image
 
 import cvd_reference
-from conftest import PACKAGE
+from conftest import extension_module
 
 EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / "examples"
-sheet = importlib.import_module(f"{PACKAGE}.addon.maths.sheet")
-comparison = importlib.import_module(f"{PACKAGE}.addon.scene.comparison")
-colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+sheet = extension_module("addon.maths.sheet")
+comparison = extension_module("addon.scene.comparison")
+colour_science = extension_module("addon.maths.colour_science")
 
 # Flat emission patches at 1 sample: the code is exact up to rounding.
 TOLERANCE_CODES = 1

@@ -1,20 +1,19 @@
 """The node groups are built idempotently, upgraded in place from older versions (keeping the
 user's values and links), readable, and their inputs can be linked (textures, normal maps)."""
 
-import importlib
 
 import bpy
 import numpy as np
 import pytest
 
 import helpers
-from conftest import PACKAGE
+from conftest import extension_module
 from helpers import TOLERANCE_FLOAT32, make, stage
 
-builder = importlib.import_module(f"{PACKAGE}.node_groups.builder")
-bp_spec = importlib.import_module(f"{PACKAGE}.node_groups.blinn_phong")
-lights = importlib.import_module(f"{PACKAGE}.addon.scene.lights")
-srgb_spec = importlib.import_module(f"{PACKAGE}.node_groups.srgb")
+builder = extension_module("node_groups.builder")
+bp_spec = extension_module("node_groups.blinn_phong")
+lights = extension_module("addon.scene.lights")
+srgb_spec = extension_module("node_groups.srgb")
 
 
 def group_names():
@@ -160,7 +159,7 @@ SRGB_PROBE_VALUES = np.array([-0.5, -0.01, 0.0, 0.002, 0.0031308, 0.04045, 0.2, 
 
 @pytest.mark.parametrize("spec_name, function", [("ENCODE", "cctf_encoding"), ("DECODE", "cctf_decoding")])
 def test_srgb_groups_clip_negatives_and_follow_the_standard(scene, spec_name, function):
-    colour = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science").import_colour()
+    colour = extension_module("addon.maths.colour_science").import_colour()
     rgb = np.broadcast_to(SRGB_PROBE_VALUES[np.newaxis, :, np.newaxis], (8, 8, 3))  # square: every pixel a texel
     helpers.known_colors_scene(scene, rgb)
     lights.ensure_static_groups()

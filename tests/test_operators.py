@@ -6,7 +6,6 @@ whose poll fails raises RuntimeError "Operator bpy.ops.<id>.poll() <poll_message
 (checked on 4.5.17, 5.0.1 and 5.2.2); the UI shows the same text in the button's tooltip."""
 
 import ast
-import importlib
 import inspect
 import pathlib
 import re
@@ -15,10 +14,10 @@ import bpy
 import pytest
 
 import helpers
-from conftest import PACKAGE
+from conftest import extension_module
 
-registration = importlib.import_module(f"{PACKAGE}.addon.ui.registration")
-operators = importlib.import_module(f"{PACKAGE}.addon.ui.operators")
+registration = extension_module("addon.ui.registration")
+operators = extension_module("addon.ui.operators")
 
 ADDON = pathlib.Path(operators.__file__).parents[1]
 MODULE_PATHS = sorted(path for path in ADDON.rglob("*.py") if "presets" not in path.relative_to(ADDON).parts)
@@ -38,7 +37,7 @@ def test_every_operator_of_the_extension_is_registered():
     defined = set()
     for path in MODULE_PATHS:
         name = ".".join(path.relative_to(ADDON).with_suffix("").parts).removesuffix("__init__").rstrip(".")
-        module = importlib.import_module(f"{PACKAGE}.addon" + (f".{name}" if name else ""))
+        module = extension_module("addon" + (f".{name}" if name else ""))
         defined |= {cls for _name, cls in inspect.getmembers(module, inspect.isclass)
                     if issubclass(cls, bpy.types.Operator) and cls.__module__ == module.__name__}
     assert defined == set(extension_operators())

@@ -3,21 +3,20 @@ hold it: the Lights list (every light that shades the material, a click on its n
 it), Presets with + / −, Terms and Options offering every switch, and the preferences as the
 defaults of what the buttons make while the scripting API keeps its own."""
 
-import importlib
 import os
 
 import bpy
 import pytest
 
 import helpers
-from conftest import PACKAGE
+from conftest import extension_module
 from test_ui import CheckingLayout, context_for
 
-panels = importlib.import_module(f"{PACKAGE}.addon.ui.panels")
-operators = importlib.import_module(f"{PACKAGE}.addon.ui.operators")
-materials = importlib.import_module(f"{PACKAGE}.addon.scene.materials")
-preferences = importlib.import_module(f"{PACKAGE}.addon.ui.preferences")
-color_pass = importlib.import_module(f"{PACKAGE}.addon.scene.color_pass")
+panels = extension_module("addon.ui.panels")
+operators = extension_module("addon.ui.operators")
+materials = extension_module("addon.scene.materials")
+preferences = extension_module("addon.ui.preferences")
+color_pass = extension_module("addon.scene.color_pass")
 
 
 class RecordingLayout(CheckingLayout):

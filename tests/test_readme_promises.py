@@ -5,19 +5,18 @@ restore_material puts back the material's own render settings; the model is loca
 no bounced light), and a Blinn-Phong surface lights nothing (black to diffuse rays, not sampled
 as a light) but shows in a mirror; and the Scripting section's example runs as written."""
 
-import importlib
 import re
 
 import bpy
 import numpy as np
 
 import helpers
-from conftest import PACKAGE
+from conftest import PACKAGE, extension_module
 from helpers import assert_matches_reference, make, stage
 from test_promise_table import README
 from test_color_pass import TOLERANCE_CODES, assert_codes, contract, known_linear_colors
 
-colour = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science").import_colour()
+colour = extension_module("addon.maths.colour_science").import_colour()
 
 
 def test_the_factory_scenes_1000_w_light_gives_i_equal_to_its_colour(api):

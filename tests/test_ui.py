@@ -2,7 +2,6 @@
 the add-on's materials (through a layout that checks each property, operator and menu it is
 given exists), every operator's poll and execute, the presets, convert and switch back."""
 
-import importlib
 import inspect
 import os
 import types
@@ -12,15 +11,15 @@ import pytest
 
 import bad_input
 import helpers
-from conftest import PACKAGE
+from conftest import extension_module
 
-panels = importlib.import_module(f"{PACKAGE}.addon.ui.panels")
-operators = importlib.import_module(f"{PACKAGE}.addon.ui.operators")
-menus = importlib.import_module(f"{PACKAGE}.addon.ui.menus")
-materials = importlib.import_module(f"{PACKAGE}.addon.scene.materials")
-compat = importlib.import_module(f"{PACKAGE}.addon.compat")
-properties = importlib.import_module(f"{PACKAGE}.addon.ui.properties")
-preferences = importlib.import_module(f"{PACKAGE}.addon.ui.preferences")
+panels = extension_module("addon.ui.panels")
+operators = extension_module("addon.ui.operators")
+menus = extension_module("addon.ui.menus")
+materials = extension_module("addon.scene.materials")
+compat = extension_module("addon.compat")
+properties = extension_module("addon.ui.properties")
+preferences = extension_module("addon.ui.preferences")
 
 
 class CheckingLayout:
@@ -156,7 +155,7 @@ def test_color_pass_properties_read_and_write_the_pass_record(api, scene):
     settings.severity = 0.5
     settings.use_compare = True
     settings.compare = 0.25
-    record = importlib.import_module(f"{PACKAGE}.addon.scene.color_pass").state(scene)["settings"]
+    record = extension_module("addon.scene.color_pass").state(scene)["settings"]
     assert (record["storage_bits"], record["deficiency"], record["severity"], record["compare"]) == (5, "PROTAN", 0.5,
                                                                                                       0.25)
     settings.deficiency = "TRITAN"

@@ -5,7 +5,6 @@ images, the selection) and Ctrl+Shift+Z's ed.redo the exact state after it. (The
 run, tests/test_gui.py on 5.2, checks the same in the application.) bpy's background window
 has an undo stack: ed.undo_push and ed.undo work."""
 
-import importlib
 import json
 import os
 import re
@@ -15,10 +14,10 @@ import numpy as np
 import pytest
 
 import helpers
-from conftest import PACKAGE
+from conftest import extension_module
 
-color_pass = importlib.import_module(f"{PACKAGE}.addon.scene.color_pass")
-operators = importlib.import_module(f"{PACKAGE}.addon.ui.operators")
+color_pass = extension_module("addon.scene.color_pass")
+operators = extension_module("addon.ui.operators")
 
 
 DRIVEN_INPUT = re.compile(r'nodes\["(?P<node>.+)"\]\.inputs\[(?P<index>\d+)\]\.default_value')

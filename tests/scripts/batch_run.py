@@ -5,7 +5,6 @@
 Exits with the command's exit code.
 """
 
-import importlib
 import pathlib
 import sys
 
@@ -15,6 +14,6 @@ import extension_loader  # noqa: E402
 arguments = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
 extension_loader.add_checkout_repository()
 extension_loader.enable()
-api = importlib.import_module(f"{extension_loader.PACKAGE}.api")
+api = extension_loader.extension_module("api")
 sys.stdout.flush()
 sys.exit(api.batch(arguments))

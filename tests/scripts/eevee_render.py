@@ -176,10 +176,9 @@ def render_probes(scene, out_dir, case):
 
 def load_extension():
     import extension_loader
-    import importlib
     extension_loader.add_checkout_repository()
     extension_loader.enable()
-    api = importlib.import_module(f"{extension_loader.PACKAGE}.api")
+    api = extension_loader.extension_module("api")
     return api, helpers.EEVEE_ENGINE
 
 
