@@ -210,7 +210,6 @@ def _light_graph(g):
     g.frame("Term sums (computed only where linked)")
     diffuse = g.vmath("MULTIPLY_ADD", diffuse_light, diffuse_weight, i("Diffuse In"))
     specular = g.vmath("MULTIPLY_ADD", specular_light, specular_weight, i("Specular In"))
-    g.frame(None)
     g.output(Shader=shader, **totals, Diffuse=diffuse, Specular=specular, Cosine=lit)
 
 
@@ -326,7 +325,6 @@ def _blinn_phong_graph(g, lights_tree_name: str):
     as_encoded = g.add("ShaderNodeMixShader", {0: i("Gamma Space"), 1: linear.out,
                                                2: g.add("ShaderNodeEmission", {"Color": shown}).out})
     seen = g.add("ShaderNodeMixShader", {0: g.add("ShaderNodeLightPath")["Is Diffuse Ray"], 1: as_encoded.out})
-    g.frame(None)
     g.output(Shader=seen.out, Color=shown, Ambient=ambient, Diffuse=diffuse, Specular=specular)
 
 

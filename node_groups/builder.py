@@ -115,8 +115,7 @@ class Node:
 class Graph:
     """Records nodes. Helpers return :class:`Out` references that later nodes take as inputs."""
 
-    def __init__(self, spec: GroupSpec | None = None):
-        self.spec = spec
+    def __init__(self):
         self.nodes: list[Node] = []
         self.current_frame: str | None = None
         self.group_input = self.add("NodeGroupInput")
@@ -177,12 +176,11 @@ def _indexed(*values) -> dict:
 
 
 # -- realising a spec in bpy ------------------------------------------------------------
-def find(spec_id: str, tree_type: str | None = None, predicate: Callable | None = None):
-    """The node tree tagged with spec_id (optionally also matching predicate), or None."""
+def find(spec_id: str, tree_type: str | None = None):
+    """The node tree tagged with spec_id (of tree_type, if given), or None."""
     for tree in bpy.data.node_groups:
         if tree.get(TAG) == spec_id and (tree_type is None or tree.bl_idname == tree_type):
-            if predicate is None or predicate(tree):
-                return tree
+            return tree
     return None
 
 
@@ -201,7 +199,7 @@ def build(spec: GroupSpec, tree=None, *, name: str | None = None, new: bool = Fa
         tree.name = name
     tree.description = spec.description
     _sync_interface(tree, spec)
-    graph = Graph(spec)
+    graph = Graph()
     spec.graph(graph, **params)
     realise(tree, graph)
     tree[TAG] = spec.id

@@ -88,7 +88,6 @@ def _color_pass_graph(g, *, encoded_input, encoding, gamma, difference_gain, sto
         g.frame("Comparison: without the pass | with it")
         inputs, properties = compat.split_node_settings(left=unprocessed, right=shown, position=compare)
         shown = g.add("CompositorNodeSplit", inputs, **properties).out
-    g.frame(None)
     g.output(Image=shown)
 
 

@@ -1,7 +1,6 @@
 """Spectral light colours and the chromaticity diagram through the API and the operators
-(addon/scene/spectral.py, addon/scene/chromaticity.py, addon/ui/spectral_operators.py)."""
+(addon/scene/spectral.py, addon/scene/chromaticity.py, addon/ui/spectral_operators.py, addon/ui/chromaticity_operators.py)."""
 
-import importlib
 import os
 
 import bpy
@@ -10,13 +9,14 @@ import pytest
 
 import bad_input
 import helpers
-from conftest import PACKAGE
+from conftest import extension_module
 
-spectral = importlib.import_module(f"{PACKAGE}.addon.maths.spectral")
-chromaticity = importlib.import_module(f"{PACKAGE}.addon.maths.chromaticity")
-srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
-operators = importlib.import_module(f"{PACKAGE}.addon.ui.spectral_operators")
-colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+spectral = extension_module("addon.maths.spectral")
+chromaticity = extension_module("addon.maths.chromaticity")
+srgb = extension_module("addon.maths.srgb")
+operators = extension_module("addon.ui.spectral_operators")
+chromaticity_operators = extension_module("addon.ui.chromaticity_operators")
+colour_science = extension_module("addon.maths.colour_science")
 
 TOLERANCE_FLOAT32 = 1e-6  # light.color is stored in float32
 TOLERANCE_CODE = 1  # 8-bit PNG: Blender's float -> byte conversion rounds; allow one code
@@ -51,7 +51,7 @@ def light(scene):
 @pytest.fixture(scope="module")
 def registered():
     """The operators, as the add-on registers them."""
-    assert all(cls.is_registered for cls in operators.CLASSES)
+    assert all(cls.is_registered for cls in operators.CLASSES + chromaticity_operators.CLASSES)
 
 
 def new_image(name, rgb, *, float_buffer=False, alpha=None):
@@ -265,7 +265,7 @@ def test_image_without_pixels(api, scene, tmp_path):
 
 
 def test_default_path_is_next_to_the_image(scene, tmp_path):
-    setup = importlib.import_module(f"{PACKAGE}.addon.scene.chromaticity")
+    setup = extension_module("addon.scene.chromaticity")
     source = saved_png(new_image("Photo", pure(0)), tmp_path / "photo.png")
     image = bpy.data.images.load(str(source))
     assert setup.default_path(image) == str(tmp_path / "photo_chromaticity.png")

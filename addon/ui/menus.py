@@ -5,7 +5,7 @@ Pass); the Image editor's Image menu gets the chromaticity diagram."""
 import bpy
 
 from .operators import NODE_GROUPS, SHADING_LAB_OT_node_group_add
-from .spectral_operators import SHADING_LAB_OT_chromaticity_diagram
+from .chromaticity_operators import SHADING_LAB_OT_chromaticity_diagram
 
 
 class SHADING_LAB_MT_node_add(bpy.types.Menu):

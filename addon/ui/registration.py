@@ -2,13 +2,15 @@
 
 import bpy
 
-from . import cli, handlers, menus, operators, panels, preferences, properties, spectral_operators
+from . import (chromaticity_operators, cli, handlers, menus, operators, panels, preferences, properties,
+               spectral_operators)
 
 CLASSES = (
     *preferences.CLASSES,
     *properties.CLASSES,
     *operators.CLASSES,
     *spectral_operators.CLASSES,
+    *chromaticity_operators.CLASSES,
     *menus.CLASSES,
     *panels.CLASSES,
 )
