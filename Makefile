@@ -1,6 +1,6 @@
 # Shading Lab's two commands (see README):
 #   make figures   renders the example figures into out/
-#   make test      runs the whole suite on Blender 4.5.17, 5.0.1 and 5.2.x
+#   make test      checks the layers (make lint), then runs the whole suite on Blender 4.5.17, 5.0.1 and 5.2.x
 # Both set up whatever is missing first, and are safe to re-run. While developing:
 #   make test-5.0 TESTS="tests/test_blinn_phong.py -k sun"     (also test-4.5, test-5.2)
 
@@ -12,7 +12,7 @@ COLOUR_WHEEL := wheels/colour_science-0.4.7-py3-none-any.whl
 SID_ROOT ?= /opt/sid
 SID_SITE := $(SID_ROOT)/opt/site
 
-.PHONY: figures test test-4.5 test-5.0 test-5.2 setup build clean-out sid system-packages
+.PHONY: figures lint test test-4.5 test-5.0 test-5.2 setup build clean-out sid system-packages
 
 # bpy links X11 and GL libraries; EEVEE renders headless through EGL and Mesa llvmpipe.
 SYSTEM_PACKAGES := libx11-6 libxrender1 libxfixes3 libxi6 libxext6 libxkbcommon0 libsm6 libice6 libgl1 \
@@ -21,13 +21,17 @@ SYSTEM_PACKAGES := libx11-6 libxrender1 libxfixes3 libxi6 libxext6 libxkbcommon0
 figures: system-packages .venv/.ready
 	.venv/bin/python examples/lecture_figures.py --out out
 
-test: system-packages .venv/.ready .venv-4.5/.ready sid $(SID_SITE)/.ready
+test: lint system-packages .venv/.ready .venv-4.5/.ready sid $(SID_SITE)/.ready
 	@status=0; \
 	for version in 4.5 5.0 5.2; do \
 	  echo "=== Blender $$version ==="; \
 	  $(MAKE) --no-print-directory test-$$version || status=1; \
 	done; \
 	exit $$status
+
+# The layers (docs/architecture.md): import-linter's contracts in pyproject.toml, lazy imports included.
+lint: .venv-plain/.ready
+	.venv-plain/bin/python tests/tools/lint_imports.py --lint-imports .venv-plain/bin/lint-imports
 
 setup: system-packages .venv/.ready .venv-4.5/.ready sid $(SID_SITE)/.ready
 
