@@ -111,12 +111,8 @@ VIEW_COLOR_SPACES_4_5 = {
 """Views of 4.5's sRGB display that exist as colour spaces (so a node can apply them)."""
 
 
-def view_unsupported_reason(view_settings, display_device):
-    """Why this Blender cannot apply the view in the compositor, or None."""
-    if display_device != "sRGB":
-        return f"display device {display_device!r}: the colour pass models an sRGB display"
-    if view_settings["use_curve_mapping"]:
-        return "view curves are on: the colour pass cannot apply them; turn them off"
+def view_unsupported_reason(view_settings):
+    """Why this Blender's compositor cannot apply the view (an sRGB display's), or None."""
     if IS_5:
         return None
     if view_settings["view_transform"] not in VIEW_COLOR_SPACES_4_5:

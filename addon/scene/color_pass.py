@@ -129,8 +129,17 @@ def _user_view(scene) -> dict:
     return {key: getattr(view, key) for key in VIEW_KEYS}
 
 
+def _view_unsupported_reason(view_settings, display_device):
+    """Why the pass cannot apply the scene's view in the compositor, or None."""
+    if display_device != "sRGB":
+        return f"display device {display_device!r}: the colour pass models an sRGB display"
+    if view_settings["use_curve_mapping"]:
+        return "view curves are on: the colour pass cannot apply them; turn them off"
+    return compat.view_unsupported_reason(view_settings)
+
+
 def _check_can_add(scene):
-    reason = compat.view_unsupported_reason(_user_view(scene), scene.display_settings.display_device)
+    reason = _view_unsupported_reason(_user_view(scene), scene.display_settings.display_device)
     if reason:
         raise ValueError(f"scene={scene.name!r}: {reason}")
     tree = compat.compositor_tree(scene)
