@@ -1,13 +1,13 @@
 """Render the lecture figures from a base commit and from this checkout, and compare them pixel
 by pixel (behaviour unchanged by a refactoring: every figure renders with Cycles at a fixed
-seed, so each must be identical).
+seed, so each must be identical up to the noise between two processes, NOISE below).
 
     compare_figures.py [--base 96145be] [--python .venv/bin/python] [--only NAME...] [--keep DIR]
 
 The base is checked out with `git worktree add --detach` into a temporary folder (removed
 afterwards); each tree renders `examples/lecture_figures.py --out DIR` in a fresh process with
 its own Blender user folder. Prints one line per figure (size, pixels that differ, largest
-difference in codes) and exits 1 if any figure differs or is missing.
+difference in codes) and exits 1 if any figure differs by more than NOISE or is missing.
 """
 
 import argparse
@@ -22,6 +22,14 @@ import numpy as np
 from PIL import Image
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+NOISE_PIXELS, NOISE_CODES = 1, 1
+"""What two processes rendering the same figures with the same code may differ by, per figure:
+Cycles' float results vary by about 1 ULP between processes (docs: a pixel in 70 in EXR), which
+rarely flips an 8-bit rounding. Measured on 5.0.1: two full runs against 96145be each differed
+in one pixel by one code of one figure (coloured_lights, then split_comparison; each identical in
+the other run, and coloured_lights identical rendered alone), the contact sheet inheriting it; a
+full run of this checkout against itself (--base HEAD) was identical."""
 
 
 def render(tree, out, python, only):
@@ -78,9 +86,13 @@ def main(argv=None) -> int:
     for name, size, differing, largest in rows:
         print(f"{name:<28} {size or 'missing':>10} {'' if differing is None else differing:>17} "
               f"{'' if largest is None else largest:>19}")
-    identical = all(differing == 0 for _, _, differing, _ in rows) and bool(rows)
-    print("all identical" if identical else "DIFFERENT")
-    return 0 if identical else 1
+    identical = bool(rows) and all(differing == 0 for _, _, differing, _ in rows)
+    within_noise = bool(rows) and all(differing is not None and differing <= NOISE_PIXELS and largest <= NOISE_CODES
+                                      for _, _, differing, largest in rows)
+    print("all identical" if identical else
+          f"identical up to the noise between processes (<= {NOISE_PIXELS} pixel by <= {NOISE_CODES} code)"
+          if within_noise else "DIFFERENT")
+    return 0 if within_noise else 1
 
 
 if __name__ == "__main__":
