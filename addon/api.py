@@ -3,10 +3,10 @@ ValueError naming the parameter, its value and what is allowed, and changes noth
 
 import bpy
 
-from . import color_pass as color_pass_setup
-from . import chromaticity as chromaticity_setup
-from . import spectral as spectral_setup
-from . import lights, materials
+from .scene import color_pass as color_pass_setup
+from .scene import chromaticity as chromaticity_setup
+from .scene import spectral as spectral_setup
+from .scene import lights, materials
 from .maths import checks
 from .params import color_pass as pass_params
 from .params import material as material_params
@@ -47,12 +47,7 @@ def blinn_phong_material(name="Blinn-Phong", *, scene=None, ambient=_MATERIAL["a
 
 def update_blinn_phong_material(material, **keywords) -> None:
     """Change any of blinn_phong_material's keywords (except name and scene) on material."""
-    checks.editable(material, "material")
-    node = materials.group_node(material)
-    if node is None:
-        raise ValueError(f"material={material.name!r} has no Shading Lab Blinn-Phong node: "
-                         "make it with blinn_phong_material or convert_material")
-    materials.apply(node, material_params.socket_values(**keywords))
+    materials.update(material, keywords)
 
 
 def convert_material(material, *, scene=None, **keywords) -> list[str]:
@@ -84,13 +79,8 @@ def restore_material(material) -> None:
 def set_classic_light(light_object, *, intensity=1.0, constant=1.0, linear=0.0, quadratic=0.0) -> None:
     """Store the classic intensity I and attenuation 1 / (constant + linear d + quadratic d^2)
     on the light's datablock (shared by every object that uses that datablock)."""
-    data = lights.light_data(light_object)
-    values = {
-        "intensity": checks.real(intensity, "intensity", minimum=0.0),
-        **checks.attenuation(constant=constant, linear=linear, quadratic=quadratic),
-    }
-    for key, value in values.items():
-        lights.set_classic_property(data, key, value)
+    lights.set_classic_light(light_object, intensity=intensity, constant=constant, linear=linear,
+                            quadratic=quadratic)
 
 
 def color_pass(scene, *, encoding=_PASS["encoding"], gamma=_PASS["gamma"],
@@ -119,7 +109,7 @@ def cvd_sheet(scene, filepath, *, deficiencies=(None, "PROTAN", "DEUTAN", "TRITA
     """Render the scene once per deficiency (None: normal vision) through the colour pass and
     write them side by side with labels as a PNG; return the path written. The scene's own
     colour pass (or none) is put back afterwards."""
-    from . import comparison
+    from .scene import comparison
 
     return comparison.cvd_sheet(scene, filepath, deficiencies, severity, method)
 
@@ -133,7 +123,7 @@ def batch(argv) -> int:
     """Run the batch command line (as `blender -c shading_lab ARGV...`, e.g. ["render", "--demo",
     "--out", DIR, "--vary", "shininess=8,64"]; ["--help"] documents it); return the exit code.
     Rendering opens files, so it runs only in a headless Blender."""
-    from . import batch as batch_command
+    from .batch import runner as batch_command
 
     return batch_command.main(argv)
 

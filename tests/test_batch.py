@@ -1,4 +1,4 @@
-"""The batch command (addon/batch.py): `blender -c shading_lab render ...` and api.batch(argv).
+"""The batch command (addon/batch/runner.py): `blender -c shading_lab render ...` and api.batch(argv).
 
 Renders run in fresh Blender processes (tests/scripts/batch_run.py: the add-on enabled from
 the checkout, then api.batch), tiny: 64x36 pixels, 4 samples. Usage checks run in-process.
@@ -19,24 +19,15 @@ import pytest
 
 import helpers
 from scratch import scratch_dir
-from conftest import PACKAGE
+from conftest import PACKAGE, extension_module
 
 TINY = ("--resolution", "64x36", "--samples", "4")
 GRID_2X3 = ("--vary", "shininess=8,128", "--vary", "encoding=SRGB,GAMMA,DOUBLE")
 
 
 @pytest.fixture(scope="module")
-def batch_module():
-    import importlib
-
-    return importlib.import_module(f"{PACKAGE}.addon.batch")
-
-
-@pytest.fixture(scope="module")
 def sheet_module():
-    import importlib
-
-    return importlib.import_module(f"{PACKAGE}.addon.sheet")
+    return extension_module("addon.maths.sheet")
 
 
 def fresh_env():
@@ -76,16 +67,16 @@ def progress_lines(stderr):
 
 
 # -- usage ---------------------------------------------------------------------------------------
-def test_help_documents_every_option(api, batch_module, capsys):
+def test_help_documents_every_option(api, capsys):
     assert api.batch(["--help"]) == 0
     text = capsys.readouterr().out
     assert text.startswith("usage: blender -c shading_lab")
-    _, render = batch_module.build_parser()
+    _, render = extension_module("addon.batch.arguments").build_parser()
     options = [o for action in render._actions for o in action.option_strings]
     assert len(options) > 12
     for option in options:
         assert option in text, f"--help should document {option}"
-    for key in batch_module.AXES:
+    for key in extension_module("addon.batch.grid").AXES:
         assert f"    {key} " in text, f"--help should document --vary {key}"
     assert "exit codes" in text
     assert api.batch(["render", "--help"]) == 0
@@ -95,9 +86,9 @@ def test_help_documents_every_option(api, batch_module, capsys):
 def test_cli_command_is_registered_and_runs(sl, capsys):
     """Where this Blender has no `blender -c` (the bpy module), the registered command's callback
     is called directly; test_blender_c_help_in_an_installed_blender runs the real one."""
-    cli = sys.modules[f"{PACKAGE}.addon.cli"] if f"{PACKAGE}.addon.cli" in sys.modules else None
+    cli = sys.modules[f"{PACKAGE}.addon.ui.cli"] if f"{PACKAGE}.addon.ui.cli" in sys.modules else None
     assert cli is not None and cli._handle is not None, \
-        "addon.cli must be in registration.MODULES: the add-on registers `-c shading_lab`"
+        "addon.ui.cli must be in registration.MODULES: the add-on registers `-c shading_lab`"
     assert cli.COMMAND_ID == "shading_lab"
     assert cli.execute(["--help"]) == 0
     assert "render" in capsys.readouterr().out

@@ -4,18 +4,17 @@ documents (links stay links), what cannot be carried is reported in the UI's wor
 is exact and Undo works. The textured case is rendered with Cycles and compared, pixel for
 pixel, with the reference model fed the texture's own colours (tests/helpers.py's settings)."""
 
-import importlib
 
 import bpy
 import numpy as np
 import pytest
 
 import helpers
-from conftest import PACKAGE
+from extension_loader import extension_module
 from test_undo import assert_undo_and_redo, button
 
-materials = importlib.import_module(f"{PACKAGE}.addon.materials")
-bp_spec = importlib.import_module(f"{PACKAGE}.node_groups.blinn_phong")
+materials = extension_module("addon.scene.materials")
+bp_spec = extension_module("node_groups.blinn_phong")
 
 TEXELS = np.array([  # 4 x 4 linear colours, row 0 at the top of the image as the camera sees it
     [(0.9, 0.1, 0.1), (0.1, 0.8, 0.2), (0.2, 0.3, 0.9), (0.9, 0.9, 0.1)],
@@ -257,7 +256,7 @@ def test_undo_of_a_textured_convert(api, scene):
 
 
 def test_the_buttons_preferences_give_the_options_and_what_the_material_does_not_say(scene):
-    prefs = importlib.import_module(f"{PACKAGE}.addon.preferences").get(bpy.context)
+    prefs = extension_module("addon.ui.preferences").get(bpy.context)
     material, *_ = single_shader("ShaderNodeBsdfDiffuse", Color=(0.2, 0.5, 0.7, 1.0))
     plane = helpers.add_plane(scene, material, name="Cube")
     prefs.diffuse, prefs.ambient_light, prefs.normalize = (0.9, 0.9, 0.9), (0.5, 0.6, 0.7), True

@@ -1,17 +1,16 @@
 """api.cvd_sheet: one labelled panel per deficiency, equal to what the colour pass renders,
 and the scene's own pass (or none) put back."""
 
-import importlib
 
 import numpy as np
 import pytest
 
 import bad_input
 import helpers
-from conftest import PACKAGE
+from conftest import extension_module
 
-sheet = importlib.import_module(f"{PACKAGE}.addon.sheet")
-batch = importlib.import_module(f"{PACKAGE}.addon.batch")
+sheet = extension_module("addon.maths.sheet")
+png_io = extension_module("addon.maths.png_io")
 
 SIZE = (40, 24)
 
@@ -41,7 +40,7 @@ def test_panels_equal_the_pass_and_the_scene_is_restored(api, scene, tmp_path):
     path = api.cvd_sheet(scene, str(tmp_path / "cvd.png"), deficiencies=deficiencies)
     assert helpers.dump_compositing(scene) == before
     assert (helpers.dump_rna(scene.render.image_settings), scene.render.filepath) == render_settings
-    image = batch.load_png(path)
+    image = png_io.read_png(path)
     labels = [["Normal vision"], ["Protanopia", "VIENOT1999"], ["Deuteranopia", "VIENOT1999"],
               ["Tritanopia", "BRETTEL1997"]]
     _, _, tiles, texts = sheet.layout(SIZE, labels, columns=4)

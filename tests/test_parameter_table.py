@@ -5,7 +5,6 @@ nothing; the panels draw each row with its label; the colour pass properties and
 preferences hold the rows they should, with the table's items and defaults; the presets
 the UI saves store every row that is not excluded."""
 
-import importlib
 import types
 
 import bpy
@@ -13,16 +12,16 @@ import pytest
 
 import bad_input
 import helpers
-from conftest import PACKAGE
+from extension_loader import extension_module
 
-parameter = importlib.import_module(f"{PACKAGE}.addon.params.parameter")
-material_params = importlib.import_module(f"{PACKAGE}.addon.params.material")
-pass_params = importlib.import_module(f"{PACKAGE}.addon.params.color_pass")
-materials = importlib.import_module(f"{PACKAGE}.addon.materials")
-color_pass = importlib.import_module(f"{PACKAGE}.addon.color_pass")
-panels = importlib.import_module(f"{PACKAGE}.addon.panels")
-operators = importlib.import_module(f"{PACKAGE}.addon.operators")
-preferences = importlib.import_module(f"{PACKAGE}.addon.preferences")
+parameter = extension_module("addon.params.parameter")
+material_params = extension_module("addon.params.material")
+pass_params = extension_module("addon.params.color_pass")
+materials = extension_module("addon.scene.materials")
+color_pass = extension_module("addon.scene.color_pass")
+panels = extension_module("addon.ui.panels")
+operators = extension_module("addon.ui.operators")
+preferences = extension_module("addon.ui.preferences")
 
 MATERIAL_ROWS = material_params.MATERIAL
 PASS_ROWS = pass_params.COLOR_PASS

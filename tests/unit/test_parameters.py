@@ -3,23 +3,17 @@ consistent, its check refuses a bad value with the README's ``name=repr(value): 
 message, and the bpy-free consumers know every row: the batch axes and their help, and the
 bundled material presets. tests/test_parameter_table.py checks the Blender consumers."""
 
-import importlib
 import pathlib
 import re
 
 import pytest
 
 import bad_input
-from conftest import PACKAGE
+from shading_lab.addon.batch import arguments, grid
+from shading_lab.addon.maths import cvd, srgb
+from shading_lab.addon.params import color_pass, material, parameter
 
-parameter = importlib.import_module(f"{PACKAGE}.addon.params.parameter")
-material = importlib.import_module(f"{PACKAGE}.addon.params.material")
-color_pass = importlib.import_module(f"{PACKAGE}.addon.params.color_pass")
-batch = importlib.import_module(f"{PACKAGE}.addon.batch")
-cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
-srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
-
-PRESETS = pathlib.Path(__file__).resolve().parents[2] / "addon" / "presets" / "shading_lab" / "material"
+PRESETS = pathlib.Path(__file__).resolve().parents[2] / "addon" / "ui" / "presets" / "shading_lab" / "material"
 MATERIAL_ROWS = material.MATERIAL
 PASS_ROWS = color_pass.COLOR_PASS
 ALL_ROWS = MATERIAL_ROWS + PASS_ROWS
@@ -125,22 +119,22 @@ def test_an_unknown_keyword_is_a_type_error_listing_the_keywords():
 
 @pytest.mark.parametrize("row", ALL_ROWS, ids=ids(ALL_ROWS))
 def test_the_batch_knows_every_row_as_an_axis_with_its_help(row):
-    axes = batch.MATERIAL_AXES if row in MATERIAL_ROWS else batch.PASS_AXES
+    axes = grid.MATERIAL_AXES if row in MATERIAL_ROWS else grid.PASS_AXES
     assert axes[row.keyword][1] == row.help
-    help_text = batch.build_parser()[1].format_help()  # what `render --help` prints
+    help_text = arguments.build_parser()[1].format_help()  # what `render --help` prints
     assert re.search(rf"^ +{row.keyword} +{re.escape(row.help)}$", help_text, re.MULTILINE), help_text
     others = [(value,) if row.kind == parameter.TERMS else value for value in row.allowed]
     values = [row.default] + [value for value in others if value != row.default][:1]
-    [(key, parsed)] = batch.parse_axes([f"{row.keyword}={','.join(token(row, value) for value in values)}"], None)
+    [(key, parsed)] = grid.parse_axes([f"{row.keyword}={','.join(token(row, value) for value in values)}"], None)
     assert key == row.keyword
     for (_, value), expected in zip(parsed, values):
         assert row.check(value) == row.check(expected)
 
 
 def test_the_batch_axes_are_the_table_and_the_frame():
-    assert list(batch.MATERIAL_AXES) == ids(MATERIAL_ROWS)
-    assert list(batch.PASS_AXES) == ids(PASS_ROWS)
-    assert set(batch.AXES) == set(ids(ALL_ROWS)) | {"frame"}
+    assert list(grid.MATERIAL_AXES) == ids(MATERIAL_ROWS)
+    assert list(grid.PASS_AXES) == ids(PASS_ROWS)
+    assert set(grid.AXES) == set(ids(ALL_ROWS)) | {"frame"}
 
 
 def _preset_sockets(path):

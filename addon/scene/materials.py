@@ -13,11 +13,12 @@ import json
 
 import bpy
 
-from . import compat, lights
+from .. import compat
+from . import lights
 from . import convert as conversion
-from .maths import checks
-from .params import material as material_params
-from ..node_groups import blinn_phong as bp_spec
+from ..maths import checks
+from ..params import material as material_params
+from ...node_groups import blinn_phong as bp_spec
 
 def group_node(material):
     """The material's Blinn-Phong group node, or None."""
@@ -39,6 +40,16 @@ def apply(node, values: dict):
 def apply_with_defaults(node, values: dict):
     """A new group node: the API's defaults, then values."""
     apply(node, material_params.socket_values(**material_params.DEFAULTS) | values)
+
+
+def update(material, keywords: dict):
+    """Change blinn_phong_material's keywords (except name and scene) on a Blinn-Phong material."""
+    checks.editable(material, "material")
+    node = group_node(material)
+    if node is None:
+        raise ValueError(f"material={material.name!r} has no Shading Lab Blinn-Phong node: "
+                         "make it with blinn_phong_material or convert_material")
+    apply(node, material_params.socket_values(**keywords))
 
 
 def new_material(name: str, scene, values: dict):

@@ -12,9 +12,10 @@ show the preferences' defaults and the setters do nothing (the panel hides them 
 import bpy
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, PointerProperty
 
-from . import color_pass, preferences
-from .params import color_pass as pass_params
-from .params import parameter
+from ..scene import color_pass
+from . import preferences
+from ..params import color_pass as pass_params
+from ..params import parameter
 
 LAST_ERROR = {}
 """Scene name -> why the last change from the UI was refused (shown in the panel)."""

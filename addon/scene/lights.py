@@ -8,9 +8,10 @@ time and before each render.
 
 import bpy
 
-from ..node_groups import builder
-from ..node_groups import blinn_phong as bp_spec
-from ..node_groups import srgb as srgb_spec
+from ..maths import checks
+from ...node_groups import builder
+from ...node_groups import blinn_phong as bp_spec
+from ...node_groups import srgb as srgb_spec
 from .groups import build_for_scene, is_current, kept_name, scene_tree
 from .maths import checks
 
@@ -111,6 +112,17 @@ def ensure_classic_properties(light_data):
     missing = [key for key, prop in bp_spec.CLASSIC_KEYS.items() if prop not in light_data]
     for key in missing:
         set_classic_property(light_data, key, bp_spec.CLASSIC_DEFAULTS[key])
+
+
+def set_classic_light(light_object, *, intensity, constant, linear, quadratic):
+    """api.set_classic_light: check the four values, then store them on the light's datablock."""
+    data = light_data(light_object)
+    values = {
+        "intensity": checks.real(intensity, "intensity", minimum=0.0),
+        **checks.attenuation(constant=constant, linear=linear, quadratic=quadratic),
+    }
+    for key, value in values.items():
+        set_classic_property(data, key, value)
 
 
 def set_classic_property(light_data, key, value):

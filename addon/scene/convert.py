@@ -8,8 +8,8 @@ product; it is marked like the other added nodes, so Switch Back removes it with
 user's own nodes, links and values are only read, never changed.
 """
 
-from .maths import material_conversion as mapping
-from ..node_groups import blinn_phong as bp_spec
+from ..maths import material_conversion as mapping
+from ...node_groups import blinn_phong as bp_spec
 
 SHADERS = ("BSDF_PRINCIPLED", "BSDF_DIFFUSE", "BSDF_GLOSSY", "EMISSION")
 """The node types (Node.type; Glossy's bl_idname is ShaderNodeBsdfAnisotropic since 4.0) Convert

@@ -4,7 +4,7 @@
 import bpy
 
 from . import lights
-from .maths import spectral
+from ..maths import spectral
 
 
 def set_light_color(light_object, *, illuminant=None, temperature=None, spd_csv=None,

@@ -7,12 +7,12 @@ make (New Blinn-Phong Material, Convert to Blinn-Phong, Add Color Pass).
 import bpy
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, FloatVectorProperty, IntProperty
 
-from . import color_pass
-from .params import color_pass as pass_params
-from .params import material as material_params
-from .params import parameter
+from ..scene import color_pass
+from ..params import color_pass as pass_params
+from ..params import material as material_params
+from ..params import parameter
 
-ADDON_PACKAGE = __package__.rpartition(".")[0]
+ADDON_PACKAGE = __package__.rsplit(".", 2)[0]
 """The extension's package (``bl_ext.<repo>.shading_lab``): the preferences' bl_idname."""
 
 NEW_MATERIALS = tuple(row for row in material_params.MATERIAL if row.preference)
