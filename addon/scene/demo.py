@@ -8,6 +8,7 @@ import bmesh
 import bpy
 
 from . import lights, materials
+from ..params import material as material_params
 
 SPHERES = (  # name, location, diffuse kd, specular ks, shininess p
     ("Red Plastic", (-2.2, 0.0, 1.0), (0.8, 0.08, 0.05), (0.6, 0.6, 0.6), 64.0),
@@ -32,7 +33,7 @@ def _mesh_object(scene, name, build, material, location=(0.0, 0.0, 0.0)):
 
 
 def _material(name, scene, **keywords):
-    return materials.new_material(name, scene, materials.socket_values(**keywords))
+    return materials.new_material(name, scene, material_params.socket_values(**keywords))
 
 
 def _light(scene, kind, name, location, rotation, color, **settings):

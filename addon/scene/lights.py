@@ -13,7 +13,6 @@ from ...node_groups import builder
 from ...node_groups import blinn_phong as bp_spec
 from ...node_groups import srgb as srgb_spec
 from .groups import build_for_scene, is_current, kept_name, scene_tree
-from .maths import checks
 
 STATIC_SPECS = (srgb_spec.ENCODE, srgb_spec.DECODE, bp_spec.LIGHT)
 
