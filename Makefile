@@ -1,18 +1,21 @@
 # Shading Lab's two commands (see README):
 #   make figures   renders the example figures into out/
-#   make test      runs the whole suite on Blender 4.5.17, 5.0.1 and 5.2.x
+#   make test      runs the bpy-free tests on plain CPython, then the suite on Blender 4.5.17, 5.0.1 and 5.2.x
 # Both set up whatever is missing first, and are safe to re-run. While developing:
 #   make test-5.0 TESTS="tests/test_blinn_phong.py -k sun"     (also test-4.5, test-5.2)
+#   make test-plain                                            (tests/maths, tests/unit: no Blender)
 
 SHELL := /bin/bash
 PYTHON ?= python3
-TESTS ?= tests
+# Bpy-free tests: plain CPython in .venv-plain (requirements-plain.txt), once; the Blender runs skip them.
+PLAIN_TESTS := tests/maths tests/unit
+TESTS ?= tests $(addprefix --ignore=,$(PLAIN_TESTS))
 PYTEST_ARGS ?= -q -ra
 COLOUR_WHEEL := wheels/colour_science-0.4.7-py3-none-any.whl
 SID_ROOT ?= /opt/sid
 SID_SITE := $(SID_ROOT)/opt/site
 
-.PHONY: figures test test-4.5 test-5.0 test-5.2 setup build clean-out sid system-packages
+.PHONY: figures test test-plain test-4.5 test-5.0 test-5.2 setup build clean-out sid system-packages
 
 # bpy links X11 and GL libraries; EEVEE renders headless through EGL and Mesa llvmpipe.
 SYSTEM_PACKAGES := libx11-6 libxrender1 libxfixes3 libxi6 libxext6 libxkbcommon0 libsm6 libice6 libgl1 \
@@ -21,15 +24,17 @@ SYSTEM_PACKAGES := libx11-6 libxrender1 libxfixes3 libxi6 libxext6 libxkbcommon0
 figures: system-packages .venv/.ready
 	.venv/bin/python examples/lecture_figures.py --out out
 
-test: system-packages .venv/.ready .venv-4.5/.ready sid $(SID_SITE)/.ready
+test: .venv-plain/.ready system-packages .venv/.ready .venv-4.5/.ready sid $(SID_SITE)/.ready
 	@status=0; \
+	echo "=== plain CPython (no Blender) ==="; \
+	$(MAKE) --no-print-directory test-plain || status=1; \
 	for version in 4.5 5.0 5.2; do \
 	  echo "=== Blender $$version ==="; \
 	  $(MAKE) --no-print-directory test-$$version || status=1; \
 	done; \
 	exit $$status
 
-setup: system-packages .venv/.ready .venv-4.5/.ready sid $(SID_SITE)/.ready
+setup: .venv-plain/.ready system-packages .venv/.ready .venv-4.5/.ready sid $(SID_SITE)/.ready
 
 system-packages:
 	@missing=$$(for p in $(SYSTEM_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
@@ -53,6 +58,12 @@ $(COLOUR_WHEEL):
 	.venv-4.5/bin/pip install --quiet bpy==4.5.17 -r requirements-dev.txt
 	touch $@
 
+# Plain CPython for the bpy-free tests; --no-deps: requirements-plain.txt pins every package (it says why).
+.venv-plain/.ready: requirements-plain.txt
+	$(PYTHON) -m venv .venv-plain
+	.venv-plain/bin/pip install --quiet --no-deps -r requirements-plain.txt
+	touch $@
+
 # Debian sid chroot with Blender 5.2 (the script returns at once when it is ready).
 sid:
 	@SID_ROOT=$(SID_ROOT) bash .ci/setup-blender-5.2.sh
@@ -63,6 +74,9 @@ $(SID_SITE)/.ready: .venv/.ready | sid
 	mkdir -p $(SID_SITE)
 	.venv/bin/pip install --quiet --no-deps --target $(SID_SITE) daltonlens==0.1.5 PyOpenGL==4.0.0
 	touch $@
+
+test-plain: .venv-plain/.ready
+	.venv-plain/bin/python -m pytest $(PYTEST_ARGS) $(wildcard $(PLAIN_TESTS))
 
 test-4.5: system-packages .venv-4.5/.ready
 	.venv-4.5/bin/python -m pytest $(PYTEST_ARGS) $(TESTS)

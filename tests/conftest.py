@@ -1,38 +1,49 @@
 """Test set-up shared by the whole suite.
 
-Blender is either the bpy module (the venvs: 4.5.17, 5.0.1) or a Blender binary running
-tests/run_in_blender.py (5.2). The extension is loaded from this checkout the way Blender
-loads extensions: a temporary local extension repository holds a link to the checkout, and
-the add-on is enabled as ``bl_ext.shading_lab_dev.shading_lab``.
+tests/maths and tests/unit need no Blender: they import this checkout as the package
+``shading_lab`` (checkout_package.py) and run on plain CPython (``make test-plain``). Every
+other test file runs in Blender: before pytest imports the first of them, blender_session.py
+starts Blender and enables the extension from the checkout as
+``bl_ext.shading_lab_dev.shading_lab`` (PACKAGE).
 """
 
 import importlib
-import os
+import pathlib
 import sys
 
-from scratch import scratch_dir
+import pytest
 
-# Isolate the Blender user profile before bpy starts (the binary gets it from the runner).
-if "BLENDER_USER_RESOURCES" not in os.environ:
-    os.environ["BLENDER_USER_RESOURCES"] = scratch_dir("shading-lab-user-")
+import blender_session
+import checkout_package
+from extension_loader import PACKAGE  # noqa: F401  (tests import it from here)
 
-import bpy  # noqa: E402
-import pytest  # noqa: E402
+TESTS = pathlib.Path(__file__).resolve().parent
+BPY_FREE_FOLDERS = (TESTS / "maths", TESTS / "unit")
 
-import extension_loader  # noqa: E402
-from extension_loader import PACKAGE  # noqa: E402,F401  (tests import it from here)
-
-extension_loader.add_checkout_repository()
-extension_loader.enable()
+checkout_package.put_on_path()
 
 
-def pytest_report_header(config):
-    return [f"Blender {bpy.app.version_string} ({'bpy module' if bpy.app.binary_path == '' else bpy.app.binary_path}), "
-            f"Python {sys.version.split()[0]}, extension {PACKAGE} from {extension_loader.ROOT}"]
+def needs_blender(path) -> bool:
+    return not any(pathlib.Path(path).resolve().is_relative_to(folder) for folder in BPY_FREE_FOLDERS)
+
+
+def pytest_collectstart(collector):
+    # Before the module is imported: Blender test modules import bpy and the enabled extension.
+    if isinstance(collector, pytest.Module) and needs_blender(collector.path):
+        blender_session.start()
 
 
 def pytest_terminal_summary(terminalreporter):
-    terminalreporter.write_line(f"Shading Lab tests ran on Blender {bpy.app.version_string}")
+    python = f"Python {sys.version.split()[0]}"
+    if blender_session.started():
+        import bpy
+
+        where = "bpy module" if bpy.app.binary_path == "" else bpy.app.binary_path
+        terminalreporter.write_line(f"Shading Lab tests ran on Blender {bpy.app.version_string} ({where}), {python}, "
+                                    f"extension {PACKAGE} from {checkout_package.ROOT}")
+    else:
+        terminalreporter.write_line(f"Shading Lab tests ran without Blender, {python}, package "
+                                    f"{checkout_package.NAME} from {checkout_package.ROOT}")
 
 
 @pytest.fixture(scope="session")
@@ -49,5 +60,7 @@ def api():
 @pytest.fixture
 def scene():
     """A clean, empty factory scene (add-ons stay enabled)."""
+    import bpy
+
     bpy.ops.wm.read_homefile(use_factory_startup=True, use_empty=True)
     return bpy.context.scene

@@ -1,12 +1,10 @@
 """Reference data shared by the CVD tests: the test colours and DaltonLens 0.1.5's output."""
 
-import importlib
 
 import numpy as np
 
-from conftest import PACKAGE
 
-srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
+from shading_lab.addon.maths import srgb
 
 TOLERANCE_CODES_VIENOT_VS_DALTONLENS = 2
 TOLERANCE_CODES_BRETTEL_VS_DALTONLENS = 2

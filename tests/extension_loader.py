@@ -1,10 +1,9 @@
 """Load the extension from this checkout the way Blender loads extensions: a temporary local
-extension repository holds a link to the checkout, and the add-on is enabled from it."""
+extension repository holds a link to the checkout, and the add-on is enabled from it. Importing
+this module does not start Blender (PACKAGE is the name the tests import)."""
 
 import pathlib
 import sys
-
-import bpy
 
 from scratch import scratch_dir
 
@@ -14,6 +13,8 @@ PACKAGE = f"bl_ext.{REPO_MODULE}.shading_lab"
 
 
 def add_checkout_repository():
+    import bpy
+
     repo_dir = pathlib.Path(scratch_dir("shading-lab-repo-"))
     (repo_dir / "shading_lab").symlink_to(ROOT, target_is_directory=True)
     bpy.context.preferences.extensions.repos.new(
@@ -21,6 +22,8 @@ def add_checkout_repository():
 
 
 def enable():
+    import bpy
+
     result = bpy.ops.preferences.addon_enable(module=PACKAGE)
     if result != {"FINISHED"} or PACKAGE not in sys.modules:
         raise RuntimeError(f"could not enable {PACKAGE} from {ROOT}")
@@ -28,4 +31,6 @@ def enable():
 
 
 def disable():
+    import bpy
+
     bpy.ops.preferences.addon_disable(module=PACKAGE)

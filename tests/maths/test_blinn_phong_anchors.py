@@ -13,9 +13,8 @@ import math
 import numpy as np
 import pytest
 
-from maths_module import load
 
-bp = load("blinn_phong")
+from shading_lab.addon.maths import blinn_phong as bp
 
 # Closed-form values in float64: the largest difference measured is 1.8e-15.
 TOLERANCE_FLOAT64 = 1e-12

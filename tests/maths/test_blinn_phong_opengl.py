@@ -32,9 +32,7 @@ finally:
     else:
         os.environ["PYOPENGL_PLATFORM"] = _platform
 
-from maths_module import load  # noqa: E402
-
-bp = load("blinn_phong")
+from shading_lab.addon.maths import blinn_phong as bp  # noqa: E402
 
 # Mesa lights in float32: n.h carries a relative error of about 2^-24, which (n.h)^p multiplies
 # by p, i.e. up to 7.6e-6 of the highlight at p = 128. Measured largest difference: 2.2e-6

@@ -1,17 +1,13 @@
 """Tests for addon/maths/chromaticity.py (bpy-free): the CIE 1931 xy diagram and its rasteriser."""
 
 import dataclasses
-import importlib
 
 import numpy as np
 import pytest
 
 import bad_input
-from conftest import PACKAGE
 
-chromaticity = importlib.import_module(f"{PACKAGE}.addon.maths.chromaticity")
-srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
-colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+from shading_lab.addon.maths import chromaticity, srgb, colour_science
 
 TOLERANCE_EXACT = 1e-12
 TOLERANCE_MATRIX_4_DECIMALS = 5e-5

@@ -8,20 +8,13 @@ their data: the Machado table, the CMFS, the illuminants).
 - Planck's law from the CODATA constants, and Wien's displacement law.
 """
 
-import importlib
 import math
 
 import numpy as np
 import pytest
 
-from conftest import PACKAGE
-from maths_module import load
 
-srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
-cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
-spectral = importlib.import_module(f"{PACKAGE}.addon.maths.spectral")
-chromaticity = importlib.import_module(f"{PACKAGE}.addon.maths.chromaticity")
-blinn_phong = load("blinn_phong")
+from shading_lab.addon.maths import srgb, cvd, spectral, chromaticity, blinn_phong
 
 # Formulas evaluated in float64 in the test: measured difference 0.
 TOLERANCE_FLOAT64_POINT = 1e-15

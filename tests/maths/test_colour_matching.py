@@ -1,20 +1,15 @@
 """Tests for addon/maths/colour_matching.py and closest_light.py (bpy-free): the colour matching
 experiment, the CIE RGB matrix, cone fundamentals and the lecture's incandescent light."""
 
-import importlib
 import math
 
 import numpy as np
 import pytest
 
 import bad_input
-from conftest import PACKAGE
 
-matching = importlib.import_module(f"{PACKAGE}.addon.maths.colour_matching")
-closest_light = importlib.import_module(f"{PACKAGE}.addon.maths.closest_light")
-chromaticity = importlib.import_module(f"{PACKAGE}.addon.maths.chromaticity")
-cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
-colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+from shading_lab.addon.maths import colour_matching as matching
+from shading_lab.addon.maths import closest_light, chromaticity, cvd, colour_science
 
 # The primaries' mix against the test light's XYZ from colour-science's CMFs: measured 2.7e-15
 # (every whole nm, 360 - 830) and 1.6e-11 on sums near 1e4 (spectra, unit power at 1 nm).

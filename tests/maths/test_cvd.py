@@ -12,13 +12,10 @@ import numpy as np
 import pytest
 
 import bad_input
-from conftest import PACKAGE
 from cvd_reference import (BRETTEL_VS_DALTONLENS_0_1_5, CODES, LINEAR, TOLERANCE_CODES_BRETTEL_VS_DALTONLENS,
                            TOLERANCE_CODES_VIENOT_VS_DALTONLENS, daltonlens_linear)
 
-cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
-srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
-colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+from shading_lab.addon.maths import cvd, srgb, colour_science
 
 TOLERANCE_LINEAR_BRETTEL_VS_DALTONLENS_0_1_5 = 0.012
 TOLERANCE_CHECK_VALUE = 5e-6  # check values printed with 5 decimals

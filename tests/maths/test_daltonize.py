@@ -1,18 +1,14 @@
 """Tests for addon/maths/daltonize.py (bpy-free): the published matrices, the correction against a
 numpy reference written here from Fidaner, Lin & Ozguven's (2005) definition, greys unchanged."""
 
-import importlib
 
 import numpy as np
 import pytest
 
 import bad_input
 import legibility_cases as cases
-from conftest import PACKAGE
 
-daltonize = importlib.import_module(f"{PACKAGE}.addon.maths.daltonize")
-legibility = importlib.import_module(f"{PACKAGE}.addon.maths.legibility")
-cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
+from shading_lab.addon.maths import daltonize, legibility, cvd
 
 # Fidaner et al.'s MATLAB (doc/conv_img.m of joergdietrich/daltonize): err2mod = [0 0 0; .7 1 0; .7 0 1].
 PUBLISHED_ERR2MOD = np.array([[0, 0, 0], [0.7, 1, 0], [0.7, 0, 1]])

@@ -1,7 +1,6 @@
 """Tests for addon/maths/legibility.py (bpy-free): region statistics, CIEDE2000 and the WCAG 2
 contrast ratio under each deficiency, the confusability verdicts and the report."""
 
-import importlib
 import itertools
 import json
 
@@ -10,12 +9,8 @@ import pytest
 
 import bad_input
 import legibility_cases as cases
-from conftest import PACKAGE
 
-legibility = importlib.import_module(f"{PACKAGE}.addon.maths.legibility")
-regions = importlib.import_module(f"{PACKAGE}.addon.maths.regions")
-cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
-colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+from shading_lab.addon.maths import legibility, regions, cvd, colour_science
 
 # The issue's bound; measured: 7.1e-14 (colour-science's own sRGB path to the same CIELAB).
 TOLERANCE_CIEDE2000_VS_COLOUR_SCIENCE = 1e-3
@@ -96,7 +91,7 @@ def test_contrast_ratio_matches_published_wcag_pairs(foreground, background, pub
 
 
 def test_wcag_and_iec_linearisations_agree_on_every_8_bit_code():
-    srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
+    from shading_lab.addon.maths import srgb
     codes = np.arange(256)
     between = (codes / 255 > 0.03928) & (codes / 255 <= 0.04045)
     assert not between.any()

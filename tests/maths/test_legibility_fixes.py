@@ -2,19 +2,16 @@
 what its stage says, makes the check pass, and is the smallest change of its stage within a
 stated tolerance of a brute-force search on a CIELAB grid written here."""
 
-import importlib
 
 import numpy as np
 import pytest
 
 import bad_input
 import legibility_cases as cases
-from conftest import PACKAGE
 
-legibility = importlib.import_module(f"{PACKAGE}.addon.maths.legibility")
-fixes = importlib.import_module(f"{PACKAGE}.addon.maths.legibility_fixes")
-cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
-colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+from shading_lab.addon.maths import legibility
+from shading_lab.addon.maths import legibility_fixes as fixes
+from shading_lab.addon.maths import cvd, colour_science
 
 VISIONS = ("NORMAL", "PROTAN", "DEUTAN", "TRITAN")
 # Brute-force grid steps: L* in the lightness stage, L* and C*ab in the chroma stage.

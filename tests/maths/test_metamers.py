@@ -1,16 +1,13 @@
 """Tests for addon/maths/metamers.py (bpy-free): metamers, checked with colour-science."""
 
-import importlib
 
 import numpy as np
 import pytest
 
 import bad_input
-from conftest import PACKAGE
 from reflectance_reference import OHTA, colour_reflectance_xyz, colour_spectrum, patch
 
-metamers = importlib.import_module(f"{PACKAGE}.addon.maths.metamers")
-colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+from shading_lab.addon.maths import metamers, colour_science
 
 # Same XYZ under the reference illuminant, relative, colour-science's integration of each:
 # measured at most 2.8e-15 (BLACK) and 2.7e-15 (OTSU2018).

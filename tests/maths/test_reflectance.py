@@ -1,18 +1,14 @@
 """Tests for addon/maths/reflectance.py (bpy-free): reflectance colours against colour-science."""
 
-import importlib
 import math
 
 import numpy as np
 import pytest
 
 import bad_input
-from conftest import PACKAGE
 from reflectance_reference import OHTA, colour_reflectance_xyz, colour_spectrum, patch
 
-reflectance = importlib.import_module(f"{PACKAGE}.addon.maths.reflectance")
-spectral = importlib.import_module(f"{PACKAGE}.addon.maths.spectral")
-colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+from shading_lab.addon.maths import reflectance, spectral, colour_science
 
 # Against colour-science's integration of the same product at 1 nm: the same sums, measured at
 # most 1.1e-15 (XYZ) and 6.7e-15 (kd), every patch and illuminant below.

@@ -1,6 +1,5 @@
 """Tests for addon/maths/spectral.py (bpy-free): spectral light colours against colour-science."""
 
-import importlib
 import math
 import warnings
 
@@ -8,11 +7,8 @@ import numpy as np
 import pytest
 
 import bad_input
-from conftest import PACKAGE
 
-spectral = importlib.import_module(f"{PACKAGE}.addon.maths.spectral")
-srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
-colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+from shading_lab.addon.maths import spectral, srgb, colour_science
 
 # Against colour-science's sum of the same spectrum at 1 nm: the same arithmetic, measured at
 # most 2.3e-16 (XYZ and light colours, every illuminant, blackbody and grid_spectra case).

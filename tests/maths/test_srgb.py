@@ -1,16 +1,13 @@
 """Tests for :mod:`shading_lab.addon.maths.srgb` (bpy-free)."""
 
 
-import importlib
 
 import numpy as np
 import pytest
 
 import bad_input
-from conftest import PACKAGE
 
-srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
-colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+from shading_lab.addon.maths import srgb, colour_science
 
 TOLERANCE_CCTF = 1e-12
 TOLERANCE_ROUND_TRIP = 1e-12
