@@ -28,7 +28,8 @@ def encode(g, color):
 
 
 def decode(g, color):
-    """v / 12.92 for v <= 0.04045, else ((v + 0.055) / 1.055)^2.4 (negative v clipped to 0)."""
+    """v / 12.92 for v <= 0.040449936 (srgb_math.SRGB_ENCODED_THRESHOLD), else ((v + 0.055) / 1.055)^2.4
+    (negative v clipped to 0)."""
     v = g.vmath("MAXIMUM", color, _ZERO)
     low = g.vmath("SCALE", v, scale=1.0 / srgb_math.SRGB_LINEAR_SLOPE)
     shifted = g.vmath(

@@ -19,6 +19,8 @@ import dataclasses
 
 import numpy as np
 
+from .srgb import srgb_decode, srgb_encode
+
 # Physical units: what kd I n.l needs for I so that it equals Cycles' Diffuse BSDF (colour kd,
 # which reflects kd E / pi for irradiance E): a sun of strength S gives E = S cos, a point
 # light of power P radiates P / (4 pi) per steradian, so E = P cos / (4 pi d^2).
@@ -72,14 +74,9 @@ class Options:
     camera_axis: tuple = (0.0, 0.0, 1.0)  # the camera's local +Z, for the INFINITE viewer
 
 
-def srgb_encode(c):
-    c = np.maximum(np.asarray(c, dtype=np.float64), 0.0)
-    return np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055)
-
-
-def srgb_decode(v):
-    v = np.maximum(np.asarray(v, dtype=np.float64), 0.0)
-    return np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4)
+def _encode(c):
+    """sRGB-encode a colour as the node group does (node_groups/srgb.py): negatives clip to 0 first."""
+    return srgb_encode(np.maximum(np.asarray(c, dtype=np.float64), 0.0))
 
 
 def _unit(v):
@@ -133,7 +130,7 @@ def shade(position, normal, incoming, backfacing, lights, material: Material, op
     the material emits it), each (..., 3). normal is the normal as the renderer's shading sees
     it (facing the viewer on back faces); incoming points from the surface toward the viewer."""
     gamma = options.shading_space == "GAMMA"
-    encode = srgb_encode if gamma else (lambda c: np.asarray(c, dtype=np.float64))
+    encode = _encode if gamma else (lambda c: np.asarray(c, dtype=np.float64))
     n = _unit(normal)
     if not options.two_sided:
         n = np.where(np.asarray(backfacing)[..., None] > 0.5, -n, n)

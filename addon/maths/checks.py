@@ -89,3 +89,11 @@ def editable(datablock, name: str):
         raise ValueError(f"{name}={datablock.name!r} is linked from library {library.filepath!r}: "
                          "make it local first")
     return datablock
+
+
+def check_last_axis(array: np.ndarray, name: str, size: int) -> None:
+    """Refuse an array whose last axis is not of ``size`` (or that has none)."""
+    if array.ndim == 0 or array.shape[-1] != size:
+        raise ValueError(
+            f"{name} has shape {array.shape}: expected shape (..., {size})"
+        )

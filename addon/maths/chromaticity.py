@@ -44,18 +44,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from .checks import as_float_array, choice
-from .spectral import XYZ_TO_LINEAR_SRGB, cmfs_cie1931
+from .spectral import cmfs_cie1931
 from .srgb import srgb_decode, srgb_encode
+from .srgb_colour_space import D65_WHITE_XY, LINEAR_SRGB_TO_XYZ, SRGB_PRIMARIES_XY, XYZ_TO_LINEAR_SRGB, xyz_from_xy
 
 __all__ = [
     "COLOR_SPACES",
     "TRANSFERS",
     "CIE_RGB_TO_XYZ",
     "CIE_RGB_PRIMARY_WAVELENGTHS",
-    "XYZ_TO_LINEAR_SRGB",
-    "LINEAR_SRGB_TO_XYZ",
-    "SRGB_PRIMARIES_XY",
-    "D65_WHITE_XY",
     "COLORS",
     "FILL_BRIGHTNESS",
     "Frame",
@@ -86,11 +83,6 @@ CIE_RGB_TO_XYZ = np.array([
     [0.00000, 0.01000, 0.99000],
 ])
 CIE_RGB_PRIMARY_WAVELENGTHS = (700.0, 546.1, 435.8)
-
-LINEAR_SRGB_TO_XYZ = np.linalg.inv(XYZ_TO_LINEAR_SRGB)
-
-SRGB_PRIMARIES_XY = np.array([[0.64, 0.33], [0.30, 0.60], [0.15, 0.06]])
-D65_WHITE_XY = np.array([0.3127, 0.3290])
 
 # Display-encoded RGBA colours of the diagram's parts.
 COLORS = {
@@ -371,9 +363,7 @@ def locus_fill(frame: Frame, mask, brightness: float = FILL_BRIGHTNESS) -> np.nd
     ``brightness`` and sRGB-encoded. Pixels outside the mask are 0.
     """
 
-    xy = frame.pixel_centres_xy()[mask]
-    x, y = xy[:, 0], xy[:, 1]
-    xyz = np.stack([x / y, np.ones_like(x), (1 - x - y) / y], axis=-1)
+    xyz = xyz_from_xy(frame.pixel_centres_xy()[mask])
     rgb = np.maximum(xyz @ XYZ_TO_LINEAR_SRGB.T, 0.0)
     rgb = rgb / np.maximum(rgb.max(axis=-1, keepdims=True), 1e-12) * brightness
     fill = np.zeros((frame.height, frame.width, 3))

@@ -43,9 +43,10 @@ from typing import NamedTuple
 import numpy as np
 
 from .checks import describe
-from .spectral import (XYZ_TO_LINEAR_SRGB, blackbody_spectrum, emitter_xyz, illuminant_names,
+from .spectral import (blackbody_spectrum, emitter_xyz, illuminant_names,
                        illuminant_spectrum)
 from .srgb import srgb_decode
+from .srgb_colour_space import XYZ_TO_LINEAR_SRGB
 
 __all__ = [
     "LECTURE_INCANDESCENT",

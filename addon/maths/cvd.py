@@ -12,12 +12,9 @@ Simulates colour-vision deficiencies on *linear* sRGB / Rec.709 values
 -   :func:`achromat_matrix`: achromatopsia as Rec.709 luminance.
 -   :func:`resolve_method`, :func:`simulate_linear`, :func:`simulate_srgb8`.
 
-The LMS model is *DaltonLens*'s default, ``LMSModel_sRGB_SmithPokorny75``, as
-fixed after its PyPI release 0.1.5 (commit 8903697): the *Smith & Pokorny
-(1975)* cone fundamentals, a matrix on *Judd-Vos* corrected XYZ, applied to the
-sRGB primaries and D65 white moved to *Judd-Vos* chromaticities with
-*Vos (1978)*, as *Viénot et al. (1999)* do. Only numpy is imported at module
-import time; colour-science is imported lazily by the *Brettel* and *Machado*
+The LMS model is :mod:`.cone_model`'s (*DaltonLens*'s default, *Smith &
+Pokorny (1975)* on *Judd-Vos* XYZ). Only numpy is imported at module import
+time; colour-science is imported lazily by the *Brettel* and *Machado*
 functions.
 
 References
@@ -32,13 +29,6 @@ References
     A. F. (2009). A Physiologically-based Model for Simulation of Color Vision
     Deficiency. IEEE Transactions on Visualization and Computer Graphics,
     15(6), 1291-1298.
--   :cite:`Smith1975` : Smith, V. C., & Pokorny, J. (1975). Spectral
-    sensitivity of the foveal cone photopigments between 400 and 500 nm.
-    Vision Research, 15(2), 161-171.
--   :cite:`Vos1978` : Vos, J. J. (1978). Colorimetric and photometric
-    properties of a 2° fundamental observer. Color Research & Application,
-    3(3), 125-128.
--   :cite:`IEC1999` : IEC 61966-2-1:1999, sRGB (primaries and D65 white).
 -   :cite:`Burrus2021` : Burrus, N. DaltonLens-Python,
     https://github.com/DaltonLens/DaltonLens-Python (the reference
     implementation these functions are checked against).
@@ -46,27 +36,19 @@ References
 
 from __future__ import annotations
 
-
 import numpy as np
 
-from .checks import as_float_array, choice, describe, real
+from .checks import as_float_array, check_last_axis, choice, describe, real
 from .colour_science import import_colour
+from .cone_model import LINEAR_RGB_FROM_LMS, LMS_FROM_LINEAR_RGB, LMS_FROM_XYZ_JUDD_VOS_SMITH_POKORNY_1975, judd_vos_xy
 from .srgb import code8, srgb_decode, srgb_encode
+from .srgb_colour_space import REC709_LUMINANCE_WEIGHTS, xyz_from_xy
 
 __all__ = [
     "DEFICIENCIES",
     "METHODS",
     "LUMINANCE_METHOD",
-    "REC709_LUMINANCE_WEIGHTS",
-    "SRGB_PRIMARIES_XY",
-    "D65_WHITE_XY",
-    "LMS_FROM_XYZ_JUDD_VOS_SMITH_POKORNY_1975",
-    "XYZ_JUDD_VOS_FROM_LINEAR_RGB",
-    "LMS_FROM_LINEAR_RGB",
-    "LINEAR_RGB_FROM_LMS",
     "BRETTEL1997_ANCHOR_WAVELENGTHS",
-    "judd_vos_xy",
-    "rgb_to_xyz_matrix",
     "vienot1999_matrix",
     "brettel1997_parameters",
     "machado2009_matrix",
@@ -81,19 +63,6 @@ METHODS = ("AUTO", "VIENOT1999", "BRETTEL1997", "MACHADO2009")
 # What "AUTO" resolves to for ACHROMAT (no explicit method models it).
 LUMINANCE_METHOD = "LUMINANCE"
 
-REC709_LUMINANCE_WEIGHTS = np.array([0.2126, 0.7152, 0.0722])
-
-SRGB_PRIMARIES_XY = np.array([[0.64, 0.33], [0.30, 0.60], [0.15, 0.06]])
-D65_WHITE_XY = np.array([0.3127, 0.3290])
-
-# Cone fundamentals as linear combinations of Judd-Vos XYZ; the S row's scale
-# (0.01608, as Viénot et al. and DaltonLens) does not change any simulation.
-LMS_FROM_XYZ_JUDD_VOS_SMITH_POKORNY_1975 = np.array([
-    [0.15514, 0.54312, -0.03286],
-    [-0.15514, 0.45684, 0.03286],
-    [0.0, 0.0, 0.01608],
-])
-
 # Wavelengths (nm) whose colours a dichromat sees unchanged, short one first.
 BRETTEL1997_ANCHOR_WAVELENGTHS = {
     "PROTAN": (475, 575),
@@ -107,97 +76,6 @@ _MACHADO2009_NAMES = {
     "DEUTAN": "Deuteranomaly",
     "TRITAN": "Tritanomaly",
 }
-
-
-def _check_last_axis(array: np.ndarray, name: str, size: int) -> None:
-    if array.ndim == 0 or array.shape[-1] != size:
-        raise ValueError(
-            f"{name} has shape {array.shape}: expected shape (..., {size})"
-        )
-
-
-def judd_vos_xy(xy):
-    """
-    Convert CIE 1931 chromaticities to *Judd-Vos* corrected ones.
-
-    Parameters
-    ----------
-    xy
-        CIE 1931 chromaticity coordinates, shape (..., 2).
-
-    Returns
-    -------
-    :class:`numpy.ndarray`
-        *Judd-Vos* chromaticity coordinates, shape (..., 2).
-
-    References
-    ----------
-    :cite:`Vos1978`
-
-    Examples
-    --------
-    >>> judd_vos_xy([0.64, 0.33]).round(4).tolist()
-    [0.6384, 0.3326]
-    """
-
-    xy = as_float_array(xy, "xy")
-    _check_last_axis(xy, "xy", 2)
-    x, y = xy[..., 0], xy[..., 1]
-    denominator = 0.03845 * x + 0.01496 * y + 1
-    return np.stack([
-        (1.0271 * x - 0.00008 * y - 0.00009) / denominator,
-        (0.00376 * x + 1.0072 * y + 0.00764) / denominator,
-    ], axis=-1)
-
-
-def _xyz_from_xy(xy: np.ndarray) -> np.ndarray:
-    """XYZ with Y = 1 for chromaticities, shape (..., 2) -> (..., 3)."""
-    x, y = xy[..., 0], xy[..., 1]
-    return np.stack([x / y, np.ones_like(x), (1 - x - y) / y], axis=-1)
-
-
-def rgb_to_xyz_matrix(primaries_xy, white_xy):
-    """
-    Compute the normalised primary matrix of an RGB space: the 3x3 matrix
-    taking linear RGB to XYZ such that RGB white (1, 1, 1) has the white
-    point's chromaticity and Y = 1.
-
-    Parameters
-    ----------
-    primaries_xy
-        Chromaticities of the red, green and blue primaries, shape (3, 2).
-    white_xy
-        Chromaticity of the white point, shape (2,).
-
-    Returns
-    -------
-    :class:`numpy.ndarray`
-        Matrix of shape (3, 3).
-
-    References
-    ----------
-    SMPTE RP 177:1993, Derivation of Basic Television Color Equations.
-    """
-
-    primaries_xy = as_float_array(primaries_xy, "primaries_xy")
-    white_xy = as_float_array(white_xy, "white_xy")
-    if primaries_xy.shape != (3, 2):
-        raise ValueError(
-            f"primaries_xy has shape {primaries_xy.shape}: expected shape (3, 2)"
-        )
-    if white_xy.shape != (2,):
-        raise ValueError(f"white_xy has shape {white_xy.shape}: expected shape (2,)")
-    primaries_xyz = _xyz_from_xy(primaries_xy).T
-    return primaries_xyz * np.linalg.solve(primaries_xyz, _xyz_from_xy(white_xy))
-
-
-XYZ_JUDD_VOS_FROM_LINEAR_RGB = rgb_to_xyz_matrix(
-    judd_vos_xy(SRGB_PRIMARIES_XY), judd_vos_xy(D65_WHITE_XY)
-)
-LMS_FROM_LINEAR_RGB = (
-    LMS_FROM_XYZ_JUDD_VOS_SMITH_POKORNY_1975 @ XYZ_JUDD_VOS_FROM_LINEAR_RGB
-)
-LINEAR_RGB_FROM_LMS = np.linalg.inv(LMS_FROM_LINEAR_RGB)
 
 
 def _check_severity(severity) -> float:
@@ -273,7 +151,7 @@ def _spectral_lms(wavelength: float) -> np.ndarray:
     cmfs = import_colour().MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
     xyz = cmfs[wavelength]
     xy_judd_vos = judd_vos_xy(xyz[:2] / np.sum(xyz))
-    return LMS_FROM_XYZ_JUDD_VOS_SMITH_POKORNY_1975 @ _xyz_from_xy(xy_judd_vos)
+    return LMS_FROM_XYZ_JUDD_VOS_SMITH_POKORNY_1975 @ xyz_from_xy(xy_judd_vos)
 
 
 def brettel1997_parameters(deficiency):
@@ -519,7 +397,7 @@ def simulate_linear(rgb, deficiency, severity=1.0, method="AUTO"):
     """
 
     rgb = as_float_array(rgb, "rgb")
-    _check_last_axis(rgb, "rgb", 3)
+    check_last_axis(rgb, "rgb", 3)
     if deficiency is None:
         _check_severity(severity)
         choice(method, "method", METHODS)
@@ -558,6 +436,6 @@ def simulate_srgb8(codes, deficiency, severity=1.0, method="AUTO"):
         raise ValueError(
             f"codes={describe(codes)}: expected integers in [0, 255]"
         )
-    _check_last_axis(array, "codes", 3)
+    check_last_axis(array, "codes", 3)
     linear = simulate_linear(srgb_decode(array / 255), deficiency, severity, method)
     return code8(srgb_encode(np.clip(linear, 0.0, 1.0))).astype(np.uint8)

@@ -80,6 +80,7 @@ from . import cvd
 from .checks import as_float_array, describe, integer, real
 from .colour_science import import_colour
 from .regions import REPRESENTATIVE_STATISTIC
+from .srgb_colour_space import D65_WHITE_XY, REC709_LUMINANCE_WEIGHTS
 
 __all__ = [
     "NORMAL",
@@ -179,7 +180,7 @@ def cielab(rgb):
     """
 
     xyz = _check_colors(rgb, "rgb") @ xyz_from_linear_srgb().T
-    return import_colour().XYZ_to_Lab(xyz, cvd.D65_WHITE_XY)
+    return import_colour().XYZ_to_Lab(xyz, D65_WHITE_XY)
 
 
 def relative_luminance(rgb):
@@ -202,7 +203,7 @@ def relative_luminance(rgb):
     :cite:`W3C2008`
     """
 
-    return _check_colors(rgb, "rgb") @ cvd.REC709_LUMINANCE_WEIGHTS
+    return _check_colors(rgb, "rgb") @ REC709_LUMINANCE_WEIGHTS
 
 
 def contrast_ratio(rgb_1, rgb_2):

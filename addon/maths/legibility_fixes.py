@@ -53,6 +53,7 @@ from .checks import as_float_array, describe
 from .colour_science import import_colour
 from .legibility import (DISTINCT_DELTA_E, NORMAL, check_deficiencies, check_thresholds, cielab,
                          simulate_display, xyz_from_linear_srgb)
+from .srgb_colour_space import D65_WHITE_XY
 
 __all__ = [
     "STAGES",
@@ -93,7 +94,7 @@ def _lab(lch: np.ndarray) -> np.ndarray:
 def _linear_rgb(lab: np.ndarray) -> np.ndarray:
     # The exact inverse (not the published 4-decimal one), so that a colour round-trips.
     rgb_from_xyz = np.linalg.inv(xyz_from_linear_srgb())
-    return import_colour().Lab_to_XYZ(lab, cvd.D65_WHITE_XY) @ rgb_from_xyz.T
+    return import_colour().Lab_to_XYZ(lab, D65_WHITE_XY) @ rgb_from_xyz.T
 
 
 def _check_color(color, name: str) -> np.ndarray:

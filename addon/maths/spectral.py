@@ -80,6 +80,7 @@ import numpy as np
 
 from .colour_science import import_colour
 from .checks import choice, describe, real
+from .srgb_colour_space import XYZ_TO_LINEAR_SRGB
 
 __all__ = [
     "CMFS_NAME",
@@ -87,8 +88,6 @@ __all__ = [
     "SCALES",
     "PLANCK_C1",
     "PLANCK_C2",
-    "XYZ_TO_LINEAR_SRGB",
-    "REC709_LUMINANCE_WEIGHTS",
     "cmfs_cie1931",
     "illuminant_names",
     "illuminant_spectrum",
@@ -110,15 +109,6 @@ SCALES = ("MAX", "Y")
 # them (c2 = 1.4388e-2 m K is the value that defines illuminant A).
 PLANCK_C1 = 3.741771e-16  # W m^2
 PLANCK_C2 = 1.4388e-2  # m K
-
-# The lecture's XYZ -> linear sRGB matrix (IEC 61966-2-1, 4 decimals); it is
-# colour-science's RGB_COLOURSPACES["sRGB"].matrix_XYZ_to_RGB.
-XYZ_TO_LINEAR_SRGB = np.array([
-    [3.2406, -1.5372, -0.4986],
-    [-0.9689, 1.8758, 0.0415],
-    [0.0557, -0.2040, 1.0570],
-])
-REC709_LUMINANCE_WEIGHTS = np.array([0.2126, 0.7152, 0.0722])
 
 _CSV_DELIMITERS = re.compile(r"[,;\t ]+")
 

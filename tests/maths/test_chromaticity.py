@@ -7,7 +7,7 @@ import pytest
 
 import bad_input
 
-from shading_lab.addon.maths import chromaticity, srgb, colour_science
+from shading_lab.addon.maths import chromaticity, srgb, colour_science, srgb_colour_space
 
 TOLERANCE_EXACT = 1e-12
 TOLERANCE_MATRIX_4_DECIMALS = 5e-5
@@ -76,9 +76,9 @@ def test_xyz_to_xy_matches_colour_science(colour):
 
 def test_xyz_to_srgb_matrix_agrees_with_colour_science_to_4_decimals(colour):
     space = colour.RGB_COLOURSPACES["sRGB"]
-    np.testing.assert_allclose(chromaticity.XYZ_TO_LINEAR_SRGB, space.matrix_XYZ_to_RGB, rtol=0,
+    np.testing.assert_allclose(srgb_colour_space.XYZ_TO_LINEAR_SRGB, space.matrix_XYZ_to_RGB, rtol=0,
                                atol=TOLERANCE_MATRIX_4_DECIMALS)
-    np.testing.assert_allclose(chromaticity.LINEAR_SRGB_TO_XYZ, space.matrix_RGB_to_XYZ, rtol=0,
+    np.testing.assert_allclose(srgb_colour_space.LINEAR_SRGB_TO_XYZ, space.matrix_RGB_to_XYZ, rtol=0,
                                atol=TOLERANCE_MATRIX_4_DECIMALS)
 
 
@@ -101,10 +101,10 @@ def test_cie_rgb_primaries_lie_on_the_spectral_locus():
 
 
 def test_srgb_primaries_and_white_from_the_lecture_matrix():
-    columns = chromaticity.xyz_to_xy(chromaticity.LINEAR_SRGB_TO_XYZ.T)
+    columns = chromaticity.xyz_to_xy(srgb_colour_space.LINEAR_SRGB_TO_XYZ.T)
     np.testing.assert_allclose(columns, chromaticity.gamut_triangle_xy("sRGB"), rtol=0,
                                atol=TOLERANCE_SRGB_XY_FROM_MATRIX)
-    np.testing.assert_allclose(chromaticity.xyz_to_xy(chromaticity.LINEAR_SRGB_TO_XYZ @ np.ones(3)),
+    np.testing.assert_allclose(chromaticity.xyz_to_xy(srgb_colour_space.LINEAR_SRGB_TO_XYZ @ np.ones(3)),
                                chromaticity.white_point_xy("sRGB"), rtol=0, atol=TOLERANCE_SRGB_XY_FROM_MATRIX)
     np.testing.assert_array_equal(chromaticity.gamut_triangle_xy(), [[0.64, 0.33], [0.30, 0.60], [0.15, 0.06]])
     np.testing.assert_array_equal(chromaticity.white_point_xy(), [0.3127, 0.3290])
@@ -124,7 +124,7 @@ def test_pixels_without_chromaticity_are_left_out():
     rgb = np.array([[1.0, 0, 0], [0, 0, 0], [np.nan, 0, 0], [0, 1.0, 0], [0, 0, 1.0], [-1, -1, -1]])
     alpha = np.array([1.0, 1.0, 1.0, 0.0, 0.5, 1.0])
     xy = chromaticity.pixel_chromaticities(rgb, alpha)
-    np.testing.assert_allclose(xy, chromaticity.xyz_to_xy(chromaticity.LINEAR_SRGB_TO_XYZ.T[[0, 2]]),
+    np.testing.assert_allclose(xy, chromaticity.xyz_to_xy(srgb_colour_space.LINEAR_SRGB_TO_XYZ.T[[0, 2]]),
                                atol=TOLERANCE_EXACT)
 
 
@@ -177,16 +177,16 @@ def test_locus_fill_colour_is_the_chromaticity_as_srgb():
     fill = chromaticity.locus_fill(FRAME, mask)[pixel]
     centre = FRAME.pixel_centres_xy()[pixel]
     x, y = centre
-    rgb = np.maximum(chromaticity.XYZ_TO_LINEAR_SRGB @ np.array([x / y, 1.0, (1 - x - y) / y]), 0)
+    rgb = np.maximum(srgb_colour_space.XYZ_TO_LINEAR_SRGB @ np.array([x / y, 1.0, (1 - x - y) / y]), 0)
     np.testing.assert_allclose(srgb.srgb_decode(fill), rgb / rgb.max() * chromaticity.FILL_BRIGHTNESS,
                                rtol=0, atol=TOLERANCE_EXACT)
 
 
 def test_polygon_mask_of_the_srgb_triangle_has_its_area():
-    mask = chromaticity.polygon_mask(FRAME, chromaticity.SRGB_PRIMARIES_XY)
-    (x1, y1), (x2, y2), (x3, y3) = chromaticity.SRGB_PRIMARIES_XY
+    mask = chromaticity.polygon_mask(FRAME, srgb_colour_space.SRGB_PRIMARIES_XY)
+    (x1, y1), (x2, y2), (x3, y3) = srgb_colour_space.SRGB_PRIMARIES_XY
     area = abs((x2 - x1) * (y3 - y1) - (x3 - x1) * (y2 - y1)) / 2 * FRAME.pixels_per_unit ** 2
-    perimeter = sum(np.hypot(*(chromaticity.SRGB_PRIMARIES_XY[i] - chromaticity.SRGB_PRIMARIES_XY[i - 1]))
+    perimeter = sum(np.hypot(*(srgb_colour_space.SRGB_PRIMARIES_XY[i] - srgb_colour_space.SRGB_PRIMARIES_XY[i - 1]))
                     for i in range(3)) * FRAME.pixels_per_unit
     assert abs(mask.sum() - area) <= perimeter / 2
     assert mask[tuple(int(i) for i in FRAME.pixel_index(np.array([0.3127, 0.329])))]

@@ -2,7 +2,7 @@
 other tests compare only with colour-science (which is also where some of these modules take
 their data: the Machado table, the CMFS, the illuminants).
 
-- sRGB (IEC 61966-2-1) at chosen points, for addon/maths/srgb.py and the copy in blinn_phong.py.
+- sRGB (IEC 61966-2-1) at chosen points, for addon/maths/srgb.py (blinn_phong.py uses it too).
 - Machado, Oliveira & Fernandes (2009): the matrices printed in the paper's table.
 - CIE 15:2004: the spectral locus and the illuminants' chromaticities.
 - Planck's law from the CODATA constants, and Wien's displacement law.
@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 
-from shading_lab.addon.maths import srgb, cvd, spectral, chromaticity, blinn_phong
+from shading_lab.addon.maths import srgb, cvd, spectral, chromaticity
 
 # Formulas evaluated in float64 in the test: measured difference 0.
 TOLERANCE_FLOAT64_POINT = 1e-15
@@ -69,14 +69,11 @@ CIE_C2 = 1.4388e-2          # m K, CIE 15:2004's second radiation constant
 WIEN_X = 4.965114231744277  # the root of x = 5 (1 - exp(-x)): the peak of Planck's law in wavelength
 
 
-@pytest.mark.parametrize("encode, decode", [(srgb.srgb_encode, srgb.srgb_decode),
-                                            (blinn_phong.srgb_encode, blinn_phong.srgb_decode)],
-                         ids=["srgb", "blinn_phong"])
-def test_srgb_at_chosen_points(encode, decode):
+def test_srgb_at_chosen_points():
     linear, encoded = np.array(SRGB_POINTS).T
-    np.testing.assert_allclose(encode(linear), encoded, rtol=0, atol=TOLERANCE_FLOAT64_POINT)
-    np.testing.assert_allclose(decode(encoded), linear, rtol=0, atol=TOLERANCE_FLOAT64_POINT)
-    np.testing.assert_array_equal(srgb.code8(encode(np.array(list(SRGB_CODES)))), list(SRGB_CODES.values()))
+    np.testing.assert_allclose(srgb.srgb_encode(linear), encoded, rtol=0, atol=TOLERANCE_FLOAT64_POINT)
+    np.testing.assert_allclose(srgb.srgb_decode(encoded), linear, rtol=0, atol=TOLERANCE_FLOAT64_POINT)
+    np.testing.assert_array_equal(srgb.code8(srgb.srgb_encode(np.array(list(SRGB_CODES)))), list(SRGB_CODES.values()))
 
 
 @pytest.mark.parametrize("deficiency, severity", list(MACHADO_PAPER))

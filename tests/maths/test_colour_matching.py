@@ -8,7 +8,7 @@ import pytest
 
 import bad_input
 
-from shading_lab.addon.maths import colour_matching as matching
+from shading_lab.addon.maths import colour_matching as matching, cone_model
 from shading_lab.addon.maths import closest_light, chromaticity, cvd, colour_science
 
 # The primaries' mix against the test light's XYZ from colour-science's CMFs: measured 2.7e-15
@@ -150,9 +150,9 @@ def test_smith_pokorny_table_is_the_cvd_model(cmfs):
     wavelengths, lms_bar = matching.cone_fundamentals("SMITH_POKORNY_1975")
     inside = (wavelengths >= 400) & (wavelengths <= 700)
     xyz = cmfs[wavelengths[inside]]
-    xy = cvd.judd_vos_xy(xyz[:, :2] / xyz.sum(axis=1, keepdims=True))
+    xy = cone_model.judd_vos_xy(xyz[:, :2] / xyz.sum(axis=1, keepdims=True))
     judd_vos_xyz = np.stack([xy[:, 0] / xy[:, 1], np.ones(len(xy)), (1 - xy.sum(axis=1)) / xy[:, 1]], axis=1)
-    lms = judd_vos_xyz @ cvd.LMS_FROM_XYZ_JUDD_VOS_SMITH_POKORNY_1975.T
+    lms = judd_vos_xyz @ cone_model.LMS_FROM_XYZ_JUDD_VOS_SMITH_POKORNY_1975.T
     ratio_model = lms[:, 0] / (lms[:, 0] + lms[:, 1])
     l_bar, m_bar = lms_bar[inside, 0], lms_bar[inside, 1]
     # the L/M scale k of the table that fits best (minimax, to 1e-4)

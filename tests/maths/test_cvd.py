@@ -15,7 +15,7 @@ import bad_input
 from cvd_reference import (BRETTEL_VS_DALTONLENS_0_1_5, CODES, LINEAR, TOLERANCE_CODES_BRETTEL_VS_DALTONLENS,
                            TOLERANCE_CODES_VIENOT_VS_DALTONLENS, daltonlens_linear)
 
-from shading_lab.addon.maths import cvd, srgb, colour_science
+from shading_lab.addon.maths import cvd, srgb, colour_science, cone_model, srgb_colour_space
 
 TOLERANCE_LINEAR_BRETTEL_VS_DALTONLENS_0_1_5 = 0.012
 TOLERANCE_CHECK_VALUE = 5e-6  # check values printed with 5 decimals
@@ -57,23 +57,23 @@ def code_difference(ours, theirs):
 
 def test_lms_model_reproduces_vienot_1999_and_daltonlens_check_values():
     vienot_xy = [[0.6384, 0.3326], [0.3018, 0.6008], [0.1530, 0.0682], [0.3157, 0.3345]]
-    ours_xy = cvd.judd_vos_xy(np.vstack([cvd.SRGB_PRIMARIES_XY, cvd.D65_WHITE_XY]))
+    ours_xy = cone_model.judd_vos_xy(np.vstack([srgb_colour_space.SRGB_PRIMARIES_XY, srgb_colour_space.D65_WHITE_XY]))
     np.testing.assert_allclose(ours_xy, vienot_xy, rtol=0, atol=TOLERANCE_XY_4_DECIMALS)
     vienot_xyz_from_rgb = [[40.9568, 35.5041, 17.9167], [21.3389, 70.6743, 7.98680],
                            [1.86297, 11.4620, 91.2367]]
-    np.testing.assert_allclose(100 * cvd.XYZ_JUDD_VOS_FROM_LINEAR_RGB, vienot_xyz_from_rgb,
+    np.testing.assert_allclose(100 * cone_model.XYZ_JUDD_VOS_FROM_LINEAR_RGB, vienot_xyz_from_rgb,
                                rtol=0, atol=TOLERANCE_VIENOT_PAPER)
     for deficiency, row in {"PROTAN": (0.11238, 0.88762, 0.0),
                             "DEUTAN": (0.29275, 0.70725, 0.0)}.items():
         np.testing.assert_allclose(cvd.vienot1999_matrix(deficiency)[0], row,
                                    rtol=0, atol=TOLERANCE_CHECK_VALUE)
-    np.testing.assert_allclose(cvd.LINEAR_RGB_FROM_LMS @ cvd.LMS_FROM_LINEAR_RGB,
+    np.testing.assert_allclose(cone_model.LINEAR_RGB_FROM_LMS @ cone_model.LMS_FROM_LINEAR_RGB,
                                np.eye(3), rtol=0, atol=TOLERANCE_MATRIX)
 
 
 def test_rgb_to_xyz_matrix_matches_colour_science(colour):
-    expected = colour.normalised_primary_matrix(cvd.SRGB_PRIMARIES_XY, cvd.D65_WHITE_XY)
-    ours = cvd.rgb_to_xyz_matrix(cvd.SRGB_PRIMARIES_XY, cvd.D65_WHITE_XY)
+    expected = colour.normalised_primary_matrix(srgb_colour_space.SRGB_PRIMARIES_XY, srgb_colour_space.D65_WHITE_XY)
+    ours = srgb_colour_space.rgb_to_xyz_matrix(srgb_colour_space.SRGB_PRIMARIES_XY, srgb_colour_space.D65_WHITE_XY)
     np.testing.assert_allclose(ours, expected, rtol=0, atol=TOLERANCE_MATRIX)
 
 
@@ -145,8 +145,8 @@ def test_brettel_leaves_the_papers_anchor_wavelengths_unchanged(colour, deficien
     cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
     for wavelength in BRETTEL1997_PAPER_ANCHORS_NM[deficiency]:
         xyz = cmfs[wavelength]
-        x, y = cvd.judd_vos_xy(xyz[:2] / np.sum(xyz))
-        anchor = np.linalg.solve(cvd.XYZ_JUDD_VOS_FROM_LINEAR_RGB, [x / y, 1.0, (1.0 - x - y) / y])
+        x, y = cone_model.judd_vos_xy(xyz[:2] / np.sum(xyz))
+        anchor = np.linalg.solve(cone_model.XYZ_JUDD_VOS_FROM_LINEAR_RGB, [x / y, 1.0, (1.0 - x - y) / y])
         np.testing.assert_allclose(cvd.simulate_linear(anchor, deficiency, 1.0, "BRETTEL1997"), anchor,
                                    rtol=0, atol=TOLERANCE_ANCHOR_FIXED, err_msg=f"{wavelength} nm")
 
@@ -340,15 +340,15 @@ def test_bad_inputs_raise_value_errors_naming_the_parameter(function, args, para
 BAD_SHAPES = [
     (cvd.simulate_linear, ([0.1, 0.2], "PROTAN"), r"rgb has shape \(2,\): expected shape \(\.\.\., 3\)"),
     (cvd.simulate_srgb8, (np.zeros((2, 4), np.uint8), "PROTAN"), r"codes has shape \(2, 4\): expected shape"),
-    (cvd.judd_vos_xy, ([0.3, 0.3, 0.3],), r"xy has shape \(3,\): expected shape \(\.\.\., 2\)"),
-    (cvd.rgb_to_xyz_matrix, ([[0.64, 0.33]], [0.3127, 0.329]),
+    (cone_model.judd_vos_xy, ([0.3, 0.3, 0.3],), r"xy has shape \(3,\): expected shape \(\.\.\., 2\)"),
+    (srgb_colour_space.rgb_to_xyz_matrix, ([[0.64, 0.33]], [0.3127, 0.329]),
      r"primaries_xy has shape \(1, 2\): expected shape \(3, 2\)"),
-    (cvd.rgb_to_xyz_matrix, (cvd.SRGB_PRIMARIES_XY, [0.3, 0.3, 0.4]),
+    (srgb_colour_space.rgb_to_xyz_matrix, (srgb_colour_space.SRGB_PRIMARIES_XY, [0.3, 0.3, 0.4]),
      r"white_xy has shape \(3,\): expected shape \(2,\)"),
     (cvd.simulate_linear, (0.5, "PROTAN"), r"rgb has shape \(\): expected shape \(\.\.\., 3\)"),
-    (cvd.rgb_to_xyz_matrix, (np.zeros((4, 2)), [0.3127, 0.329]),
+    (srgb_colour_space.rgb_to_xyz_matrix, (np.zeros((4, 2)), [0.3127, 0.329]),
      r"primaries_xy has shape \(4, 2\): expected shape \(3, 2\)"),
-    (cvd.rgb_to_xyz_matrix, (cvd.SRGB_PRIMARIES_XY, [0.3]), r"white_xy has shape \(1,\): expected shape \(2,\)"),
+    (srgb_colour_space.rgb_to_xyz_matrix, (srgb_colour_space.SRGB_PRIMARIES_XY, [0.3]), r"white_xy has shape \(1,\): expected shape \(2,\)"),
 ]
 
 

@@ -10,7 +10,7 @@ import pytest
 import bad_input
 import legibility_cases as cases
 
-from shading_lab.addon.maths import legibility, regions, cvd, colour_science
+from shading_lab.addon.maths import legibility, regions, cvd, colour_science, cone_model
 
 # The bound; measured: 7.1e-14 (colour-science's own sRGB path to the same CIELAB).
 TOLERANCE_CIEDE2000_VS_COLOUR_SCIENCE = 1e-3
@@ -112,7 +112,7 @@ def test_muted_red_and_green_of_equal_luminance_confuse_protans_and_deuteranopes
 
 
 def test_green_and_blue_along_the_s_cone_axis_confuse_tritans_only():
-    np.testing.assert_allclose(cvd.LINEAR_RGB_FROM_LMS[:, 2] / cvd.LINEAR_RGB_FROM_LMS[2, 2],
+    np.testing.assert_allclose(cone_model.LINEAR_RGB_FROM_LMS[:, 2] / cone_model.LINEAR_RGB_FROM_LMS[2, 2],
                                cases.S_CONE_RGB, rtol=0, atol=5e-9)
     found, report = verdicts({"green": cases.TEAL_GREEN, "blue": cases.TRITAN_BLUE})
     assert found == {("green", "blue"): {"PROTAN": False, "DEUTAN": False, "TRITAN": True}}

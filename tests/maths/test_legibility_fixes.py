@@ -9,7 +9,7 @@ import pytest
 import bad_input
 import legibility_cases as cases
 
-from shading_lab.addon.maths import legibility
+from shading_lab.addon.maths import legibility, srgb_colour_space
 from shading_lab.addon.maths import legibility_fixes as fixes
 from shading_lab.addon.maths import cvd, colour_science
 
@@ -56,7 +56,7 @@ def brute_force_smallest_change(colour, color, other, stage, distinct_at=legibil
     lab = colour.LCHab_to_Lab(grid)
     xyz_to_rgb = np.linalg.inv(colour.normalised_primary_matrix(
         colour.RGB_COLOURSPACES["sRGB"].primaries, colour.RGB_COLOURSPACES["sRGB"].whitepoint))
-    rgb = colour.Lab_to_XYZ(lab, cvd.D65_WHITE_XY) @ xyz_to_rgb.T
+    rgb = colour.Lab_to_XYZ(lab, srgb_colour_space.D65_WHITE_XY) @ xyz_to_rgb.T
     keep = np.all((rgb >= 0) & (rgb <= 1), axis=-1)
     lab, rgb = lab[keep], rgb[keep]
     for vision in VISIONS:

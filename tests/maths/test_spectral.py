@@ -8,7 +8,7 @@ import pytest
 
 import bad_input
 
-from shading_lab.addon.maths import spectral, srgb, colour_science
+from shading_lab.addon.maths import spectral, srgb, colour_science, srgb_colour_space
 
 # Against colour-science's sum of the same spectrum at 1 nm: the same arithmetic, measured at
 # most 2.3e-16 (XYZ and light colours, every illuminant, blackbody and grid_spectra case).
@@ -141,7 +141,7 @@ def test_blackbody_xyz_matches_colour_science(colour, cmfs, kelvin):
 
 def test_xyz_to_srgb_matrix_is_the_lectures_and_colour_sciences(colour):
     matrix = colour.RGB_COLOURSPACES["sRGB"].matrix_XYZ_to_RGB
-    np.testing.assert_allclose(spectral.XYZ_TO_LINEAR_SRGB, matrix, rtol=0, atol=TOLERANCE_MATRIX_4_DECIMALS)
+    np.testing.assert_allclose(srgb_colour_space.XYZ_TO_LINEAR_SRGB, matrix, rtol=0, atol=TOLERANCE_MATRIX_4_DECIMALS)
     xyz = np.random.default_rng(7).random((100, 3))
     theirs = colour.XYZ_to_RGB(xyz, "sRGB", chromatic_adaptation_transform=None, apply_cctf_encoding=False)
     np.testing.assert_allclose(spectral.linear_rec709_from_xyz(xyz), theirs, rtol=0, atol=TOLERANCE_MATRIX_PRODUCT)
@@ -179,7 +179,7 @@ def test_lecture_incandescent_figure_is_cooler_than_illuminant_a(colour):
 @pytest.mark.parametrize("source", [{"illuminant": "A"}, {"illuminant": "FL2"}, {"temperature": 4000}])
 def test_scale_y_is_unit_luminance(source):
     rgb = np.array(spectral.light_color(**source, scale="Y"))
-    assert float(rgb @ spectral.REC709_LUMINANCE_WEIGHTS) == pytest.approx(
+    assert float(rgb @ srgb_colour_space.REC709_LUMINANCE_WEIGHTS) == pytest.approx(
         1.0, abs=TOLERANCE_LUMINANCE_MATRIX_ROUNDING)
     maximum = np.array(spectral.light_color(**source, scale="MAX"))
     np.testing.assert_allclose(rgb / rgb.max(), maximum, rtol=0, atol=1e-12)

@@ -18,6 +18,12 @@ TOLERANCE_NOTES_LOCATION = 0.01
 TOLERANCE_TEN_DIGITS = 1e-9  # hand values written to 10 significant digits
 
 THRESHOLD_NEIGHBOURHOOD = 1e-6
+# IEC 61966-2-1 prints the decode threshold 0.04045; srgb.py decodes at the linear segment's exact
+# end, 0.0031308 * 12.92 = 0.040449936 (as colour-science does; node_groups/srgb.py bakes the same
+# constant). Only inputs between the two decode differently: by 2.33e-9 at most (measured), 400
+# times below the 1e-6 that renders of one scene differ by across processes (1 float32 ULP).
+PRINTED_DECODE_THRESHOLD = 0.04045
+TOLERANCE_THRESHOLD_CHOICE = 3e-9
 
 
 @pytest.fixture(scope="module")
@@ -53,6 +59,15 @@ def test_gamma_22_matches_colour_science(colour, ours, theirs):
     grid = dense_grid(srgb.SRGB_LINEAR_THRESHOLD)
     expected = getattr(colour, theirs)(grid, function="Gamma 2.2")
     np.testing.assert_allclose(ours(grid, 2.2), expected, rtol=0, atol=TOLERANCE_CCTF)
+
+
+def test_the_printed_threshold_would_change_no_stored_code_and_no_render():
+    between = np.linspace(srgb.SRGB_ENCODED_THRESHOLD, PRINTED_DECODE_THRESHOLD, 1001)
+    printed = np.where(between <= PRINTED_DECODE_THRESHOLD, between / 12.92, ((between + 0.055) / 1.055) ** 2.4)
+    np.testing.assert_allclose(srgb.srgb_decode(between), printed, rtol=0, atol=TOLERANCE_THRESHOLD_CHOICE)
+    for bits in range(1, srgb.MAX_STORAGE_BITS + 1):
+        codes = np.arange(2**bits) / (2**bits - 1)
+        assert not np.any((codes > srgb.SRGB_ENCODED_THRESHOLD) & (codes <= PRINTED_DECODE_THRESHOLD)), bits
 
 
 def test_round_trips_including_extended_range():
