@@ -1,5 +1,5 @@
 """The CIE 1931 chromaticity diagram of an image, the Blender side: read an image's pixels
-as linear RGB, draw the diagram (addon/maths/chromaticity.py) into a Blender image and save
+as linear RGB, draw the diagram (addon/maths/chromaticity_diagram.py) into a Blender image and save
 it as a PNG."""
 
 import os
@@ -8,7 +8,7 @@ import bpy
 import numpy as np
 
 from .maths import checks
-from .maths import chromaticity
+from .maths import chromaticity, chromaticity_diagram
 
 # Byte-image colour spaces and how their stored values (codes / 255) become linear Rec.709.
 BYTE_TRANSFERS = {"sRGB": "SRGB", "Linear Rec.709": "LINEAR", "Linear": "LINEAR", "Non-Color": "LINEAR"}
@@ -121,5 +121,5 @@ def write_diagram(image, filepath, *, color_space="sRGB") -> str:
             bpy.data.images.remove(loaded)
     else:
         raise ValueError(f"image={image!r}: expected a bpy.types.Image or the path of an image file")
-    write_png(chromaticity.diagram(rgb, alpha, color_space=color_space), path)
+    write_png(chromaticity_diagram.diagram(rgb, alpha, color_space=color_space), path)
     return path

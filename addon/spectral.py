@@ -1,5 +1,5 @@
 """Spectral light colours, the Blender side: set a light's colour from a spectrum
-(the maths is addon/maths/spectral.py)."""
+(the maths is addon/maths/spectral.py and spectra.py)."""
 
 import bpy
 

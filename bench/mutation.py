@@ -52,10 +52,16 @@ MODULES = {
     # matches nothing is left out, so tests other branches add can be named before they land.
     "addon/maths/srgb.py": ["tests/maths/test_srgb.py", "tests/maths/test_cvd.py",
                             "tests/maths/test_chromaticity.py", "tests/maths/test_spectral.py"],
+    "addon/maths/srgb_colour_space.py": ["tests/maths/test_cvd.py", "tests/maths/test_chromaticity.py",
+                                         "tests/maths/test_spectral.py", "tests/maths/test_legibility.py"],
+    "addon/maths/cone_model.py": ["tests/maths/test_cvd.py"],
     "addon/maths/cvd.py": ["tests/maths/test_cvd.py"],
+    "addon/maths/spectra.py": ["tests/maths/test_spectral.py", "tests/test_spectral_api.py"],
     "addon/maths/spectral.py": ["tests/maths/test_spectral.py", "tests/test_spectral_api.py"],
     "addon/maths/chromaticity.py": ["tests/maths/test_chromaticity.py"],
-    "addon/maths/checks.py": ["tests/maths", "tests/test_api_errors.py"],
+    "addon/maths/chromaticity_diagram.py": ["tests/maths/test_chromaticity.py"],
+    # a Blender test first: the extension it enables brings the bundled colour-science tests/maths needs there
+    "addon/maths/checks.py": ["tests/test_api_errors.py", "tests/maths"],
     "addon/maths/colour_science.py": ["tests/test_colour_science.py", "tests/maths/test_srgb.py",
                                       "tests/maths/test_cvd.py"],
     "addon/maths/blinn_phong.py": ["tests/maths/test_blinn_phong*.py", "tests/test_blinn_phong.py",
@@ -69,12 +75,18 @@ MODULES = {
                                    "-k", FAST_BLINN_PHONG],
 }
 
-IN_ONE_PROCESS = ("addon/maths/srgb.py", "addon/maths/cvd.py", "addon/maths/spectral.py",
-                  "addon/maths/chromaticity.py", "addon/maths/blinn_phong.py")
-"""bpy-free references: their mutants run in one long-lived Blender process (--serve) that, before
+IN_ONE_PROCESS = ("addon/maths/srgb.py", "addon/maths/srgb_colour_space.py", "addon/maths/cone_model.py",
+                  "addon/maths/cvd.py", "addon/maths/spectra.py", "addon/maths/spectral.py",
+                  "addon/maths/chromaticity.py", "addon/maths/chromaticity_diagram.py", "addon/maths/blinn_phong.py")
+"""bpy-free references: their mutants run in one long-lived test process (--serve) that, before
 each mutant, forgets every test module and re-runs every addon.maths module in place (so the
 add-on's references to them see the mutant as well). A fresh process per mutant spends about 3 s
 starting Blender and the extension; the tests themselves take 0.1-2 s."""
+
+PLAIN_PYTHON = ROOT / ".venv-plain" / "bin" / "python"
+BPY_FREE_TESTS = (("tests", "maths"), ("tests", "unit"))
+"""A module whose tests all lie in these folders is tested on plain CPython (make test-plain's
+venv, no Blender), whichever --blender is chosen; its results are filed under that Blender."""
 
 OPERATORS_LEFT_OUT = (
     # (regular expression on cosmic-ray's operator name, why)
@@ -127,9 +139,9 @@ EQUIVALENT = (
      'the filled rows are those keep drops at the end; the fill only keeps NaN out of the product'),
     ("addon/maths/chromaticity.py", {"mutated": 'keep &= np.all(np.isfinite(xy), axis=1)'},
      'the array is 2-d here: axis=1 is axis=-1'),
-    ("addon/maths/chromaticity.py", {"mutated": 'offsets = [(dr, dc) for dr in range(-reach, reach + 2) for dc in range(-reach, reach + 1)'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'offsets = [(dr, dc) for dr in range(-reach, reach + 2) for dc in range(-reach, reach + 1)'},
      'reach = floor(radius), so (reach + 1)^2 > radius^2: the extra offsets are never within the radius'),
-    ("addon/maths/chromaticity.py", {"mutated": 'offsets = [(dr, dc) for dr in range(-reach, reach + 1) for dc in range(-reach, reach + 2)'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'offsets = [(dr, dc) for dr in range(-reach, reach + 1) for dc in range(-reach, reach + 2)'},
      'reach = floor(radius), so (reach + 1)^2 > radius^2: the extra offsets are never within the radius'),
     ("addon/maths/chromaticity.py", {"mutated": 'if dr * dr + dc * dc <= radius * radius] or [( 1, 0)]'},
      'offsets hold (0, 0) whenever radius >= 0, which every caller passes: the fallback runs only for draw_disc(radius < 0)'),
@@ -139,75 +151,73 @@ EQUIVALENT = (
      'offsets hold (0, 0) whenever radius >= 0, which every caller passes: the fallback runs only for draw_disc(radius < 0)'),
     ("addon/maths/chromaticity.py", {"mutated": 'if dr * dr + dc * dc <= radius * radius] or [(0, -1)]'},
      'offsets hold (0, 0) whenever radius >= 0, which every caller passes: the fallback runs only for draw_disc(radius < 0)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'r, c = rows - dr, columns + dc'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'r, c = rows - dr, columns + dc'},
      "the disc's offsets are symmetric: negating dr or dc gives the same set"),
-    ("addon/maths/chromaticity.py", {"mutated": 'r, c = rows + dr, columns - dc'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'r, c = rows + dr, columns - dc'},
      "the disc's offsets are symmetric: negating dr or dc gives the same set"),
-    ("addon/maths/chromaticity.py", {"mutated": 'inside = (r >= 0) * (r < height) & (c >= 0) & (c < width)'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'inside = (r >= 0) * (r < height) & (c >= 0) & (c < width)'},
      'on boolean arrays * is & (and binds at least as tightly)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'inside = (r >= 0) & (r < height) * (c >= 0) & (c < width)'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'inside = (r >= 0) & (r < height) * (c >= 0) & (c < width)'},
      'on boolean arrays * is & (and binds at least as tightly)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'inside = (r >= 0) & (r < height) & (c >= 0) * (c < width)'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'inside = (r >= 0) & (r < height) & (c >= 0) * (c < width)'},
      'on boolean arrays * is & (and binds at least as tightly)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'def draw_polyline(canvas, frame: Frame, xy, color, *, width: float = 2.0, closed: bool = False) -> None:'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'def draw_polyline(canvas, frame: Frame, xy, color, *, width: float = 2.0, closed: bool = False) -> None:'},
      'default width 2.0 or 0.0 vs 1.0: the stamp radius max(0, (width - 1) / 2) is under 1 for all, the sampled pixel only'),
-    ("addon/maths/chromaticity.py", {"mutated": 'def draw_polyline(canvas, frame: Frame, xy, color, *, width: float = 0.0, closed: bool = False) -> None:'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'def draw_polyline(canvas, frame: Frame, xy, color, *, width: float = 0.0, closed: bool = False) -> None:'},
      'default width 2.0 or 0.0 vs 1.0: the stamp radius max(0, (width - 1) / 2) is under 1 for all, the sampled pixel only'),
-    ("addon/maths/chromaticity.py", {"mutated": 'points = frame.to_pixel(np.asarray(xy, dtype=np.float64).reshape(- 2, 2))'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'points = frame.to_pixel(np.asarray(xy, dtype=np.float64).reshape(- 2, 2))'},
      'reshape(-2, n) is reshape(-1, n) in numpy 1.26.4 (4.5, 5.0) and 2.4.6 (5.2)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'points = np.concatenate([points, points[: 2]])'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'points = np.concatenate([points, points[: 2]])'},
      'closing with the first two points draws the first segment again, identically'),
-    ("addon/maths/chromaticity.py", {"mutated": 'samples = [points[: 2]]'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'samples = [points[: 2]]'},
      "the second vertex is also the first segment's last sample"),
-    ("addon/maths/chromaticity.py", {"mutated": 'steps = max( 2, int(np.ceil(np.abs(end - start).max() * 4)))'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'steps = max( 2, int(np.ceil(np.abs(end - start).max() * 4)))'},
      'a second sample only on segments under 1/4 pixel (the locus past 700 nm); same pixels in every diagram and random polyline tried'),
-    ("addon/maths/chromaticity.py", {"mutated": 't = np.arange( 0, steps + 1)[:, None] / steps'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 't = np.arange( 0, steps + 1)[:, None] / steps'},
      "the added t = 0 sample is the segment's start: the previous segment's last sample or the first vertex, both drawn"),
-    ("addon/maths/chromaticity.py", {"mutated": '_stamp(canvas, samples[:, 1], samples[:, 0], color, max( -1.0, (width - 1) / 2))'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": '_stamp(canvas, samples[:, 1], samples[:, 0], color, max( -1.0, (width - 1) / 2))'},
      'differs only for width < 1, where the negative radius falls back to the same single pixel'),
-    ("addon/maths/chromaticity.py", {"mutated": 'vertices = frame.to_pixel(np.asarray(xy, dtype=np.float64).reshape(- 2, 2))'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'vertices = frame.to_pixel(np.asarray(xy, dtype=np.float64).reshape(- 2, 2))'},
      'reshape(-2, n) is reshape(-1, n) in numpy 1.26.4 (4.5, 5.0) and 2.4.6 (5.2)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'start, end = vertices, np.roll(vertices, 1, axis=0)'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'start, end = vertices, np.roll(vertices, 1, axis=0)'},
      'the same edges traversed the other way: the same crossings'),
-    ("addon/maths/chromaticity.py", {"mutated": 'mask[row] = (np.sum(x[None, :] >= centres[:, None], axis=1) % 2) == 1'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'mask[row] = (np.sum(x[None, :] >= centres[:, None], axis=1) % 2) == 1'},
      'a row crosses an even number of edges, so count(x >= centre) and count(x < centre) have the same parity'),
-    ("addon/maths/chromaticity.py", {"mutated": 'mask[row] = (np.sum(x[None, :] < centres[:, None], axis=1) % 2) >= 1'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'mask[row] = (np.sum(x[None, :] < centres[:, None], axis=1) % 2) >= 1'},
      'count % 2 is 0 or 1: >= 1 is == 1'),
-    ("addon/maths/chromaticity.py", {"mutated": 'xyz = np.stack([x / y, np.ones_like(x), (1 - x - y) / y], axis=1)'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'rgb = rgb / np.maximum(rgb.max(axis=1, keepdims=True), 1e-12) * brightness'},
      'x is 1-d and rgb 2-d: axis=1 is axis=-1'),
-    ("addon/maths/chromaticity.py", {"mutated": 'rgb = rgb / np.maximum(rgb.max(axis=1, keepdims=True), 1e-12) * brightness'},
-     'x is 1-d and rgb 2-d: axis=1 is axis=-1'),
-    ("addon/maths/chromaticity.py", {"mutated": 'rgb = rgb / np.maximum(rgb.max(axis=-1, keepdims=True), 1.000000000001) * brightness'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'rgb = rgb / np.maximum(rgb.max(axis=-1, keepdims=True), 1.000000000001) * brightness'},
      "a Y = 1 colour's largest component is >= 1 (clipping negatives only raises it): max(m, 1 + 1e-12) is m within 1e-12, max(m, -1) is m"),
-    ("addon/maths/chromaticity.py", {"mutated": 'rgb = rgb / np.maximum(rgb.max(axis=-1, keepdims=True), -0.999999999999) * brightness'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'rgb = rgb / np.maximum(rgb.max(axis=-1, keepdims=True), -0.999999999999) * brightness'},
      "a Y = 1 colour's largest component is >= 1 (clipping negatives only raises it): max(m, 1 + 1e-12) is m within 1e-12, max(m, -1) is m"),
-    ("addon/maths/chromaticity.py", {"mutated": 'rows, columns = frame.pixel_index(np.asarray(xy, dtype=np.float64).reshape(- 2, 2))'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'rows, columns = frame.pixel_index(np.asarray(xy, dtype=np.float64).reshape(- 2, 2))'},
      'reshape(-2, n) is reshape(-1, n) in numpy 1.26.4 (4.5, 5.0) and 2.4.6 (5.2)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'inside = (rows >= 0) * (rows < frame.height) & (columns >= 0) & (columns < frame.width)'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'inside = (rows >= 0) * (rows < frame.height) & (columns >= 0) & (columns < frame.width)'},
      'on boolean arrays * is & (and binds at least as tightly)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'inside = (rows >= 0) & (rows < frame.height) * (columns >= 0) & (columns < frame.width)'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'inside = (rows >= 0) & (rows < frame.height) * (columns >= 0) & (columns < frame.width)'},
      'on boolean arrays * is & (and binds at least as tightly)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'inside = (rows >= 0) & (rows < frame.height) & (columns >= 0) * (columns < frame.width)'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'inside = (rows >= 0) & (rows < frame.height) & (columns >= 0) * (columns < frame.width)'},
      'on boolean arrays * is & (and binds at least as tightly)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'def diagram(rgb=None, alpha=None, *, color_space: str = "sRGB", frame: Frame + None = None) -> np.ndarray:'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'def diagram(rgb=None, alpha=None, *, color_space: str = "sRGB", frame: Frame + None = None) -> np.ndarray:'},
      'annotations are never evaluated (from __future__ import annotations)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'def diagram(rgb=None, alpha=None, *, color_space: str = "sRGB", frame: Frame & None = None) -> np.ndarray:'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'def diagram(rgb=None, alpha=None, *, color_space: str = "sRGB", frame: Frame & None = None) -> np.ndarray:'},
      'annotations are never evaluated (from __future__ import annotations)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'def diagram(rgb=None, alpha=None, *, color_space: str = "sRGB", frame: Frame / None = None) -> np.ndarray:'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'def diagram(rgb=None, alpha=None, *, color_space: str = "sRGB", frame: Frame / None = None) -> np.ndarray:'},
      'annotations are never evaluated (from __future__ import annotations)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'def diagram(rgb=None, alpha=None, *, color_space: str = "sRGB", frame: Frame * None = None) -> np.ndarray:'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'def diagram(rgb=None, alpha=None, *, color_space: str = "sRGB", frame: Frame * None = None) -> np.ndarray:'},
      'annotations are never evaluated (from __future__ import annotations)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'def diagram(rgb=None, alpha=None, *, color_space: str = "sRGB", frame: Frame ** None = None) -> np.ndarray:'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'def diagram(rgb=None, alpha=None, *, color_space: str = "sRGB", frame: Frame ** None = None) -> np.ndarray:'},
      'annotations are never evaluated (from __future__ import annotations)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'def diagram(rgb=None, alpha=None, *, color_space: str = "sRGB", frame: Frame - None = None) -> np.ndarray:'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'def diagram(rgb=None, alpha=None, *, color_space: str = "sRGB", frame: Frame - None = None) -> np.ndarray:'},
      'annotations are never evaluated (from __future__ import annotations)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'draw_polyline(canvas, frame, locus, COLORS["locus"], width= 1.0, closed=True)'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'draw_polyline(canvas, frame, locus, COLORS["locus"], width= 1.0, closed=True)'},
      'width 1.0 and 2.0 stamp the same single pixel (radius (2 - 1) / 2 = 0.5 < 1)'),
-    ("addon/maths/chromaticity.py", {"mutated": 'draw_polyline(canvas, frame, gamut_triangle_xy(color_space), COLORS["gamut"], width= 1.0, closed=True)'},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": 'draw_polyline(canvas, frame, gamut_triangle_xy(color_space), COLORS["gamut"], width= 1.0, closed=True)'},
      'width 1.0 and 2.0 stamp the same single pixel (radius (2 - 1) / 2 = 0.5 < 1)'),
-    ("addon/maths/cvd.py", {"original": r"^\[0\.0, 0\.0, 0\.01608\],$"},
+    ("addon/maths/cone_model.py", {"original": r"^\[0\.0, 0\.0, 0\.01608\],$"},
      "scaling the S-cone row of the LMS matrix cancels through its inverse (every output within 7.6e-15)"),
-    ("addon/maths/cvd.py", {"mutated": "if array.ndim <= 0 or array.shape[-1] != size:"}, "ndim is never negative"),
+    ("addon/maths/checks.py", {"mutated": "if array.ndim <= 0 or array.shape[-1] != size:"}, "ndim is never negative"),
     ("addon/maths/cvd.py", {"original": r"^use = \(\"method='BRETTEL1997'", "operator": "ReplaceComparisonOperator_Eq_(GtE|LtE)"},
      "only TRITAN reaches this message (ACHROMAT returns earlier)"),
     ("addon/maths/cvd.py", {"mutated": "blue = LMS_FROM_LINEAR_RGB @ [0.0, 0.0, 2.0]"}, "twice blue spans the same plane"),
@@ -252,7 +262,7 @@ EQUIVALENT = (
      "compared only for equality with what the same code stored: a change rebuilds the group once, keeping values and links"),
     ("node_groups/srgb.py", {"original": r'^inputs=\(Socket\("Color", "COLOR", \(0\.5, 0\.5, 0\.5, 1\.0\)'},
      "the default of a hand-added node with nothing linked; no value is promised for it"),
-    ("addon/maths/spectral.py", {"mutated": "if wavelengths.ndim > 1 or wavelengths.shape != values.shape or wavelengths.size < 2:"},
+    ("addon/maths/spectra.py", {"mutated": "if wavelengths.ndim > 1 or wavelengths.shape != values.shape or wavelengths.size < 2:"},
      "a 0-D array has size 1, so size < 2 refuses it with the same message"),
     ("addon/maths/spectral.py", {"mutated": "if not xyz[0] > 0:"},
      "x-bar and y-bar are > 0 at every nm of 360-830 and the values are >= 0, so X > 0 exactly when Y > 0"),
@@ -274,9 +284,9 @@ EQUIVALENT = (
      "utilities; all but MagicMock sort after it"),
     ("addon/maths/chromaticity.py", {"mutated": 'alpha = as_float_array(alpha, "alpha").reshape(-2)'},
      "numpy 1.26 (what Blender ships) takes any negative size as the unknown one"),
-    ("addon/maths/chromaticity.py", {"mutated": "steps = max(0, int(np.ceil(np.abs(end - start).max() * 4)))"},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": "steps = max(0, int(np.ceil(np.abs(end - start).max() * 4)))"},
      "steps is 0 only for a zero-length segment, whose one sample (its end) is its start, already drawn"),
-    ("addon/maths/chromaticity.py", {"mutated": "occupied = counts != 0"},
+    ("addon/maths/chromaticity_diagram.py", {"mutated": "occupied = counts != 0"},
      "counts come from np.bincount: never negative"),
     ("addon/maths/blinn_phong.py", {"definition": "Light"},
      "a default of the reference's Light: its one caller (tests/helpers.py reference_light) passes every field"),
@@ -379,16 +389,17 @@ def main():
                 apply_equivalents(result)
         results_file.write_text(json.dumps(results, indent=1) + "\n")
     if not args.report_only:
-        python = BLENDERS[args.blender]
-        if not python.exists():
-            sys.exit(f"{python} is missing (make setup builds the venvs)")
+        modules = args.module or list(MODULES)
+        pythons = {module: test_python(module, args.blender) for module in modules}
+        for python in set(pythons.values()):
+            if not python.exists():
+                sys.exit(f"{python} is missing (make setup builds the venvs)")
         work = args.work.resolve()
         if work == ROOT or ROOT in work.parents:
             sys.exit(f"--work {work} is inside the checkout; it must be a scratch folder")
-        modules = args.module or list(MODULES)
         failed = []
         with concurrent.futures.ThreadPoolExecutor(max(1, args.jobs)) as pool:
-            runs = {pool.submit(run_module, module, python, args.blender, work, args.sample, args.seed,
+            runs = {pool.submit(run_module, module, pythons[module], args.blender, work, args.sample, args.seed,
                                 not args.fresh_processes and module in IN_ONE_PROCESS, args.resume): module
                     for module in modules}
             for run in concurrent.futures.as_completed(runs):
@@ -402,6 +413,15 @@ def main():
     (args.results / "mutation.md").write_text(report(results))
     print((args.results / "mutation.md").read_text())
     return 1 if not args.report_only and failed else 0
+
+
+def test_python(module, blender):
+    """The Python that runs a module's tests: plain CPython when they need no Blender."""
+    arguments = MODULES[module]
+    paths = [a for a, before in zip(arguments, ["", *arguments]) if not a.startswith("-") and before != "-k"]
+    if all(pathlib.PurePath(path).parts[:2] in BPY_FREE_TESTS for path in paths):
+        return PLAIN_PYTHON
+    return BLENDERS[blender]
 
 
 def save_result(results_file, blender, module, result):
@@ -521,7 +541,7 @@ def serve(socket_path):
 
     sys.dont_write_bytecode = True
     tests = (pathlib.Path.cwd() / "tests").resolve()
-    kept = {"conftest", "extension_loader", "scratch"}  # the extension stays enabled
+    kept = {"conftest", "extension_loader", "scratch", "blender_session", "checkout_package"}  # Blender stays up
     listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     listener.bind(socket_path)
     listener.listen(1)
@@ -546,17 +566,24 @@ def serve(socket_path):
             connection.sendall(json.dumps(answer).encode() + b"\n")
 
 
-MATHS_IMPORT_ORDER = ("checks", "colour_science", "srgb", "spectral", "cvd", "chromaticity", "blinn_phong")
+MATHS_IMPORT_ORDER = ("checks", "colour_science", "srgb", "srgb_colour_space", "spectra", "spectral", "cone_model",
+                      "cvd", "chromaticity", "chromaticity_diagram", "blinn_phong")
 """addon/maths modules, each after the ones it imports names from."""
 
 
 def reload_maths():
-    """Re-run every addon.maths module the process has imported, in place: the add-on's own
-    references (``from .maths import srgb``) then see the mutant too."""
-    loaded = {name.rsplit(".", 1)[1]: module for name, module in sys.modules.items() if ".addon.maths." in name}
-    for name in MATHS_IMPORT_ORDER:
-        if name in loaded:
-            importlib.reload(loaded[name])
+    """Re-run every addon.maths module the process has imported, in place, in each copy of the
+    package (the tests' ``shading_lab``, the extension's ``bl_ext...shading_lab``): the add-on's
+    own references (``from .maths import srgb``) then see the mutant too."""
+    packages = {}
+    for name, module in list(sys.modules.items()):
+        if ".addon.maths." in name:
+            package, _, leaf = name.rpartition(".")
+            packages.setdefault(package, {})[leaf] = module
+    for loaded in packages.values():
+        for name in MATHS_IMPORT_ORDER:
+            if name in loaded:
+                importlib.reload(loaded[name])
 
 
 def scratch_copy(work):

@@ -14,6 +14,7 @@ from conftest import PACKAGE
 
 spectral = importlib.import_module(f"{PACKAGE}.addon.maths.spectral")
 chromaticity = importlib.import_module(f"{PACKAGE}.addon.maths.chromaticity")
+chromaticity_diagram = importlib.import_module(f"{PACKAGE}.addon.maths.chromaticity_diagram")
 srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
 operators = importlib.import_module(f"{PACKAGE}.addon.spectral_operators")
 colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
@@ -22,8 +23,8 @@ TOLERANCE_FLOAT32 = 1e-6  # light.color is stored in float32
 TOLERANCE_CODE = 1  # 8-bit PNG: Blender's float -> byte conversion rounds; allow one code
 MIN_DISTINCT_COLORS = 1000  # the filled horseshoe alone has thousands
 
-COLORS = chromaticity.COLORS
-FRAME = chromaticity.Frame()
+COLORS = chromaticity_diagram.COLORS
+FRAME = chromaticity_diagram.Frame()
 PIXEL_RED = (351, 390)
 PIXEL_GREEN = (200, 200)
 PIXEL_D65 = (352, 207)
@@ -170,7 +171,7 @@ def test_diagram_file_of_a_pure_red_image(api, scene, tmp_path):
     pixels = helpers.load_pixels(path)
     assert pixels.shape == (FRAME.height, FRAME.width, 4)
     assert len(np.unique(codes(pixels).reshape(-1, 4), axis=0)) >= MIN_DISTINCT_COLORS
-    expected = chromaticity.diagram(pure(0))
+    expected = chromaticity_diagram.diagram(pure(0))
     assert np.abs(codes(pixels) - codes(expected)).max() <= TOLERANCE_CODE
     assert tuple(codes(pixels[PIXEL_RED])) == tuple(codes(COLORS["points"]))
     assert tuple(codes(pixels[PIXEL_D65])) == tuple(codes(COLORS["white_point"]))
@@ -187,16 +188,16 @@ def test_diagram_of_an_image_file_path(api, scene, tmp_path):
     assert sorted(i.name for i in bpy.data.images) == images_before
     # The file's pixels are 8-bit sRGB codes; the diagram decodes them.
     loaded = helpers.load_pixels(source)[..., :3].astype(np.float64)
-    expected = chromaticity.diagram(srgb.srgb_decode(loaded))
+    expected = chromaticity_diagram.diagram(srgb.srgb_decode(loaded))
     assert np.abs(codes(helpers.load_pixels(path)) - codes(expected)).max() <= TOLERANCE_CODE
 
 
 def test_float_pixels_are_used_as_linear(api, scene, tmp_path):
     rgb = np.array([[[0.2, 0.5, 0.05], [0.6, 0.1, 0.4]]])
     float_path = api.chromaticity_diagram(new_image("Float", rgb, float_buffer=True), tmp_path / "float.png")
-    assert np.abs(codes(helpers.load_pixels(float_path)) - codes(chromaticity.diagram(rgb))).max() <= TOLERANCE_CODE
+    assert np.abs(codes(helpers.load_pixels(float_path)) - codes(chromaticity_diagram.diagram(rgb))).max() <= TOLERANCE_CODE
     byte_path = api.chromaticity_diagram(new_image("Byte", rgb), tmp_path / "byte.png")
-    counts_float, _ = chromaticity.chromaticity_histogram(FRAME, chromaticity.pixel_chromaticities(rgb))
+    counts_float, _ = chromaticity_diagram.chromaticity_histogram(FRAME, chromaticity.pixel_chromaticities(rgb))
     points = np.argwhere(counts_float > 0)
     byte = helpers.load_pixels(byte_path)
     for row, column in points:  # the decoded 8-bit pixels land on the same points, give or take

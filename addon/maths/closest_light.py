@@ -43,8 +43,8 @@ from typing import NamedTuple
 import numpy as np
 
 from .checks import describe
-from .spectral import (blackbody_spectrum, emitter_xyz, illuminant_names,
-                       illuminant_spectrum)
+from .spectra import blackbody_spectrum, illuminant_names, illuminant_spectrum
+from .spectral import emitter_xyz
 from .srgb import srgb_decode
 from .srgb_colour_space import XYZ_TO_LINEAR_SRGB
 

@@ -68,8 +68,9 @@ import numpy as np
 
 from .checks import describe, real
 from .colour_science import import_colour
-from .spectral import (blackbody_spectrum, check_spectrum, cmfs_at, illuminant_spectrum, linear_rec709_from_xyz,
-                       observer_wavelengths, read_spectrum_csv)
+from .spectra import (blackbody_spectrum, check_spectrum, cmfs_at, illuminant_spectrum, observer_wavelengths,
+                      read_spectrum_csv)
+from .spectral import linear_rec709_from_xyz
 
 __all__ = [
     "DATASET_SEPARATOR",

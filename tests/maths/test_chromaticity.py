@@ -7,7 +7,7 @@ import pytest
 
 import bad_input
 
-from shading_lab.addon.maths import chromaticity, srgb, colour_science, srgb_colour_space
+from shading_lab.addon.maths import chromaticity, chromaticity_diagram, srgb, colour_science, srgb_colour_space
 
 TOLERANCE_EXACT = 1e-12
 TOLERANCE_MATRIX_4_DECIMALS = 5e-5
@@ -20,7 +20,7 @@ TOLERANCE_CIE_RGB_PRIMARIES = 2e-4
 # Chromaticities of the inverted 4-decimal matrix vs the nominal sRGB primaries and D65.
 TOLERANCE_SRGB_XY_FROM_MATRIX = 1e-4
 
-FRAME = chromaticity.Frame()
+FRAME = chromaticity_diagram.Frame()
 
 
 # The diagram's look, written out (not read from the module, so a changed colour fails): opaque
@@ -35,7 +35,7 @@ COLORS = dict(background=opaque_grey(0.08), grid=opaque_grey(0.2), axes=opaque_g
 # A frame where every multiple of 1/64 falls exactly on a pixel centre (64 pixels a unit, no
 # margin, 65 x 65 pixels): (x, y) = (k / 64, 1 - j / 64) is pixel (j, k), at continuous
 # coordinates (k + 0.5, j + 0.5) with no rounding.
-EXACT = chromaticity.Frame(pixels_per_unit=64.0, margin=0, x_range=(0.0, 1.0), y_range=(0.0, 1.0))
+EXACT = chromaticity_diagram.Frame(pixels_per_unit=64.0, margin=0, x_range=(0.0, 1.0), y_range=(0.0, 1.0))
 # (row, column) of the default 513 x 569 frame's pixels: 560 pixels a unit, a 32-pixel margin,
 # x from 0, y from 0.9 down, multiples of 1/560 at pixel centres:
 # column = floor(32.5 + 560 x), row = floor(32.5 + 560 (0.9 - y)).
@@ -53,7 +53,7 @@ def colour():
 
 @pytest.fixture(scope="module")
 def bare():
-    return chromaticity.diagram()
+    return chromaticity_diagram.diagram()
 
 
 def color_at(canvas, pixel):
@@ -174,16 +174,16 @@ def test_locus_fill_colour_is_the_chromaticity_as_srgb():
     pixel = tuple(int(i) for i in FRAME.pixel_index(xy))
     mask = np.zeros((FRAME.height, FRAME.width), dtype=bool)
     mask[pixel] = True
-    fill = chromaticity.locus_fill(FRAME, mask)[pixel]
+    fill = chromaticity_diagram.locus_fill(FRAME, mask)[pixel]
     centre = FRAME.pixel_centres_xy()[pixel]
     x, y = centre
     rgb = np.maximum(srgb_colour_space.XYZ_TO_LINEAR_SRGB @ np.array([x / y, 1.0, (1 - x - y) / y]), 0)
-    np.testing.assert_allclose(srgb.srgb_decode(fill), rgb / rgb.max() * chromaticity.FILL_BRIGHTNESS,
+    np.testing.assert_allclose(srgb.srgb_decode(fill), rgb / rgb.max() * chromaticity_diagram.FILL_BRIGHTNESS,
                                rtol=0, atol=TOLERANCE_EXACT)
 
 
 def test_polygon_mask_of_the_srgb_triangle_has_its_area():
-    mask = chromaticity.polygon_mask(FRAME, srgb_colour_space.SRGB_PRIMARIES_XY)
+    mask = chromaticity_diagram.polygon_mask(FRAME, srgb_colour_space.SRGB_PRIMARIES_XY)
     (x1, y1), (x2, y2), (x3, y3) = srgb_colour_space.SRGB_PRIMARIES_XY
     area = abs((x2 - x1) * (y3 - y1) - (x3 - x1) * (y2 - y1)) / 2 * FRAME.pixels_per_unit ** 2
     perimeter = sum(np.hypot(*(srgb_colour_space.SRGB_PRIMARIES_XY[i] - srgb_colour_space.SRGB_PRIMARIES_XY[i - 1]))
@@ -194,14 +194,14 @@ def test_polygon_mask_of_the_srgb_triangle_has_its_area():
 
 
 def test_draw_polyline_width_and_ends():
-    canvas = chromaticity.new_canvas(FRAME)
-    chromaticity.draw_polyline(canvas, FRAME, [(0.1, 0.5), (0.5, 0.5)], (1, 0, 0, 1))
+    canvas = chromaticity_diagram.new_canvas(FRAME)
+    chromaticity_diagram.draw_polyline(canvas, FRAME, [(0.1, 0.5), (0.5, 0.5)], (1, 0, 0, 1))
     row = int(FRAME.pixel_index(np.array([0.1, 0.5]))[0])
     red = np.all(canvas == (1, 0, 0, 1), axis=-1)
     first, last = (int(i) for i in FRAME.pixel_index(np.array([[0.1, 0.5], [0.5, 0.5]]))[1])
     assert red.sum() == last - first + 1 and red[row, first:last + 1].all()
-    thick = chromaticity.new_canvas(FRAME)
-    chromaticity.draw_polyline(thick, FRAME, [(0.1, 0.5), (0.5, 0.5)], (1, 0, 0, 1), width=3.0)
+    thick = chromaticity_diagram.new_canvas(FRAME)
+    chromaticity_diagram.draw_polyline(thick, FRAME, [(0.1, 0.5), (0.5, 0.5)], (1, 0, 0, 1), width=3.0)
     assert np.all(thick == (1, 0, 0, 1), axis=-1)[row - 1:row + 2, first:last + 1].all()
 
 
@@ -210,9 +210,9 @@ def test_pure_red_image_points_land_at_the_red_vertex():
     red = np.zeros((8, 8, 3))
     red[..., 0] = 1.0
     xy = chromaticity.pixel_chromaticities(red)
-    counts, outside = chromaticity.chromaticity_histogram(FRAME, xy)
+    counts, outside = chromaticity_diagram.chromaticity_histogram(FRAME, xy)
     assert outside == 0 and counts[PIXEL_RED] == 64 and counts.sum() == 64
-    canvas = chromaticity.diagram(red)
+    canvas = chromaticity_diagram.diagram(red)
     assert color_at(canvas, PIXEL_RED) == COLORS["points"]
 
 
@@ -220,22 +220,22 @@ def test_pure_red_image_points_land_at_the_red_vertex():
 def test_pure_primary_points_land_at_their_vertex(channel, pixel):
     rgb = np.zeros((4, 4, 3))
     rgb[..., channel] = 0.25
-    counts, _ = chromaticity.chromaticity_histogram(FRAME, chromaticity.pixel_chromaticities(rgb))
+    counts, _ = chromaticity_diagram.chromaticity_histogram(FRAME, chromaticity.pixel_chromaticities(rgb))
     assert counts[pixel] == 16
 
 
 def test_grey_image_points_land_at_the_white_point_under_the_marker():
     grey = np.full((5, 5, 3), 0.18)
-    counts, _ = chromaticity.chromaticity_histogram(FRAME, chromaticity.pixel_chromaticities(grey))
+    counts, _ = chromaticity_diagram.chromaticity_histogram(FRAME, chromaticity.pixel_chromaticities(grey))
     assert counts[PIXEL_D65] == 25
-    assert color_at(chromaticity.diagram(grey), PIXEL_D65) == COLORS["white_point"]
+    assert color_at(chromaticity_diagram.diagram(grey), PIXEL_D65) == COLORS["white_point"]
 
 
 def test_point_opacity_grows_with_count():
     counts = np.zeros((FRAME.height, FRAME.width), dtype=np.int64)
     counts[10, 10], counts[10, 20] = 1, 100
-    canvas = chromaticity.new_canvas(FRAME, (0, 0, 0, 1))
-    chromaticity.draw_points(canvas, counts)
+    canvas = chromaticity_diagram.new_canvas(FRAME, (0, 0, 0, 1))
+    chromaticity_diagram.draw_points(canvas, counts)
     # Opacity 0.4 for one pixel, growing with log(1 + count) to 1 for the fullest bin (100 pixels).
     one = 0.4 + 0.6 * np.log(2) / np.log(101)
     np.testing.assert_allclose(canvas[10, 10], (one, one, one, 1), atol=TOLERANCE_EXACT)
@@ -244,17 +244,17 @@ def test_point_opacity_grows_with_count():
 
 
 def test_points_outside_the_canvas_are_counted_and_left_out():
-    counts, outside = chromaticity.chromaticity_histogram(FRAME, [[0.3, 0.3], [-0.2, 0.3], [0.9, 0.95]])
+    counts, outside = chromaticity_diagram.chromaticity_histogram(FRAME, [[0.3, 0.3], [-0.2, 0.3], [0.9, 0.95]])
     assert outside == 2 and counts.sum() == 1
 
 
 def test_bare_diagram_equals_an_image_without_chromaticities(bare):
     black = np.zeros((3, 3, 3))
-    np.testing.assert_array_equal(chromaticity.diagram(black), bare)
+    np.testing.assert_array_equal(chromaticity_diagram.diagram(black), bare)
 
 
 @pytest.mark.parametrize("function, args", [
-    (chromaticity.diagram, ()), (chromaticity.gamut_triangle_xy, ()), (chromaticity.white_point_xy, ()),
+    (chromaticity_diagram.diagram, ()), (chromaticity.gamut_triangle_xy, ()), (chromaticity.white_point_xy, ()),
 ])
 def test_only_srgb_is_supported(function, args):
     with pytest.raises(ValueError, match=bad_input.named("color_space", "Display P3", "expected one of sRGB")):
@@ -307,19 +307,19 @@ def test_one_pixel_and_image_shaped_inputs():
 
 
 def test_keyword_arguments_of_the_drawing_calls():
-    canvas = chromaticity.new_canvas(EXACT)
-    chromaticity.draw_polyline(canvas=canvas, frame=EXACT, xy=[(0.25, 0.5), (0.5, 0.5)], color=(1, 0, 0, 1))
+    canvas = chromaticity_diagram.new_canvas(EXACT)
+    chromaticity_diagram.draw_polyline(canvas=canvas, frame=EXACT, xy=[(0.25, 0.5), (0.5, 0.5)], color=(1, 0, 0, 1))
     assert canvas[32, 16:33, 0].tolist() == [1.0] * 17
     with pytest.raises(TypeError):
-        chromaticity.draw_polyline(canvas, EXACT, [(0.25, 0.5), (0.5, 0.5)], (1, 0, 0, 1), 3.0)
-    np.testing.assert_array_equal(chromaticity.diagram(rgb=np.zeros((1, 3)), alpha=np.ones(1)),
-                                  chromaticity.diagram())
+        chromaticity_diagram.draw_polyline(canvas, EXACT, [(0.25, 0.5), (0.5, 0.5)], (1, 0, 0, 1), 3.0)
+    np.testing.assert_array_equal(chromaticity_diagram.diagram(rgb=np.zeros((1, 3)), alpha=np.ones(1)),
+                                  chromaticity_diagram.diagram())
     with pytest.raises(TypeError):
-        chromaticity.diagram(None, None, "sRGB")
+        chromaticity_diagram.diagram(None, None, "sRGB")
 
 
 def test_a_frame_not_starting_at_zero():
-    frame = chromaticity.Frame(pixels_per_unit=64.0, margin=2, x_range=(0.25, 0.75), y_range=(0.5, 1.0))
+    frame = chromaticity_diagram.Frame(pixels_per_unit=64.0, margin=2, x_range=(0.25, 0.75), y_range=(0.5, 1.0))
     # 2 * 2 + 1 + 0.5 * 64 = 37 pixels each way; x = 0.25, y = 1.0 at the centre of pixel (2, 2).
     assert (frame.width, frame.height) == (37, 37)
     np.testing.assert_array_equal(frame.to_pixel([(0.25, 1.0), (0.5, 0.75), (0.75, 0.5)]),
@@ -332,15 +332,15 @@ def test_a_frame_not_starting_at_zero():
 def test_histogram_at_the_canvas_edges():
     corners = [(0.0, 1.0), (1.0, 1.0), (0.0, 0.0), (1.0, 0.0)]
     just_outside = [(-1 / 64, 0.5), (65 / 64, 0.5), (0.5, 1 + 1 / 64), (0.5, -1 / 64), (0.5, -2 / 64)]
-    counts, outside = chromaticity.chromaticity_histogram(EXACT, corners + just_outside)
+    counts, outside = chromaticity_diagram.chromaticity_histogram(EXACT, corners + just_outside)
     assert outside == 5
     assert counts.sum() == 4 and counts[0, 0] == counts[0, 64] == counts[64, 0] == counts[64, 64] == 1
 
 
 def test_discs_are_clipped_at_the_canvas_edges():
-    canvas = chromaticity.new_canvas(EXACT, (0, 0, 0, 1))
+    canvas = chromaticity_diagram.new_canvas(EXACT, (0, 0, 0, 1))
     for xy in [(0.0, 1.0), (1.0, 0.0)]:
-        chromaticity.draw_disc(canvas, EXACT, xy, 2.0, (1, 1, 1, 1))
+        chromaticity_diagram.draw_disc(canvas, EXACT, xy, 2.0, (1, 1, 1, 1))
     # Radius 2 around the corner pixels (0, 0) and (64, 64): the quarter discs r^2 + c^2 <= 4.
     quarter = {(0, 0), (0, 1), (0, 2), (1, 0), (1, 1), (2, 0)}
     expected = quarter | {(64 - r, 64 - c) for r, c in quarter}
@@ -349,26 +349,26 @@ def test_discs_are_clipped_at_the_canvas_edges():
 
 
 def test_polyline_vertices_caps_and_closing():
-    canvas = chromaticity.new_canvas(EXACT, (0, 0, 0, 1))
+    canvas = chromaticity_diagram.new_canvas(EXACT, (0, 0, 0, 1))
     # An open L: (8, 8) -> (8, 24) -> (24, 24) as (row, column); the corner-to-corner closing
     # diagonal is not drawn.
-    chromaticity.draw_polyline(canvas, EXACT, [(8 / 64, 56 / 64), (24 / 64, 56 / 64), (24 / 64, 40 / 64)],
+    chromaticity_diagram.draw_polyline(canvas, EXACT, [(8 / 64, 56 / 64), (24 / 64, 56 / 64), (24 / 64, 40 / 64)],
                                (1, 1, 1, 1))
     drawn = {(int(r), int(c)) for r, c in zip(*np.nonzero(canvas[..., 0]))}
     assert drawn == {(8, c) for c in range(8, 25)} | {(r, 24) for r in range(8, 25)}
-    closed = chromaticity.new_canvas(EXACT, (0, 0, 0, 1))
-    chromaticity.draw_polyline(closed, EXACT, [(8 / 64, 56 / 64), (24 / 64, 56 / 64), (24 / 64, 40 / 64)],
+    closed = chromaticity_diagram.new_canvas(EXACT, (0, 0, 0, 1))
+    chromaticity_diagram.draw_polyline(closed, EXACT, [(8 / 64, 56 / 64), (24 / 64, 56 / 64), (24 / 64, 40 / 64)],
                                (1, 1, 1, 1), closed=True)
     assert {(r, r) for r in range(8, 25)} <= {(int(r), int(c)) for r, c in zip(*np.nonzero(closed[..., 0]))}
     # Width 3: three rows, round caps of radius 1 (one more pixel at each end of the middle row).
-    thick = chromaticity.new_canvas(EXACT, (0, 0, 0, 1))
-    chromaticity.draw_polyline(thick, EXACT, [(8 / 64, 0.5), (24 / 64, 0.5)], (1, 1, 1, 1), width=3.0)
+    thick = chromaticity_diagram.new_canvas(EXACT, (0, 0, 0, 1))
+    chromaticity_diagram.draw_polyline(thick, EXACT, [(8 / 64, 0.5), (24 / 64, 0.5)], (1, 1, 1, 1), width=3.0)
     drawn = {(int(r), int(c)) for r, c in zip(*np.nonzero(thick[..., 0]))}
     assert drawn == {(r, c) for r in (31, 32, 33) for c in range(8, 25)} | {(32, 7), (32, 25)}
     # Vertices 0.05 pixel inside their pixels' right edges: the ends' own pixels are drawn, nothing
     # past them (continuous columns 10.95 -> 19.95 are pixels 10 - 19).
-    edge = chromaticity.new_canvas(EXACT, (0, 0, 0, 1))
-    chromaticity.draw_polyline(edge, EXACT, [(10.45 / 64, 0.5), (19.45 / 64, 0.5)], (1, 1, 1, 1))
+    edge = chromaticity_diagram.new_canvas(EXACT, (0, 0, 0, 1))
+    chromaticity_diagram.draw_polyline(edge, EXACT, [(10.45 / 64, 0.5), (19.45 / 64, 0.5)], (1, 1, 1, 1))
     assert np.nonzero(edge[32, :, 0])[0].tolist() == list(range(10, 20))
     assert edge[..., 0].sum() == 10
 
@@ -393,8 +393,8 @@ def test_polyline_samples_every_quarter_pixel():
     # 1/4-pixel sampling step) is drawn, and nothing it does not cross. (With a 1/3-pixel step,
     # pixels along this one are missed.)
     start, end = (2.3, 24.8), (58.9, 49.8)
-    canvas = chromaticity.new_canvas(EXACT, (0, 0, 0, 1))
-    chromaticity.draw_polyline(canvas, EXACT, [((x - 0.5) / 64, 1 - (y - 0.5) / 64) for x, y in (start, end)],
+    canvas = chromaticity_diagram.new_canvas(EXACT, (0, 0, 0, 1))
+    chromaticity_diagram.draw_polyline(canvas, EXACT, [((x - 0.5) / 64, 1 - (y - 0.5) / 64) for x, y in (start, end)],
                                (1, 1, 1, 1))
     drawn = {(int(r), int(c)) for r, c in zip(*np.nonzero(canvas[..., 0]))}
     chords = supercover_chords(start, end)
@@ -405,7 +405,7 @@ def test_polygon_mask_pixel_centres_by_the_even_odd_rule():
     # A U (a concave octagon) with its edges between pixel centres: rows 10 - 29, columns
     # 10 - 39, less the notch rows 10 - 19, columns 20 - 29. Row 15 crosses four edges.
     u = [(9.5, 9.5), (19.5, 9.5), (19.5, 19.5), (29.5, 19.5), (29.5, 9.5), (39.5, 9.5), (39.5, 29.5), (9.5, 29.5)]
-    mask = chromaticity.polygon_mask(EXACT, [(c / 64, 1 - r / 64) for c, r in u])
+    mask = chromaticity_diagram.polygon_mask(EXACT, [(c / 64, 1 - r / 64) for c, r in u])
     expected = np.zeros_like(mask)
     expected[10:30, 10:40] = True
     expected[10:20, 20:30] = False
@@ -414,7 +414,7 @@ def test_polygon_mask_pixel_centres_by_the_even_odd_rule():
     # its top and bottom vertices hold nothing; a row through it holds the pixels from just right of
     # the left edge up to the right edge (a centre on an edge is in when the edge is on its left).
     diamond = [(22, 32), (32, 22), (42, 32), (32, 42)]
-    mask = chromaticity.polygon_mask(EXACT, [(c / 64, 1 - r / 64) for c, r in diamond])
+    mask = chromaticity_diagram.polygon_mask(EXACT, [(c / 64, 1 - r / 64) for c, r in diamond])
     assert not mask[22].any() and not mask[42].any()
     assert np.nonzero(mask[27])[0].tolist() == list(range(28, 38))
     assert np.nonzero(mask[32])[0].tolist() == list(range(23, 43))
@@ -434,13 +434,13 @@ def test_grid_lines_every_tenth_inside_the_ranges(bare):
         assert color_at(bare, (536 - 56 * tick + 1, column)) == COLORS["background"], tick
     # A frame ending between ticks: no line in the margin past the ranges' ends (x, y = 0.8); and
     # one ending on a tick (y = 0.8): no line along that end either.
-    frame = chromaticity.Frame(pixels_per_unit=200.0, margin=20, x_range=(0.1, 0.75), y_range=(0.05, 0.75))
-    canvas = chromaticity.diagram(frame=frame)
+    frame = chromaticity_diagram.Frame(pixels_per_unit=200.0, margin=20, x_range=(0.1, 0.75), y_range=(0.05, 0.75))
+    canvas = chromaticity_diagram.diagram(frame=frame)
     x_08, y_08 = (int(i) for i in frame.to_pixel(np.array([0.8, 0.8])))
     assert color_at(canvas, (50, x_08)) == COLORS["background"]
     assert color_at(canvas, (y_08, 90)) == COLORS["background"]
     assert color_at(canvas, (int(frame.to_pixel(np.array([0.0, 0.6]))[1]), frame.width - 25)) == COLORS["grid"]
-    top = chromaticity.diagram(frame=chromaticity.Frame(y_range=(0.0, 0.8)))
+    top = chromaticity_diagram.diagram(frame=chromaticity_diagram.Frame(y_range=(0.0, 0.8)))
     assert color_at(top, (32, 32 + 56 * 7 + 28)) == COLORS["background"]
 
 
