@@ -64,8 +64,6 @@ MODULES = {
     "addon/maths/checks.py": ["tests/test_api_errors.py", "tests/maths"],
     "addon/maths/colour_science.py": ["tests/test_colour_science.py", "tests/maths/test_srgb.py",
                                       "tests/maths/test_cvd.py"],
-    "addon/maths/blinn_phong.py": ["tests/maths/test_blinn_phong*.py", "tests/test_blinn_phong.py",
-                                   "-k", FAST_BLINN_PHONG],
     "addon/compat.py": ["tests/test_color_pass_views.py", "tests/test_color_pass_setup.py", "tests/test_color_pass.py",
                         "tests/test_ui.py"],
     "node_groups/srgb.py": ["tests/test_node_groups.py", "tests/test_color_pass.py"],
@@ -77,7 +75,7 @@ MODULES = {
 
 IN_ONE_PROCESS = ("addon/maths/srgb.py", "addon/maths/srgb_colour_space.py", "addon/maths/cone_model.py",
                   "addon/maths/cvd.py", "addon/maths/spectra.py", "addon/maths/spectral.py",
-                  "addon/maths/chromaticity.py", "addon/maths/chromaticity_diagram.py", "addon/maths/blinn_phong.py")
+                  "addon/maths/chromaticity.py", "addon/maths/chromaticity_diagram.py")
 """bpy-free references: their mutants run in one long-lived test process (--serve) that, before
 each mutant, forgets every test module and re-runs every addon.maths module in place (so the
 add-on's references to them see the mutant as well). A fresh process per mutant spends about 3 s
@@ -277,8 +275,6 @@ EQUIVALENT = (
      "encodings), so a default of 49 or 51 gives the same"),
     ("addon/maths/checks.py", {"original": r"^def real\(value, name: str, minimum=-np.inf"},
      "every caller of real() passes a minimum"),
-    ("addon/maths/blinn_phong.py", {"mutated": "intensity = light.intensity ** np.ones_like(distance)"},
-     "x ** 1 is exactly x"),
     ("addon/maths/colour_science.py", {"mutated": 'if type(sys.modules[name]).__name__ <= "MagicMock":'},
      "the modules colour-science's import adds are of the types MagicMock, module, colour, algebra, io and "
      "utilities; all but MagicMock sort after it"),
@@ -288,14 +284,6 @@ EQUIVALENT = (
      "steps is 0 only for a zero-length segment, whose one sample (its end) is its start, already drawn"),
     ("addon/maths/chromaticity_diagram.py", {"mutated": "occupied = counts != 0"},
      "counts come from np.bincount: never negative"),
-    ("addon/maths/blinn_phong.py", {"definition": "Light"},
-     "a default of the reference's Light: its one caller (tests/helpers.py reference_light) passes every field"),
-    ("addon/maths/blinn_phong.py", {"definition": "Options", "original": r"^camera_axis:"},
-     "an unused default: tests/helpers.py reference_options always sets the camera's axis"),
-    ("addon/maths/blinn_phong.py", {"mutated": 'gamma = options.shading_space <= "GAMMA"'},
-     'the only shading spaces are GAMMA and LINEAR, and "LINEAR" > "GAMMA"'),
-    ("addon/maths/blinn_phong.py", {"mutated": "return np.where(v < 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4)"},
-     "at v = 0.04045 both pieces give 0.0031308 (they differ by 1e-9, below every tolerance)"),
     ("node_groups/color_pass.py", {"definition": "_quantize", "operator": "ReplaceComparisonOperator_Eq_GtE"},
      'the only storage encodings are SRGB and LINEAR, and "LINEAR" < "SRGB"'),
     ("node_groups/color_pass.py", {"definition": "_shown", "original": r"^if encoding == ",
@@ -567,7 +555,7 @@ def serve(socket_path):
 
 
 MATHS_IMPORT_ORDER = ("checks", "colour_science", "srgb", "srgb_colour_space", "spectra", "spectral", "cone_model",
-                      "cvd", "chromaticity", "chromaticity_diagram", "blinn_phong")
+                      "cvd", "chromaticity", "chromaticity_diagram")
 """addon/maths modules, each after the ones it imports names from."""
 
 

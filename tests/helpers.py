@@ -1,7 +1,6 @@
 """Shared test helpers: building small scenes, exact Cycles settings, rendering to files and
 reading the pixels back into numpy (row 0 = top)."""
 
-import importlib
 import math
 import os
 import pathlib
@@ -280,8 +279,11 @@ def reference_light(obj):
 
 # -- Blinn-Phong scenes and their check against the reference --------------------------------
 def reference_model():
-    """addon/maths/blinn_phong.py of the extension loaded from the checkout."""
-    return importlib.import_module("bl_ext.shading_lab_dev.shading_lab.addon.maths.blinn_phong")
+    """The bpy-free reference model (tests/blinn_phong_reference.py; it imports the checkout as
+    shading_lab, which conftest.py puts on sys.path)."""
+    import blinn_phong_reference
+
+    return blinn_phong_reference
 
 TOLERANCE_FLOAT32 = 1e-5
 """|error| <= TOLERANCE_FLOAT32 * max(1, |L|) for p <= 32: float32 rounding in Cycles."""

@@ -2,7 +2,7 @@
 
 Each test renders a small scene at 1 sample per pixel (the shader evaluated at pixel centres),
 renders probes of the position, normal and incoming vectors with the same settings, evaluates
-addon/maths/blinn_phong.py on them and compares.
+tests/blinn_phong_reference.py on them and compares.
 """
 
 import math

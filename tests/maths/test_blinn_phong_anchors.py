@@ -1,4 +1,4 @@
-"""Anchors for addon/maths/blinn_phong.py: values derived by hand, in closed form, at points
+"""Anchors for tests/blinn_phong_reference.py: values derived by hand, in closed form, at points
 chosen so that every vector and cosine is known exactly, and the normalisation constants checked
 by integrating the module's own output over the hemisphere (numpy Gauss-Legendre, no scipy).
 
@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 
-from shading_lab.addon.maths import blinn_phong as bp
+import blinn_phong_reference as bp
 
 # Closed-form values in float64: the largest difference measured is 1.8e-15.
 TOLERANCE_FLOAT64 = 1e-12

@@ -1,4 +1,4 @@
-"""addon/maths/blinn_phong.py against a published implementation of the same model: OpenGL's
+"""tests/blinn_phong_reference.py against a published implementation of the same model: OpenGL's
 fixed-function lighting (glLight, glMaterial, glLightModel; The OpenGL Graphics System 2.1,
 section 2.14.1) as Mesa's llvmpipe computes it.
 
@@ -32,7 +32,7 @@ finally:
     else:
         os.environ["PYOPENGL_PLATFORM"] = _platform
 
-from shading_lab.addon.maths import blinn_phong as bp  # noqa: E402
+import blinn_phong_reference as bp  # noqa: E402
 
 # Mesa lights in float32: n.h carries a relative error of about 2^-24, which (n.h)^p multiplies
 # by p, i.e. up to 7.6e-6 of the highlight at p = 128. Measured largest difference: 2.2e-6

@@ -1,9 +1,10 @@
-"""Reference implementation of the lecture's reflectance model, in float64 numpy.
+"""The tests' reference implementation of the lecture's reflectance model, in float64 numpy.
 
     L = ka Ia + sum_i [ kd I_i max(0, n.l_i) + ks I_i max(0, n.h_i)^p ],  h_i = (v + l_i) / |v + l_i|
 
 with the switches of the Shading Lab Blinn-Phong node group. It is written independently of
-the node group (from the formulas, not from the graph) so tests can compare the two.
+the node group (from the formulas, not from the graph) so tests can compare the two; it is
+test code, so it does not ship (the product is the node group, node_groups/blinn_phong.py).
 
 References
 ----------
@@ -19,7 +20,7 @@ import dataclasses
 
 import numpy as np
 
-from .srgb import srgb_decode, srgb_encode
+from shading_lab.addon.maths.srgb import srgb_decode, srgb_encode
 
 # Physical units: what kd I n.l needs for I so that it equals Cycles' Diffuse BSDF (colour kd,
 # which reflects kd E / pi for irradiance E): a sun of strength S gives E = S cos, a point
