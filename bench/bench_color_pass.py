@@ -45,7 +45,7 @@ def compositor_scene(api, pixels):
     height, width = pixels.shape[:2]
     common.render_settings(scene, width, height, samples=1)
     scene.render.use_compositing = True
-    common.helpers.add_camera(scene)
+    common.scenes.add_camera(scene)
     image = common.bpy.data.images.new("Bench image", width, height, float_buffer=True)
     image.pixels.foreach_set(np.concatenate([pixels, np.ones((height, width, 1), np.float32)], axis=-1)[::-1].ravel())
     tree, _state = compat.new_compositor(scene)

@@ -16,7 +16,7 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import common  # noqa: E402
 
 NAME = "eevee_first_render"
-SCRIPT = common.TESTS / "scripts" / "eevee_render.py"
+SCRIPT = common.ROOT / "tests" / "scripts" / "eevee_render.py"  # run, not imported: its --bench mode
 GOAL = 1.0
 
 

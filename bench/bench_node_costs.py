@@ -36,7 +36,7 @@ class Tree:
     """A few shorthands for writing a material's nodes by hand."""
 
     def __init__(self, name):
-        self.material, self.tree = common.helpers.new_material(name)
+        self.material, self.tree = common.scenes.new_material(name)
         self.material.cycles.emission_sampling = "NONE"
         self.geometry = self.node("ShaderNodeNewGeometry")
 
@@ -167,7 +167,7 @@ def hit_count(scene):
     saved = scene.cycles.samples
     scene.cycles.samples = 1
     try:
-        pixels = common.helpers.render(scene, "node-costs-coverage")[0]
+        pixels = common.scenes.render(scene, "node-costs-coverage")[0]
     finally:
         scene.cycles.samples = saved
     return int((pixels[..., :3].max(axis=-1) > 0.0).sum())
@@ -196,7 +196,7 @@ def run(quick=False):
     checks = {}
     for name in ("floor", "blinn_phong"):
         common.assign(objects, materials[name])
-        checks[name] = common.helpers.render(scene, f"node-costs-{name}")[0]
+        checks[name] = common.scenes.render(scene, f"node-costs-{name}")[0]
     difference = float(np.abs(checks["floor"][..., :3] - checks["blinn_phong"][..., :3]).max())
     common.assign(objects, materials["emission"])
     points = hit_count(scene) * common.SAMPLES

@@ -23,10 +23,10 @@ import time
 
 BENCH = pathlib.Path(__file__).resolve().parent
 ROOT = BENCH.parent
-TESTS = ROOT / "tests"
+DEV = ROOT / "dev"
 RESULTS = BENCH / "results"
 
-sys.path.insert(0, str(TESTS))  # the suite's loader, helpers and scratch folders
+sys.path.insert(0, str(DEV))  # the checkout's loader, scene builders and scratch folders (shared with tests/)
 from scratch import scratch_dir  # noqa: E402
 
 # Isolate the Blender user profile before bpy starts (as tests/conftest.py does).
@@ -35,7 +35,7 @@ if "BLENDER_USER_RESOURCES" not in os.environ:
 
 import bpy  # noqa: E402
 import extension_loader  # noqa: E402
-import helpers  # noqa: E402
+import scenes  # noqa: E402
 
 PACKAGE = extension_loader.PACKAGE
 _loaded = False
@@ -67,7 +67,7 @@ def empty_scene():
 
 def render_settings(scene, width=WIDTH, height=HEIGHT, samples=SAMPLES):
     """Cycles CPU, adaptive sampling and denoising off; the same for every variant."""
-    helpers.exact_cycles(scene, width, height)  # CPU, no adaptive sampling, no denoising, no world
+    scenes.exact_cycles(scene, width, height)  # CPU, no adaptive sampling, no denoising, no world
     scene.cycles.samples = samples
     scene.cycles.use_adaptive_sampling = False
     scene.cycles.use_denoising = False
@@ -81,10 +81,10 @@ def render_settings(scene, width=WIDTH, height=HEIGHT, samples=SAMPLES):
 
 def add_scene_geometry(scene):
     """Camera, a ground plane and three spheres on it. Returns the mesh objects."""
-    helpers.add_camera(scene, (0.0, -6.5, 5.0), (math.radians(52.0), 0.0, 0.0), lens=32.0)
-    objects = [helpers.add_plane(scene, location=(0.0, 0.0, 0.0), size=14.0, name="Ground")]
+    scenes.add_camera(scene, (0.0, -6.5, 5.0), (math.radians(52.0), 0.0, 0.0), lens=32.0)
+    objects = [scenes.add_plane(scene, location=(0.0, 0.0, 0.0), size=14.0, name="Ground")]
     for index, (x, radius) in enumerate(((-2.3, 0.9), (0.0, 1.1), (2.3, 0.9))):
-        objects.append(helpers.add_sphere(scene, location=(x, 0.6 * (index % 2), radius), radius=radius,
+        objects.append(scenes.add_sphere(scene, location=(x, 0.6 * (index % 2), radius), radius=radius,
                                           name=f"Sphere {index}"))
     return objects
 
@@ -103,7 +103,7 @@ CLASSIC_INTENSITY = 0.35
 
 
 def add_three_lights(scene):
-    lights = [helpers.add_light(scene, kind, name=f"{kind.title()} Light", **settings)
+    lights = [scenes.add_light(scene, kind, name=f"{kind.title()} Light", **settings)
               for kind, settings in THREE_LIGHTS]
     classic(lights, CLASSIC_INTENSITY)
     return lights
@@ -134,14 +134,14 @@ def add_many_lights(scene, count):
                                 spot_size=math.radians(60.0), spot_blend=0.2)
         if "energy" in settings and count > 3:
             settings["energy"] = settings["energy"] * 3.0 / count
-        lights.append(helpers.add_light(scene, kind, name=f"Light {index:02d} {kind.title()}", **settings))
+        lights.append(scenes.add_light(scene, kind, name=f"Light {index:02d} {kind.title()}", **settings))
     classic(lights, CLASSIC_INTENSITY * 3.0 / max(count, 3))
     return lights
 
 
 def principled_material(name="Principled"):
     """A new material with Blender's default Principled BSDF node tree."""
-    material, _tree = helpers.new_material(name, empty=False)
+    material, _tree = scenes.new_material(name, empty=False)
     assert any(n.bl_idname == "ShaderNodeBsdfPrincipled" for n in material.node_tree.nodes)
     return material
 
@@ -149,7 +149,7 @@ def principled_material(name="Principled"):
 def emission_material(name="Emission", color=(0.8, 0.8, 0.8)):
     """An Emission shader node of constant colour; like the Blinn-Phong material it is not
     sampled as a light (emission_sampling NONE), so both are pure shader evaluation."""
-    material, tree = helpers.new_material(name)
+    material, tree = scenes.new_material(name)
     emission = tree.nodes.new("ShaderNodeEmission")
     emission.inputs["Color"].default_value = (*color, 1.0)
     emission.inputs["Strength"].default_value = 1.0
@@ -243,7 +243,7 @@ def check_render(scene, name, size=96):
     scene.cycles.samples = 1
     try:
         with CapturedOutput() as captured:
-            pixels, _path = helpers.render(scene, name)
+            pixels, _path = scenes.render(scene, name)
     finally:
         scene.render.resolution_x, scene.render.resolution_y, scene.cycles.samples = saved
     mean = pixels[..., :3].mean(axis=(0, 1))

@@ -12,7 +12,7 @@ import pathlib
 import sys
 import time
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "tests"))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "dev"))
 from scratch import scratch_dir  # noqa: E402
 
 if "BLENDER_USER_RESOURCES" not in os.environ:

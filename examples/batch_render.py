@@ -15,7 +15,7 @@ import pathlib
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests"))  # the suite's loader: the extension from this checkout
+sys.path.insert(0, str(ROOT / "dev"))  # the development loader: the extension from this checkout
 from scratch import scratch_dir  # noqa: E402
 
 if "BLENDER_USER_RESOURCES" not in os.environ:  # a profile of its own, removed at exit

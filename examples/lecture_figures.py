@@ -21,9 +21,9 @@ import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests"))  # the suite's loader and scene helpers
+sys.path.insert(0, str(ROOT / "dev"))  # the development loader and scene builders (shared with tests/)
 
-import helpers  # noqa: E402
+import scenes  # noqa: E402
 from scratch import scratch_dir  # noqa: E402
 
 SCRATCH = pathlib.Path(scratch_dir("shading-lab-figures-"))
@@ -205,7 +205,7 @@ def fig_local_model():
     point = light(scene, "POINT", location=(2.5, -1.5, 3.0), shadow_soft_size=0.1, energy=800.0)
     api.set_classic_light(point, intensity=12.0, quadratic=1.0)
     ours = render(scene)
-    principled, _tree = helpers.new_material("Principled", empty=False)
+    principled, _tree = scenes.new_material("Principled", empty=False)
     bsdf = next(n for n in principled.node_tree.nodes if n.bl_idname == "ShaderNodeBsdfPrincipled")
     bsdf.inputs["Base Color"].default_value = (0.7, 0.35, 0.2, 1.0)
     bsdf.inputs["Roughness"].default_value = 0.4
@@ -227,7 +227,7 @@ def ramp_scene(values=np.round(np.arange(11) * 0.1, 1)):
         bpy.ops.mesh.primitive_plane_add(size=1.0, location=(-width / height + patch * (index + 0.5), 0.0, 0.0))
         plane = bpy.context.active_object
         plane.scale = (patch, 2.0, 1.0)
-        material, tree = helpers.new_material(f"Value {value}")
+        material, tree = scenes.new_material(f"Value {value}")
         emission = tree.nodes.new("ShaderNodeEmission")
         emission.inputs["Color"].default_value = (value, value, value, 1.0)
         output = tree.nodes.new("ShaderNodeOutputMaterial")
@@ -252,7 +252,7 @@ def smooth_ramp_scene(top):
     scene = new_scene(*RAMP_SIZE, samples=1)
     width, height = RAMP_SIZE
     values = np.linspace(0.0, top, width)
-    helpers.known_colors_scene(scene, np.repeat(np.repeat(values[None, :, None], height, axis=0), 3, axis=2))
+    scenes.known_colors_scene(scene, np.repeat(np.repeat(values[None, :, None], height, axis=0), 3, axis=2))
     return scene
 
 

@@ -13,11 +13,13 @@ import sys
 
 import pytest
 
-import blender_session
-import checkout_package
-from extension_loader import PACKAGE  # noqa: F401  (tests import it from here)
-
 TESTS = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(TESTS.parent / "dev"))  # scratch, extension_loader, scenes: shared with bench/ and examples/
+
+import blender_session  # noqa: E402
+import checkout_package  # noqa: E402
+from extension_loader import PACKAGE  # noqa: E402,F401  (tests import it from here)
+
 BPY_FREE_FOLDERS = (TESTS / "maths", TESTS / "unit")
 
 checkout_package.put_on_path()

@@ -24,6 +24,7 @@ import bpy
 
 TESTS = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(TESTS))
+sys.path.insert(0, str(TESTS.parent / "dev"))
 import extension_loader  # noqa: E402
 import helpers  # noqa: E402
 

@@ -9,7 +9,7 @@ import importlib
 import pathlib
 import sys
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "dev"))
 import extension_loader  # noqa: E402
 
 arguments = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []

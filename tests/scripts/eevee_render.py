@@ -26,8 +26,9 @@ import time
 import bpy
 
 TESTS = pathlib.Path(__file__).resolve().parents[1]
-if str(TESTS) not in sys.path:
-    sys.path.insert(0, str(TESTS))
+for folder in (TESTS, TESTS.parent / "dev"):
+    if str(folder) not in sys.path:
+        sys.path.insert(0, str(folder))
 
 import helpers  # noqa: E402
 

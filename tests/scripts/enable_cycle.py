@@ -11,7 +11,7 @@ import time
 
 import bpy
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "dev"))
 import extension_loader  # noqa: E402
 
 

@@ -12,6 +12,7 @@ import sys
 import bpy
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "dev"))
 import helpers  # noqa: E402
 
 zip_path, output = sys.argv[sys.argv.index("--") + 1:][:2]
