@@ -78,25 +78,15 @@ import os
 
 import numpy as np
 
+from . import spectra
 from .checks import choice, describe
-from .spectra import (CMFS_NAME, CMFS_RANGE, PLANCK_C1, PLANCK_C2, blackbody_spectrum, check_spectrum, cmfs_at,
+from .spectra import (CMFS_NAME, CMFS_RANGE, PLANCK_C1, PLANCK_C2, blackbody_spectrum, check_spectrum, cmfs_at,  # noqa: F401
                       cmfs_cie1931, illuminant_names, illuminant_spectrum, observer_wavelengths, read_spectrum_csv)
 from .srgb_colour_space import XYZ_TO_LINEAR_SRGB
 
 __all__ = [
-    "CMFS_NAME",
-    "CMFS_RANGE",
+    *spectra.__all__,  # re-exported: where the spectra come from
     "SCALES",
-    "PLANCK_C1",
-    "PLANCK_C2",
-    "cmfs_cie1931",
-    "illuminant_names",
-    "illuminant_spectrum",
-    "blackbody_spectrum",
-    "read_spectrum_csv",
-    "check_spectrum",
-    "observer_wavelengths",
-    "cmfs_at",
     "emitter_xyz",
     "linear_rec709_from_xyz",
     "light_color",
