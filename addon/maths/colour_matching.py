@@ -75,7 +75,7 @@ import numpy as np
 from .checks import choice, describe, real
 from .chromaticity import CIE_RGB_PRIMARY_WAVELENGTHS, xyz_to_xy
 from .colour_science import import_colour
-from .spectra import CMFS_RANGE, check_spectrum, cmfs_at, cmfs_cie1931, observer_wavelengths
+from .spectra import CMFS_RANGE, check_spectrum, cmfs_cie1931, observer_wavelengths
 from .srgb_colour_space import rgb_to_xyz_matrix
 
 __all__ = [

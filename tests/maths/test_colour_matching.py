@@ -9,7 +9,7 @@ import pytest
 import bad_input
 
 from shading_lab.addon.maths import colour_matching as matching, cone_model
-from shading_lab.addon.maths import closest_light, chromaticity, cvd, colour_science
+from shading_lab.addon.maths import closest_light, chromaticity, colour_science
 
 # The primaries' mix against the test light's XYZ from colour-science's CMFs: measured 2.7e-15
 # (every whole nm, 360 - 830) and 1.6e-11 on sums near 1e4 (spectra, unit power at 1 nm).
