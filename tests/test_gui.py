@@ -266,5 +266,6 @@ def test_gui_is_run_by_make_test():
     """On every Blender: `make test` runs the 5.2 suite, whose default TESTS include this file."""
     makefile = (ROOT / "Makefile").read_text()
     assert "for version in 4.5 5.0 5.2" in makefile
-    assert "\nTESTS ?= tests\n" in makefile
+    assert "\nTESTS ?= tests $(addprefix --ignore=,$(PLAIN_TESTS))\n" in makefile
+    assert "\nPLAIN_TESTS := tests/maths tests/unit\n" in makefile  # only the bpy-free folders are left out
     assert (ROOT / "tests" / "gui" / "drive_ui.py").exists()
