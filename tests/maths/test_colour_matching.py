@@ -1,20 +1,15 @@
 """Tests for addon/maths/colour_matching.py and closest_light.py (bpy-free): the colour matching
 experiment, the CIE RGB matrix, cone fundamentals and the lecture's incandescent light."""
 
-import importlib
 import math
 
 import numpy as np
 import pytest
 
 import bad_input
-from conftest import PACKAGE
 
-matching = importlib.import_module(f"{PACKAGE}.addon.maths.colour_matching")
-closest_light = importlib.import_module(f"{PACKAGE}.addon.maths.closest_light")
-chromaticity = importlib.import_module(f"{PACKAGE}.addon.maths.chromaticity")
-cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
-colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+from shading_lab.addon.maths import colour_matching as matching, cone_model
+from shading_lab.addon.maths import closest_light, chromaticity, colour_science
 
 # The primaries' mix against the test light's XYZ from colour-science's CMFs: measured 2.7e-15
 # (every whole nm, 360 - 830) and 1.6e-11 on sums near 1e4 (spectra, unit power at 1 nm).
@@ -155,9 +150,9 @@ def test_smith_pokorny_table_is_the_cvd_model(cmfs):
     wavelengths, lms_bar = matching.cone_fundamentals("SMITH_POKORNY_1975")
     inside = (wavelengths >= 400) & (wavelengths <= 700)
     xyz = cmfs[wavelengths[inside]]
-    xy = cvd.judd_vos_xy(xyz[:, :2] / xyz.sum(axis=1, keepdims=True))
+    xy = cone_model.judd_vos_xy(xyz[:, :2] / xyz.sum(axis=1, keepdims=True))
     judd_vos_xyz = np.stack([xy[:, 0] / xy[:, 1], np.ones(len(xy)), (1 - xy.sum(axis=1)) / xy[:, 1]], axis=1)
-    lms = judd_vos_xyz @ cvd.LMS_FROM_XYZ_JUDD_VOS_SMITH_POKORNY_1975.T
+    lms = judd_vos_xyz @ cone_model.LMS_FROM_XYZ_JUDD_VOS_SMITH_POKORNY_1975.T
     ratio_model = lms[:, 0] / (lms[:, 0] + lms[:, 1])
     l_bar, m_bar = lms_bar[inside, 0], lms_bar[inside, 1]
     # the L/M scale k of the table that fits best (minimax, to 1e-4)

@@ -1,7 +1,6 @@
 """Tests for addon/maths/legibility.py (bpy-free): region statistics, CIEDE2000 and the WCAG 2
 contrast ratio under each deficiency, the confusability verdicts and the report."""
 
-import importlib
 import itertools
 import json
 
@@ -10,12 +9,8 @@ import pytest
 
 import bad_input
 import legibility_cases as cases
-from conftest import PACKAGE
 
-legibility = importlib.import_module(f"{PACKAGE}.addon.maths.legibility")
-regions = importlib.import_module(f"{PACKAGE}.addon.maths.regions")
-cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
-colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+from shading_lab.addon.maths import legibility, regions, cvd, colour_science, cone_model
 
 # The issue's bound; measured: 7.1e-14 (colour-science's own sRGB path to the same CIELAB).
 TOLERANCE_CIEDE2000_VS_COLOUR_SCIENCE = 1e-3
@@ -96,7 +91,7 @@ def test_contrast_ratio_matches_published_wcag_pairs(foreground, background, pub
 
 
 def test_wcag_and_iec_linearisations_agree_on_every_8_bit_code():
-    srgb = importlib.import_module(f"{PACKAGE}.addon.maths.srgb")
+    from shading_lab.addon.maths import srgb
     codes = np.arange(256)
     between = (codes / 255 > 0.03928) & (codes / 255 <= 0.04045)
     assert not between.any()
@@ -117,7 +112,7 @@ def test_muted_red_and_green_of_equal_luminance_confuse_protans_and_deuteranopes
 
 
 def test_green_and_blue_along_the_s_cone_axis_confuse_tritans_only():
-    np.testing.assert_allclose(cvd.LINEAR_RGB_FROM_LMS[:, 2] / cvd.LINEAR_RGB_FROM_LMS[2, 2],
+    np.testing.assert_allclose(cone_model.LINEAR_RGB_FROM_LMS[:, 2] / cone_model.LINEAR_RGB_FROM_LMS[2, 2],
                                cases.S_CONE_RGB, rtol=0, atol=5e-9)
     found, report = verdicts({"green": cases.TEAL_GREEN, "blue": cases.TRITAN_BLUE})
     assert found == {("green", "blue"): {"PROTAN": False, "DEUTAN": False, "TRITAN": True}}

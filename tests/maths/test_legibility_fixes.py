@@ -2,19 +2,16 @@
 what its stage says, makes the check pass, and is the smallest change of its stage within a
 stated tolerance of a brute-force search on a CIELAB grid written here."""
 
-import importlib
 
 import numpy as np
 import pytest
 
 import bad_input
 import legibility_cases as cases
-from conftest import PACKAGE
 
-legibility = importlib.import_module(f"{PACKAGE}.addon.maths.legibility")
-fixes = importlib.import_module(f"{PACKAGE}.addon.maths.legibility_fixes")
-cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
-colour_science = importlib.import_module(f"{PACKAGE}.addon.maths.colour_science")
+from shading_lab.addon.maths import legibility, srgb_colour_space
+from shading_lab.addon.maths import legibility_fixes as fixes
+from shading_lab.addon.maths import cvd, colour_science
 
 VISIONS = ("NORMAL", "PROTAN", "DEUTAN", "TRITAN")
 # Brute-force grid steps: L* in the lightness stage, L* and C*ab in the chroma stage.
@@ -59,7 +56,7 @@ def brute_force_smallest_change(colour, color, other, stage, distinct_at=legibil
     lab = colour.LCHab_to_Lab(grid)
     xyz_to_rgb = np.linalg.inv(colour.normalised_primary_matrix(
         colour.RGB_COLOURSPACES["sRGB"].primaries, colour.RGB_COLOURSPACES["sRGB"].whitepoint))
-    rgb = colour.Lab_to_XYZ(lab, cvd.D65_WHITE_XY) @ xyz_to_rgb.T
+    rgb = colour.Lab_to_XYZ(lab, srgb_colour_space.D65_WHITE_XY) @ xyz_to_rgb.T
     keep = np.all((rgb >= 0) & (rgb <= 1), axis=-1)
     lab, rgb = lab[keep], rgb[keep]
     for vision in VISIONS:

@@ -1,15 +1,13 @@
 """Anchors for addon/maths/material_conversion.py (Convert's mapping), every expected value
 derived by hand from the formulas its docstrings cite (Walter et al. 2007, Blender's Principled
-BSDF manual, OpenGL's material defaults), never from the module. bpy-free:
-``python -m pytest --noconftest tests/maths/test_material_conversion.py``."""
+BSDF manual, OpenGL's material defaults), never from the module. bpy-free (make test-plain)."""
 
 import math
 
 import pytest
 
-from maths_module import load
+from shading_lab.addon.maths import material_conversion as conversion
 
-conversion = load("material_conversion")
 
 # Hand values in float64 (a few roundings): the largest difference measured is 3e-14.
 TOLERANCE_FLOAT64 = 1e-12

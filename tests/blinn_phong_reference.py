@@ -1,9 +1,10 @@
-"""Reference implementation of the lecture's reflectance model, in float64 numpy.
+"""The tests' reference implementation of the lecture's reflectance model, in float64 numpy.
 
     L = ka Ia + sum_i [ kd I_i max(0, n.l_i) + ks I_i max(0, n.h_i)^p ],  h_i = (v + l_i) / |v + l_i|
 
 with the switches of the Shading Lab Blinn-Phong node group. It is written independently of
-the node group (from the formulas, not from the graph) so tests can compare the two.
+the node group (from the formulas, not from the graph) so tests can compare the two; it is
+test code, so it does not ship (the product is the node group, node_groups/blinn_phong.py).
 
 References
 ----------
@@ -18,6 +19,8 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+
+from shading_lab.addon.maths.srgb import srgb_decode, srgb_encode
 
 # Physical units: what kd I n.l needs for I so that it equals Cycles' Diffuse BSDF (colour kd,
 # which reflects kd E / pi for irradiance E): a sun of strength S gives E = S cos, a point
@@ -72,14 +75,9 @@ class Options:
     camera_axis: tuple = (0.0, 0.0, 1.0)  # the camera's local +Z, for the INFINITE viewer
 
 
-def srgb_encode(c):
-    c = np.maximum(np.asarray(c, dtype=np.float64), 0.0)
-    return np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055)
-
-
-def srgb_decode(v):
-    v = np.maximum(np.asarray(v, dtype=np.float64), 0.0)
-    return np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4)
+def _encode(c):
+    """sRGB-encode a colour as the node group does (node_groups/srgb.py): negatives clip to 0 first."""
+    return srgb_encode(np.maximum(np.asarray(c, dtype=np.float64), 0.0))
 
 
 def _unit(v):
@@ -133,7 +131,7 @@ def shade(position, normal, incoming, backfacing, lights, material: Material, op
     the material emits it), each (..., 3). normal is the normal as the renderer's shading sees
     it (facing the viewer on back faces); incoming points from the surface toward the viewer."""
     gamma = options.shading_space == "GAMMA"
-    encode = srgb_encode if gamma else (lambda c: np.asarray(c, dtype=np.float64))
+    encode = _encode if gamma else (lambda c: np.asarray(c, dtype=np.float64))
     n = _unit(normal)
     if not options.two_sided:
         n = np.where(np.asarray(backfacing)[..., None] > 0.5, -n, n)
