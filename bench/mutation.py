@@ -93,9 +93,10 @@ EQUIVALENT = (
     # Survivors whose output cannot differ, found by reading each survivor: (module, which
     # mutants, why). "which" holds any of: "mutated": the mutated line as cosmic-ray writes it
     # (whitespace ignored); "original": a regular expression the original line matches;
-    # "definition": the enclosing function or class; "operator": cosmic-ray's operator name
-    # (without "core/"); "blender": only in that Blender's results. A changed line no longer matches, so its
-    # mutants count as survivors again until someone reads them.
+    # "definition": the enclosing function or class; "operator": a regular expression cosmic-ray's
+    # whole operator name (without "core/") matches; "blender": only in that Blender's results.
+    # A changed line no longer matches, so its mutants count as survivors again until someone
+    # reads them.
     # addon/maths/chromaticity.py, read and checked by kill-chroma (diagram and public outputs identical)
     ("addon/maths/chromaticity.py", {"mutated": 'if xyz.ndim <= 0 or xyz.shape[-1] != 3:'},
      'ndim is never negative: <= 0 is == 0'),
@@ -260,6 +261,19 @@ EQUIVALENT = (
     ("addon/maths/spectral.py", {"mutated": "if xyz.ndim <= 0 or xyz.shape[-1] != 3:"}, "ndim is never negative"),
     ("addon/maths/spectral.py", {"mutated": 'if scale <= "MAX":'},
      'scale is checked to be MAX or Y first, and "Y" > "MAX"'),
+    ("addon/maths/spectral.py", {"mutated": "outside = (values < 0) + (values > maximum)"},
+     "both operands are boolean arrays, and numpy's + of two boolean arrays is their logical or"),
+    ("addon/maths/cvd.py", {"definition": "_check_deficiency", "operator": "ReplaceBinaryOperator_Mul_Div",
+                            "original": r"^def _check_deficiency\(deficiency, method: str, modelled: tuple, \*,"},
+     "keyword-only made positional-or-keyword: the one caller passing method_is_a_parameter "
+     "(resolve_method) passes it by keyword"),
+    ("addon/maths/chromaticity.py",
+     {"mutated": 'raise ValueError(f"alpha has {alpha.shape[ -1]} values: expected one a pixel ({rgb.shape[0]})")'},
+     "alpha is 1-d after reshape(-1): shape[-1] is shape[0]"),
+    ("addon/maths/chromaticity.py", {"mutated": "if frame.x_range[0] <= tick < frame.x_range[1]:"},
+     "a grid line at the range's start is the same segment as the axis drawn over it later"),
+    ("addon/maths/chromaticity.py", {"mutated": "if frame.y_range[0] <= tick < frame.y_range[1]:"},
+     "a grid line at the range's start is the same segment as the axis drawn over it later"),
     ("addon/maths/srgb.py", {"mutated": "codes = np.arange(3**bits) / (2**bits - 1)"},
      "the extra codes lie above L* 100, and both callers count only codes below a limit <= 100"),
     ("addon/maths/srgb.py", {"definition": "max_lightness_step", "original": r"^def max_lightness_step"},
@@ -511,8 +525,8 @@ def stop_server(socket_path):
 def serve(socket_path):
     """Run pytest in this (Blender) process for each request on the socket: one JSON list of
     pytest arguments a line; answers [exit code, the output's last lines]. Before each run the
-    test modules are forgotten and the addon.maths modules re-run (reload_maths), so both come
-    afresh from the files as cosmic-ray left them."""
+    test modules and the maths files tests load by path are forgotten and the addon.maths modules
+    re-run (reload_maths), so all come afresh from the files as cosmic-ray left them."""
     import contextlib
     import io
     import socket
@@ -521,6 +535,7 @@ def serve(socket_path):
 
     sys.dont_write_bytecode = True
     tests = (pathlib.Path.cwd() / "tests").resolve()
+    maths = (pathlib.Path.cwd() / "addon" / "maths").resolve()
     kept = {"conftest", "extension_loader", "scratch"}  # the extension stays enabled
     listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     listener.bind(socket_path)
@@ -531,8 +546,11 @@ def serve(socket_path):
             arguments = json.loads(connection.makefile("rb").readline())
             for name, module in list(sys.modules.items()):
                 file = getattr(module, "__file__", None) or ""
-                if name not in kept and pathlib.Path(file).parent.is_relative_to(tests):
+                folder = pathlib.Path(file).parent
+                if name not in kept and folder.is_relative_to(tests):
                     del sys.modules[name]
+                elif folder == maths and ".addon.maths." not in name:
+                    del sys.modules[name]  # a maths file tests load by path (maths_module.load)
             importlib.invalidate_caches()
             output = io.StringIO()
             with contextlib.redirect_stdout(output), contextlib.redirect_stderr(output):
@@ -709,7 +727,7 @@ def names(which, mutant, blender):
             and ("mutated" not in which or "".join(which["mutated"].split()) == "".join(mutant["mutated"].split()))
             and ("original" not in which or re.search(which["original"], mutant["original"]))
             and ("definition" not in which or which["definition"] == mutant["definition"])
-            and ("operator" not in which or which["operator"] == mutant["operator"]))
+            and ("operator" not in which or re.fullmatch(which["operator"], mutant["operator"])))
 
 
 def apply_equivalents(result):

@@ -78,6 +78,31 @@ def test_user_compositor_is_kept_and_restored_exactly(api, scene):
     assert helpers.dump_compositing(scene) == before
 
 
+def test_the_pass_goes_before_the_output_blender_renders(api, scene):
+    """A compositor with a second output node of the same kind, fed a constant green: the pass
+    goes before the output Blender renders (on 4.5 the first Composite node in the tree, as
+    measured by rendering two; on 5.x the active Group Output), so the render equals that of the
+    same compositor without the second output; removing the pass keeps both outputs."""
+    small_scene(scene)
+    tree = user_compositor(scene, effects=False)
+    plain, _ = helpers.render(scene, "two-outputs-plain")
+    api.color_pass(scene, encoding="LINEAR")
+    one_output, _ = helpers.render(scene, "one-output-pass")
+    api.remove_color_pass(scene)
+    rendered = next(node for node in tree.nodes if node.bl_idname in ("NodeGroupOutput", "CompositorNodeComposite"))
+    second = tree.nodes.new(rendered.bl_idname)
+    green = tree.nodes.new("CompositorNodeRGB")
+    green.outputs[0].default_value = (0.0, 1.0, 0.0, 1.0)
+    tree.links.new(green.outputs[0], second.inputs[0])
+    before = helpers.dump_compositing(scene)
+    api.color_pass(scene, encoding="LINEAR")
+    two_outputs, _ = helpers.render(scene, "two-outputs-pass")
+    assert not np.array_equal(one_output, plain), "the LINEAR pass should change the picture"
+    assert np.array_equal(two_outputs, one_output)
+    api.remove_color_pass(scene)
+    assert helpers.dump_compositing(scene) == before
+
+
 def test_no_compositor_before_means_none_after(api, scene):
     small_scene(scene)
     before = helpers.dump_compositing(scene)

@@ -419,12 +419,13 @@ def diagram(rgb=None, alpha=None, *, color_space: str = "sRGB", frame: Frame | N
     Draw the *CIE 1931* xy chromaticity diagram, with the chromaticities of
     linear RGB pixels plotted on it.
 
-    Layers, bottom to top: background; a grid every 0.1; the area inside the
-    spectral locus filled with its chromaticities' colours (dim); the axes
-    x = 0, y = 0; the spectral locus (360 - 830 nm) closed by the line of
-    purples; the gamut triangle of ``color_space``; the pixels' chromaticity
-    histogram (:func:`draw_points`); the white point (a ring of radius 4 px
-    around a disc of radius 2 px).
+    Layers, bottom to top: background; a grid at 0.1, 0.2 ... 0.9 strictly
+    inside the frame's ranges; the area inside the spectral locus filled with
+    its chromaticities' colours (dim); the axes along the ranges' starts
+    (x = 0, y = 0 by default); the spectral locus (360 - 830 nm) closed by
+    the line of purples; the gamut triangle of ``color_space``; the pixels'
+    chromaticity histogram (:func:`draw_points`); the white point (a ring of
+    radius 4 px around a disc of radius 2 px).
 
     Parameters
     ----------
@@ -448,10 +449,10 @@ def diagram(rgb=None, alpha=None, *, color_space: str = "sRGB", frame: Frame | N
     frame = frame or Frame()
     xy = None if rgb is None else pixel_chromaticities(rgb, alpha, color_space)
     canvas = new_canvas(frame)
-    for tick in np.arange(0.1, 0.85, 0.1):
-        if tick < frame.x_range[1]:
+    for tick in np.arange(1, 10) / 10:  # chromaticities lie in [0, 1]
+        if frame.x_range[0] < tick < frame.x_range[1]:
             draw_polyline(canvas, frame, [(tick, frame.y_range[0]), (tick, frame.y_range[1])], COLORS["grid"])
-        if tick < frame.y_range[1]:
+        if frame.y_range[0] < tick < frame.y_range[1]:
             draw_polyline(canvas, frame, [(frame.x_range[0], tick), (frame.x_range[1], tick)], COLORS["grid"])
     _, locus = spectral_locus_xy()
     inside = polygon_mask(frame, locus)

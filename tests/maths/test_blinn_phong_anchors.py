@@ -193,6 +193,16 @@ def test_a_light_at_the_shaded_point_has_no_direction_and_no_diffuse():
     close(shade([light], material(diffuse=WHITE), terms=ONLY_DIFFUSE)["color"], [0.0] * 3)
 
 
+@pytest.mark.parametrize("model", ["BLINN_PHONG", "PHONG"])
+def test_a_light_straight_behind_the_surface_has_no_highlight(model):
+    """A sun straight below a surface seen straight on: l = -v, so v + l = 0 has no direction
+    (Blinn-Phong's half vector is taken as 0, as Blender's Normalize does) and Phong's mirror
+    r = 2 (n.l) n - l = -n points away from v: no specular and no diffuse (n.l = -1), not NaN."""
+    result = shade([sun(axis=(0.0, 0.0, -1.0))], material(diffuse=WHITE, specular=WHITE),
+                   specular_model=model)
+    close(result["color"], [0.0] * 3)
+
+
 def test_spot_cone_values():
     """Blender's cone of size 90 degrees, blend 0.2: 0 outside cos 45, smoothstep over the band
     (1 - cos 45) * 0.2 above it: 1/2 at its middle, 0.25^2 (3 - 0.5) = 0.15625 a quarter in."""
@@ -293,6 +303,15 @@ def test_physical_point_is_power_over_4_pi_squared_d_squared():
           [[1000.0 / (4 * math.pi**2 * 4.0)]])
     diffuse = shade([light], material(diffuse=(0.5, 0.5, 0.5)), normal=direction(60.0), units="PHYSICAL")["diffuse"]
     close(diffuse, [0.5 * 1000.0 * 0.5 / (4 * math.pi**2 * 4.0)] * 3)
+
+
+@pytest.mark.parametrize("exposure, stops", [(1.0, 2.0), (-1.5, 1.0 / (2.0 * math.sqrt(2.0)))])
+def test_physical_exposure_is_two_to_the_exposure_times_the_power(exposure, stops):
+    """Blender's light exposure is in stops: the power times 2^exposure, so exposure 1 doubles a
+    point light and -1.5 divides it by 2^1.5 = 2 sqrt 2."""
+    light = bp.Light("POINT", location=(0.0, 0.0, 2.0), power=1000.0, exposure=exposure)
+    close(bp.light_intensity(light, np.array([[0.0, 0.0, 2.0]]), bp.Options(units="PHYSICAL")),
+          [[stops * 1000.0 / (4 * math.pi**2 * 4.0)]])
 
 
 def test_physical_area_is_power_cosine_over_pi_squared_d_squared():

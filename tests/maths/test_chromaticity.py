@@ -405,6 +405,19 @@ def test_polyline_samples_every_quarter_pixel():
     assert {pixel for pixel, length in chords.items() if length >= 0.26} <= drawn <= set(chords)
 
 
+def test_polyline_steps_are_a_quarter_of_the_longer_side_rounded_up():
+    # From continuous (column, row) (10.55, 10.8) to (11.2, 11.05): the longer side is 0.65, so
+    # ceil(4 * 0.65) = 3 equal steps, samples at columns 10.55, 10.77, 10.98, 11.2 and rows 10.8,
+    # 10.88, 10.97, 11.05: pixels (row, column) (10, 10) and (11, 11). The segment clips pixel
+    # (10, 11) between the last two samples (columns 11 - 11.07, 0.075 pixel), which stays
+    # undrawn; 4 or more steps would land a sample in it.
+    start, end = (10.55, 10.8), (11.2, 11.05)
+    canvas = chromaticity.new_canvas(EXACT, (0, 0, 0, 1))
+    chromaticity.draw_polyline(canvas, EXACT, [((x - 0.5) / 64, 1 - (y - 0.5) / 64) for x, y in (start, end)],
+                               (1, 1, 1, 1))
+    assert {(int(r), int(c)) for r, c in zip(*np.nonzero(canvas[..., 0]))} == {(10, 10), (11, 11)}
+
+
 def test_polygon_mask_pixel_centres_by_the_even_odd_rule():
     # A U (a concave octagon) with its edges between pixel centres: rows 10 - 29, columns
     # 10 - 39, less the notch rows 10 - 19, columns 20 - 29. Row 15 crosses four edges.
@@ -446,6 +459,31 @@ def test_grid_lines_every_tenth_inside_the_ranges(bare):
     assert color_at(canvas, (int(frame.to_pixel(np.array([0.0, 0.6]))[1]), frame.width - 25)) == COLORS["grid"]
     top = chromaticity.diagram(frame=chromaticity.Frame(y_range=(0.0, 0.8)))
     assert color_at(top, (32, 32 + 56 * 7 + 28)) == COLORS["background"]
+
+
+def test_grid_lines_at_0_1_to_0_9_strictly_inside_a_wider_frame():
+    # A frame wider than the default, 100 pixels a unit, a 10-pixel margin: x from 0.15 to 1.05,
+    # y from -0.05 to 1.05, so column = floor(10.5 + 100 (x - 0.15)), row = floor(10.5 +
+    # 100 (1.05 - y)). Above the locus (y = 1.02) the vertical lines x = 0.2 ... 0.9 are grid, not
+    # x = 0.1 (left of the range, in the margin) or 1.0; right of it (x = 1.02) the horizontal
+    # lines y = 0.1 ... 0.9, not y = 0 (the axis is at y = -0.05) or 1.0.
+    frame = chromaticity.Frame(pixels_per_unit=100.0, margin=10, x_range=(0.15, 1.05), y_range=(-0.05, 1.05))
+    canvas = chromaticity.diagram(frame=frame)
+
+    def column(x):
+        return int(np.floor(10.5 + 100 * (x - 0.15)))
+
+    def row(y):
+        return int(np.floor(10.5 + 100 * (1.05 - y)))
+
+    for tick in range(2, 10):
+        assert color_at(canvas, (row(1.02), column(tick / 10))) == COLORS["grid"], tick
+    for x in (0.1, 1.0):
+        assert color_at(canvas, (row(1.02), column(x))) == COLORS["background"], x
+    for tick in range(1, 10):
+        assert color_at(canvas, (row(tick / 10), column(1.02))) == COLORS["grid"], tick
+    for y in (0.0, 1.0):
+        assert color_at(canvas, (row(y), column(1.02))) == COLORS["background"], y
 
 
 def test_axes_run_along_x_0_and_y_0(bare):

@@ -433,3 +433,25 @@ def test_csv_header_is_allowed_only_once_and_only_first(tmp_path):
     late = write_csv(tmp_path / "late.csv", [(400, 1), ("wavelength", "value"), (500, 1)])
     with pytest.raises(ValueError, match="line 2 is not numeric"):
         spectral.read_spectrum_csv(late)
+
+
+def test_a_reflectance_csv_may_reach_its_maximum_but_not_exceed_it(tmp_path):
+    """read_spectrum_csv(..., maximum=1.0) checks a reflectance: 0 (black) and exactly 1 (a
+    perfect white) are allowed, the first value above 1 is refused and named."""
+    edges = write_csv(tmp_path / "edges.csv", [(400, 0.0), (500, 1.0), (600, 0.5)])
+    wavelengths, values = spectral.read_spectrum_csv(edges, "reflectance", maximum=1.0)
+    np.testing.assert_array_equal(wavelengths, [400.0, 500.0, 600.0])
+    np.testing.assert_array_equal(values, [0.0, 1.0, 0.5])
+    above = write_csv(tmp_path / "above.csv", [(400, 1.0), (500, 0.5), (600, 1.5), (700, 2.0)])
+    with pytest.raises(ValueError, match=r"^reflectance=.*: values must be in \[0, 1\] \(reflectance\); "
+                                         r"got 1\.5 at 600 nm$"):
+        spectral.read_spectrum_csv(above, "reflectance", maximum=1.0)
+
+
+def test_the_shortest_spectrum_allowed_is_summed_at_its_two_whole_nanometres(cmfs):
+    """500 - 501 nm spans exactly 2 whole nanometres, the fewest allowed: a flat spectrum there
+    is the CIE 1931 table's rows at 500 and 501 nm summed, over their Y."""
+    rows = np.array([cmfs[500], cmfs[501]])
+    expected = rows.sum(axis=0) / rows[:, 1].sum()
+    np.testing.assert_allclose(spectral.emitter_xyz([500.0, 501.0], [1.0, 1.0]), expected,
+                               rtol=0, atol=TOLERANCE_COLOUR_SCIENCE)
