@@ -461,29 +461,29 @@ def test_grid_lines_every_tenth_inside_the_ranges(bare):
     assert color_at(top, (32, 32 + 56 * 7 + 28)) == COLORS["background"]
 
 
-def test_grid_lines_at_0_1_to_0_9_strictly_inside_a_wider_frame():
-    # A frame wider than the default, 100 pixels a unit, a 10-pixel margin: x from 0.15 to 1.05,
-    # y from -0.05 to 1.05, so column = floor(10.5 + 100 (x - 0.15)), row = floor(10.5 +
-    # 100 (1.05 - y)). Above the locus (y = 1.02) the vertical lines x = 0.2 ... 0.9 are grid, not
-    # x = 0.1 (left of the range, in the margin) or 1.0; right of it (x = 1.02) the horizontal
-    # lines y = 0.1 ... 0.9, not y = 0 (the axis is at y = -0.05) or 1.0.
-    frame = chromaticity.Frame(pixels_per_unit=100.0, margin=10, x_range=(0.15, 1.05), y_range=(-0.05, 1.05))
+@pytest.mark.parametrize("x_range, y_range", [((0.15, 1.05), (-0.05, 1.05)), ((-0.05, 1.05), (0.15, 1.05))])
+def test_grid_lines_at_0_1_to_0_9_strictly_inside_a_wider_frame(x_range, y_range):
+    # Frames wider than the default, 100 pixels a unit, a 10-pixel margin: column =
+    # floor(10.5 + 100 (x - x_range[0])), row = floor(10.5 + 100 (y_range[1] - y)). One range
+    # starts at 0.15 (so 0.1 would fall in the margin), the other at -0.05 (0 inside it); both
+    # end at 1.05. Above the locus (y = 1.02) the vertical lines, right of it (x = 1.02) the
+    # horizontal ones: grid at 0.1 ... 0.9 where they lie inside the range, not at 0, 1 or in the
+    # margin.
+    frame = chromaticity.Frame(pixels_per_unit=100.0, margin=10, x_range=x_range, y_range=y_range)
     canvas = chromaticity.diagram(frame=frame)
 
     def column(x):
-        return int(np.floor(10.5 + 100 * (x - 0.15)))
+        return int(np.floor(10.5 + 100 * (x - x_range[0])))
 
     def row(y):
-        return int(np.floor(10.5 + 100 * (1.05 - y)))
+        return int(np.floor(10.5 + 100 * (y_range[1] - y)))
 
-    for tick in range(2, 10):
-        assert color_at(canvas, (row(1.02), column(tick / 10))) == COLORS["grid"], tick
-    for x in (0.1, 1.0):
-        assert color_at(canvas, (row(1.02), column(x))) == COLORS["background"], x
-    for tick in range(1, 10):
-        assert color_at(canvas, (row(tick / 10), column(1.02))) == COLORS["grid"], tick
-    for y in (0.0, 1.0):
-        assert color_at(canvas, (row(y), column(1.02))) == COLORS["background"], y
+    for tenths in range(11):
+        tick = tenths / 10
+        for pixel, start in (((row(1.02), column(tick)), x_range[0]), ((row(tick), column(1.02)), y_range[0])):
+            if 0 <= pixel[0] < frame.height and 0 <= pixel[1] < frame.width:
+                expected = COLORS["grid"] if 1 <= tenths <= 9 and tick > start else COLORS["background"]
+                assert color_at(canvas, pixel) == expected, (tick, pixel)
 
 
 def test_axes_run_along_x_0_and_y_0(bare):
