@@ -293,7 +293,9 @@ EQUIVALENT = (
     ("addon/maths/chromaticity.py", {"mutated": "occupied = counts != 0"},
      "counts come from np.bincount: never negative"),
     ("addon/maths/blinn_phong.py", {"definition": "Light"},
-     "a default of the reference's Light: its one caller (tests/helpers.py reference_light) passes every field"),
+     "a default of the reference's Light, which only tests build: tests/helpers.py reference_light passes every "
+     "field, and the anchors pass location and spot_size wherever they are read (light_intensity takes the "
+     "direction to the light, not its location)"),
     ("addon/maths/blinn_phong.py", {"definition": "Options", "original": r"^camera_axis:"},
      "an unused default: tests/helpers.py reference_options always sets the camera's axis"),
     ("addon/maths/blinn_phong.py", {"mutated": 'gamma = options.shading_space <= "GAMMA"'},
