@@ -401,6 +401,19 @@ def test_polyline_samples_every_quarter_pixel():
     assert {pixel for pixel, length in chords.items() if length >= 0.26} <= drawn <= set(chords)
 
 
+def test_polyline_steps_are_a_quarter_of_the_longer_side_rounded_up():
+    # From continuous (column, row) (10.55, 10.8) to (11.2, 11.05): the longer side is 0.65, so
+    # ceil(4 * 0.65) = 3 equal steps, samples at columns 10.55, 10.77, 10.98, 11.2 and rows 10.8,
+    # 10.88, 10.97, 11.05: pixels (row, column) (10, 10) and (11, 11). The segment clips pixel
+    # (10, 11) between the last two samples (columns 11 - 11.07, 0.075 pixel), which stays
+    # undrawn; 4 or more steps would land a sample in it.
+    start, end = (10.55, 10.8), (11.2, 11.05)
+    canvas = chromaticity_diagram.new_canvas(EXACT, (0, 0, 0, 1))
+    chromaticity_diagram.draw_polyline(canvas, EXACT, [((x - 0.5) / 64, 1 - (y - 0.5) / 64) for x, y in (start, end)],
+                               (1, 1, 1, 1))
+    assert {(int(r), int(c)) for r, c in zip(*np.nonzero(canvas[..., 0]))} == {(10, 10), (11, 11)}
+
+
 def test_polygon_mask_pixel_centres_by_the_even_odd_rule():
     # A U (a concave octagon) with its edges between pixel centres: rows 10 - 29, columns
     # 10 - 39, less the notch rows 10 - 19, columns 20 - 29. Row 15 crosses four edges.
@@ -442,6 +455,31 @@ def test_grid_lines_every_tenth_inside_the_ranges(bare):
     assert color_at(canvas, (int(frame.to_pixel(np.array([0.0, 0.6]))[1]), frame.width - 25)) == COLORS["grid"]
     top = chromaticity_diagram.diagram(frame=chromaticity_diagram.Frame(y_range=(0.0, 0.8)))
     assert color_at(top, (32, 32 + 56 * 7 + 28)) == COLORS["background"]
+
+
+@pytest.mark.parametrize("x_range, y_range", [((0.15, 1.05), (-0.05, 1.05)), ((-0.05, 1.05), (0.15, 1.05))])
+def test_grid_lines_at_0_1_to_0_9_strictly_inside_a_wider_frame(x_range, y_range):
+    # Frames wider than the default, 100 pixels a unit, a 10-pixel margin: column =
+    # floor(10.5 + 100 (x - x_range[0])), row = floor(10.5 + 100 (y_range[1] - y)). One range
+    # starts at 0.15 (so 0.1 would fall in the margin), the other at -0.05 (0 inside it); both
+    # end at 1.05. Above the locus (y = 1.02) the vertical lines, right of it (x = 1.02) the
+    # horizontal ones: grid at 0.1 ... 0.9 where they lie inside the range, not at 0, 1 or in the
+    # margin.
+    frame = chromaticity_diagram.Frame(pixels_per_unit=100.0, margin=10, x_range=x_range, y_range=y_range)
+    canvas = chromaticity_diagram.diagram(frame=frame)
+
+    def column(x):
+        return int(np.floor(10.5 + 100 * (x - x_range[0])))
+
+    def row(y):
+        return int(np.floor(10.5 + 100 * (y_range[1] - y)))
+
+    for tenths in range(11):
+        tick = tenths / 10
+        for pixel, start in (((row(1.02), column(tick)), x_range[0]), ((row(tick), column(1.02)), y_range[0])):
+            if 0 <= pixel[0] < frame.height and 0 <= pixel[1] < frame.width:
+                expected = COLORS["grid"] if 1 <= tenths <= 9 and tick > start else COLORS["background"]
+                assert color_at(canvas, pixel) == expected, (tick, pixel)
 
 
 def test_axes_run_along_x_0_and_y_0(bare):
