@@ -6,7 +6,7 @@ import bpy
 from . import color_pass as color_pass_setup
 from . import chromaticity as chromaticity_setup
 from . import spectral as spectral_setup
-from . import lights, materials
+from . import lights, materials, viewport
 from .maths import checks
 
 __all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light", "convert_material",
@@ -89,7 +89,8 @@ def set_classic_light(light_object, *, intensity=1.0, constant=1.0, linear=0.0, 
 
 
 def color_pass(scene, *, encoding="SRGB", gamma=2.2, difference_gain=10.0, storage_bits=0,
-               storage_encoding="SRGB", compare=None, deficiency=None, severity=1.0, method="AUTO") -> None:
+               storage_encoding="SRGB", compare=None, deficiency=None, severity=1.0, method="AUTO",
+               show_in_viewport=False) -> None:
     """Add the colour pass to the scene's compositor, or update it in place.
 
     For each pixel's display-linear value x (the render as the scene's view transform shows
@@ -99,12 +100,16 @@ def color_pass(scene, *, encoding="SRGB", gamma=2.2, difference_gain=10.0, stora
     storage_encoding "LINEAR" or "SRGB", and shows it with encoding "SRGB" (correct),
     "GAMMA" (x^(1/gamma)), "LINEAR" (not encoded), "DOUBLE" (encoded twice) or "DIFFERENCE"
     (|srgb(x) - x^(1/gamma)| * difference_gain). compare: None, or a split position in (0, 1)
-    with the image as without the pass on its left.
+    with the image as without the pass on its left. show_in_viewport: True turns on the
+    viewport compositor of the 3D views showing the scene (so they show the pass live), False
+    puts their own settings back; a script's default leaves the user's views alone.
     """
+    show_in_viewport = checks.flag(show_in_viewport, "show_in_viewport")
     color_pass_setup.apply(scene, dict(
         encoding=encoding, gamma=gamma, difference_gain=difference_gain, storage_bits=storage_bits,
         storage_encoding=storage_encoding, compare=compare, deficiency=deficiency, severity=severity,
         method=method))
+    (viewport.show if show_in_viewport else viewport.hide)(scene)
 
 
 def cvd_sheet(scene, filepath, *, deficiencies=(None, "PROTAN", "DEUTAN", "TRITAN"), severity=1.0,
@@ -118,8 +123,9 @@ def cvd_sheet(scene, filepath, *, deficiencies=(None, "PROTAN", "DEUTAN", "TRITA
 
 
 def remove_color_pass(scene) -> None:
-    """Remove the colour pass and put the scene's compositor and view settings back exactly."""
-    color_pass_setup.remove(scene)
+    """Remove the colour pass and put the scene's compositor and view settings, and the 3D
+    views' compositor settings, back exactly."""
+    viewport.remove_pass(scene)
 
 
 def batch(argv) -> int:

@@ -6,16 +6,16 @@ reported once on the console and the render goes on."""
 import bpy
 from bpy.app.handlers import persistent
 
-from . import lights
+from . import lights, viewport
 
 _LOG_PREFIX = "Shading Lab:"
 
 
-def _guarded(work):
+def _guarded(work, what="update the lights groups"):
     try:
         work()
     except Exception as error:  # a handler must not break the user's render or edit
-        print(_LOG_PREFIX, "could not update the lights groups:", type(error).__name__, error)
+        print(_LOG_PREFIX, f"could not {what}:", type(error).__name__, error)
 
 
 @persistent
@@ -28,6 +28,13 @@ def on_scene_change(scene, _depsgraph=None):
 @persistent
 def on_load_post(_filepath=None, _unused=None):
     _guarded(lights.upgrade_all)
+    _guarded(viewport.adopt_records, "read the 3D views' color pass records")
+
+
+@persistent
+def on_undo_redo(_scene=None, _unused=None):
+    """Screens are not part of undo: the 3D views follow the scenes' records again."""
+    _guarded(viewport.follow_records, "put the 3D views' color pass settings back")
 
 
 HANDLERS = (
@@ -35,6 +42,8 @@ HANDLERS = (
     (bpy.app.handlers.render_init, on_scene_change),
     (bpy.app.handlers.render_pre, on_scene_change),
     (bpy.app.handlers.load_post, on_load_post),
+    (bpy.app.handlers.undo_post, on_undo_redo),
+    (bpy.app.handlers.redo_post, on_undo_redo),
 )
 
 

@@ -9,7 +9,7 @@ import bpy
 from bl_operators.presets import AddPresetBase
 from bpy.props import EnumProperty, FloatProperty, StringProperty
 
-from . import color_pass, compat, lights, materials, preferences
+from . import color_pass, compat, lights, materials, preferences, viewport
 from ..node_groups import blinn_phong as bp_spec
 from ..node_groups import builder
 from ..node_groups import color_pass as pass_spec
@@ -298,7 +298,7 @@ def _poll_scene(cls, context):
 
 
 class SHADING_LAB_OT_color_pass_add(bpy.types.Operator):
-    """Add the Shading Lab color pass to the scene's compositor (with the add-on preferences' settings); Remove puts everything back exactly"""  # noqa: E501
+    """Add the Shading Lab color pass to the scene's compositor (with the add-on preferences' settings) and show it in the 3D views; Remove puts everything back exactly"""  # noqa: E501
 
     bl_idname = "shading_lab.color_pass_add"
     bl_label = "Add Color Pass"
@@ -318,11 +318,12 @@ class SHADING_LAB_OT_color_pass_add(bpy.types.Operator):
             color_pass.apply(context.scene, preferences.pass_settings(context))
         except ValueError as error:
             return _report_error(self, error)
+        viewport.show(context.scene)
         return {"FINISHED"}
 
 
 class SHADING_LAB_OT_color_pass_remove(bpy.types.Operator):
-    """Remove the color pass and put back the scene's compositor, view and stamp settings exactly"""
+    """Remove the color pass and put back the scene's compositor, view and stamp settings and the 3D views' compositor settings exactly"""  # noqa: E501
 
     bl_idname = "shading_lab.color_pass_remove"
     bl_label = "Remove Color Pass"
@@ -339,7 +340,7 @@ class SHADING_LAB_OT_color_pass_remove(bpy.types.Operator):
 
     def execute(self, context):
         try:
-            color_pass.remove(context.scene)
+            viewport.remove_pass(context.scene)
         except ValueError as error:
             return _report_error(self, error)
         return {"FINISHED"}

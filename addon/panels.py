@@ -35,6 +35,9 @@ CLASSIC_LABELS = {
     "linear": "Linear (k1, 1/m)",
     "quadratic": "Quadratic (k2, 1/m²)",
 }
+TOP_ORDER = -1
+"""bl_order of the panels shown near the top of their tab: before Blender's own (order 0),
+after the tab's header-less panels (slot list, engine), which Blender keeps on top."""
 LIGHT_ICONS = {"POINT": "LIGHT_POINT", "SUN": "LIGHT_SUN", "SPOT": "LIGHT_SPOT", "AREA": "LIGHT_AREA"}
 
 
@@ -87,6 +90,7 @@ class SHADING_LAB_PT_material(bpy.types.Panel):
     bl_space_type = "PROPERTIES"
     bl_region_type = "WINDOW"
     bl_context = "material"
+    bl_order = TOP_ORDER
 
     @classmethod
     def poll(cls, context):
@@ -130,11 +134,14 @@ class SHADING_LAB_PT_material_coefficients(_MaterialSubpanel, bpy.types.Panel):
     bl_label = "Coefficients"
 
     def draw(self, context):
-        layout = self.layout
-        layout.use_property_split = True
-        node = blinn_phong_node(context)
-        for name, text in COEFFICIENTS:
-            _socket(layout, node, name, text, slider=name == "Shininess")
+        draw_coefficients(self.layout, blinn_phong_node(context))
+
+
+def draw_coefficients(layout, node):
+    """The Blinn-Phong node's coefficients (the Material tab and the 3D view's sidebar)."""
+    layout.use_property_split = True
+    for name, text in COEFFICIENTS:
+        _socket(layout, node, name, text, slider=name == "Shininess")
 
 
 class SHADING_LAB_PT_material_terms(_MaterialSubpanel, bpy.types.Panel):
@@ -222,6 +229,7 @@ def draw_color_pass(layout, scene):
     layout.use_property_split = True
     layout.use_property_decorate = False
     column = layout.column()
+    column.prop(settings, "show_in_viewport")
     column.prop(settings, "encoding")
     sub = column.column()
     sub.active = settings.encoding in ("GAMMA", "DIFFERENCE")
@@ -266,6 +274,7 @@ class SHADING_LAB_PT_color_pass(bpy.types.Panel):
     bl_space_type = "PROPERTIES"
     bl_region_type = "WINDOW"
     bl_context = "render"
+    bl_order = TOP_ORDER
 
     @classmethod
     def poll(cls, context):

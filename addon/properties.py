@@ -12,7 +12,7 @@ show the preferences' defaults and the setters do nothing (the panel hides them 
 import bpy
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, PointerProperty
 
-from . import color_pass, preferences
+from . import color_pass, preferences, viewport
 from .maths import srgb
 
 LAST_ERROR = {}
@@ -86,6 +86,15 @@ def _set_compare(self, value):
         change(self.id_data, compare=value)
 
 
+def _get_show_in_viewport(self):
+    return viewport.is_shown(self.id_data)
+
+
+def _set_show_in_viewport(self, value):
+    if color_pass.state(self.id_data) is not None:
+        (viewport.show if value else viewport.hide)(self.id_data)
+
+
 class SHADING_LAB_PG_color_pass(bpy.types.PropertyGroup):
     """The scene's colour pass settings, read from and written to its pass record."""
 
@@ -109,6 +118,10 @@ class SHADING_LAB_PG_color_pass(bpy.types.PropertyGroup):
                   description="The simulation model (see the README)")
     use_compare: BoolProperty(name="Comparison Split", get=_get_use_compare, set=_set_use_compare,
                               description="Show the image without the pass on the left of a split")
+    show_in_viewport: BoolProperty(
+        name="Show in Viewport", get=_get_show_in_viewport, set=_set_show_in_viewport,
+        description="Turn on the viewport compositor of the 3D views, so they show the pass live; "
+                    "off (or Remove) puts each view's own setting back")
     compare: FloatProperty(name="Split Position", get=_get_compare, set=_set_compare, min=0.01, max=0.99,
                            subtype="FACTOR", description="Where the split is, as a fraction of the width")
 

@@ -2,7 +2,7 @@
 
 import bpy
 
-from . import cli, handlers, menus, operators, panels, preferences, properties, spectral_operators
+from . import cli, handlers, menus, operators, panels, preferences, properties, spectral_operators, viewport_ui
 
 CLASSES = (
     *preferences.CLASSES,
@@ -11,9 +11,10 @@ CLASSES = (
     *spectral_operators.CLASSES,
     *menus.CLASSES,
     *panels.CLASSES,
+    *viewport_ui.CLASSES,
 )
 
-MODULES = (handlers, properties, operators, menus, cli)
+MODULES = (handlers, properties, operators, menus, cli, viewport_ui)
 """Modules with register()/unregister() of their own, run after the classes are registered."""
 
 

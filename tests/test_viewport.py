@@ -1,0 +1,175 @@
+"""The colour pass live in the 3D views (addon/viewport.py), in bpy (4.5, 5.0; also run on 5.2):
+bpy's factory startup has its screens (every workspace's) with their 3D views and one
+window, so Show in Viewport, Remove, undo and save/reopen are checked on every 3D view of the
+file. Each view starts at its own setting (cycling DISABLED, CAMERA, ALWAYS over the views),
+so putting back "exactly" is checked per view, not against a default."""
+
+import importlib
+import types
+
+import bpy
+import pytest
+
+from conftest import PACKAGE
+
+viewport = importlib.import_module(f"{PACKAGE}.addon.viewport")
+viewport_ui = importlib.import_module(f"{PACKAGE}.addon.viewport_ui")
+color_pass = importlib.import_module(f"{PACKAGE}.addon.color_pass")
+
+SETTINGS = ("DISABLED", "CAMERA", "ALWAYS")
+
+
+def view_settings():
+    """{(screen name, area index): use_compositor} of every 3D view in the file."""
+    return {(screen.name, index): space.shading.use_compositor
+            for screen in bpy.data.screens for index, area in enumerate(screen.areas)
+            for space in [viewport.view_space(area)] if space is not None}
+
+
+@pytest.fixture
+def views(scene):
+    """The file's 3D views, each set to its own starting setting; returns those settings."""
+    for number, (screen_name, index) in enumerate(sorted(view_settings())):
+        viewport.view_space(bpy.data.screens[screen_name].areas[index]).shading.use_compositor = \
+            SETTINGS[number % len(SETTINGS)]
+    own = view_settings()
+    assert len(own) >= 3 and set(own.values()) == set(SETTINGS)  # bpy's startup has 10 views
+    return own
+
+
+def test_show_in_viewport_turns_every_view_on_and_remove_puts_each_back(api, scene, views):
+    api.color_pass(scene, deficiency="DEUTAN", show_in_viewport=True)
+    assert set(view_settings().values()) == {"ALWAYS"}
+    assert scene.shading_lab_pass_settings.show_in_viewport
+    api.remove_color_pass(scene)
+    assert view_settings() == views
+    assert viewport.VIEW_KEY not in scene
+
+
+def test_a_script_leaves_the_views_alone_by_default(api, scene, views):
+    api.color_pass(scene)
+    assert view_settings() == views
+    assert not scene.shading_lab_pass_settings.show_in_viewport
+    api.color_pass(scene, show_in_viewport=True)
+    api.color_pass(scene, encoding="GAMMA")  # a full set of settings: False hides again
+    assert view_settings() == views
+
+
+def test_show_in_viewport_refuses_a_non_boolean_and_changes_nothing(api, scene, views):
+    with pytest.raises(ValueError, match=r"show_in_viewport=1: expected True or False"):
+        api.color_pass(scene, show_in_viewport=1)
+    assert color_pass.state(scene) is None and view_settings() == views
+
+
+def test_the_panel_switch_turns_the_views_on_and_off(api, scene, views):
+    api.color_pass(scene)
+    settings = scene.shading_lab_pass_settings
+    settings.show_in_viewport = True
+    assert set(view_settings().values()) == {"ALWAYS"}
+    settings.show_in_viewport = False
+    assert view_settings() == views
+
+
+def test_without_a_pass_the_switch_does_nothing(scene, views):
+    scene.shading_lab_pass_settings.show_in_viewport = True
+    assert view_settings() == views and not scene.shading_lab_pass_settings.show_in_viewport
+
+
+def test_a_view_the_user_changed_since_keeps_the_users_choice(api, scene, views):
+    api.color_pass(scene, show_in_viewport=True)
+    changed = sorted(views)[0]
+    space = viewport.view_space(bpy.data.screens[changed[0]].areas[changed[1]])
+    space.shading.use_compositor = "CAMERA"
+    api.remove_color_pass(scene)
+    assert view_settings() == {**views, changed: "CAMERA"}
+
+
+def test_a_view_made_after_showing_is_not_changed_and_its_header_says_why(api, scene, views):
+    window = bpy.context.window_manager.windows[0]
+    api.color_pass(scene, show_in_viewport=True)
+    area = next(a for a in window.screen.areas if a.type != "VIEW_3D" and viewport.view_space(a) is None)
+    kind = area.type
+    area.type = "VIEW_3D"  # a new 3D view (Blender's default: compositor off)
+    try:
+        space = area.spaces.active
+        assert space.shading.use_compositor == "DISABLED"
+        assert viewport.hidden_reason(scene, space) == "Color pass not shown: viewport compositor off"
+        region = next(r for r in area.regions if r.type == "WINDOW")
+        with bpy.context.temp_override(window=window, area=area, region=region):
+            assert bpy.ops.shading_lab.viewport_show.poll()
+            bpy.ops.shading_lab.viewport_show()
+            assert not bpy.ops.shading_lab.viewport_show.poll()
+        assert space.shading.use_compositor == "ALWAYS" and viewport.hidden_reason(scene, space) is None
+        api.remove_color_pass(scene)
+        assert space.shading.use_compositor == "DISABLED"
+    finally:
+        area.type = kind
+    now = view_settings()  # the area keeps its (inactive) new 3D view
+    assert {key: now[key] for key in views} == views
+
+
+def test_the_header_note_explains_camera_only_and_is_silent_without_a_pass(api, scene, views):
+    space = next(viewport.view_space(area) for screen in bpy.data.screens for area in screen.areas
+                 if viewport.view_space(area) is not None)
+    space.shading.use_compositor = "CAMERA"
+    assert viewport.hidden_reason(scene, space) is None  # no pass: nothing to say
+    api.color_pass(scene)
+    perspective = types.SimpleNamespace(view_perspective="PERSP")
+    camera = types.SimpleNamespace(view_perspective="CAMERA")
+    assert viewport.hidden_reason(scene, space, perspective) == \
+        "Color pass not shown: viewport compositor is on in camera view only"
+    assert viewport.hidden_reason(scene, space, camera) is None
+
+
+def test_the_show_operator_is_greyed_out_with_the_reason(api, scene):
+    with pytest.raises(RuntimeError, match="The scene has no color pass"):
+        bpy.ops.shading_lab.viewport_show()
+    api.color_pass(scene)
+    with pytest.raises(RuntimeError, match="Needs a 3D view"):
+        bpy.ops.shading_lab.viewport_show()
+
+
+def test_undo_and_redo_of_add_and_remove_keep_the_views_right(scene, views):
+    bpy.ops.ed.undo_push(message="views set")
+    assert bpy.ops.shading_lab.color_pass_add("EXEC_DEFAULT", True) == {"FINISHED"}  # as the button
+    shown = view_settings()
+    assert set(shown.values()) == {"ALWAYS"}
+    bpy.ops.ed.undo()
+    assert color_pass.state(bpy.context.scene) is None and view_settings() == views
+    bpy.ops.ed.redo()
+    assert view_settings() == shown
+    assert bpy.ops.shading_lab.color_pass_remove("EXEC_DEFAULT", True) == {"FINISHED"}
+    assert view_settings() == views
+    bpy.ops.ed.undo()
+    assert view_settings() == shown and viewport.is_shown(bpy.context.scene)
+    bpy.ops.ed.redo()
+    assert view_settings() == views
+
+
+def test_save_and_reopen_keep_the_record_and_remove_puts_each_view_back(api, scene, views, tmp_path):
+    api.color_pass(scene, show_in_viewport=True)
+    path = str(tmp_path / "shown.blend")
+    bpy.ops.wm.save_as_mainfile(filepath=path)
+    bpy.ops.wm.read_homefile(use_factory_startup=True, use_empty=True)
+    bpy.ops.wm.open_mainfile(filepath=path)  # with its UI: the views as saved
+    scene = bpy.context.scene
+    assert set(view_settings().values()) == {"ALWAYS"} and viewport.is_shown(scene)
+    api.remove_color_pass(scene)
+    assert view_settings() == views
+
+
+def test_the_sidebar_panels_draw_with_the_shared_functions(api, scene):
+    from test_ui import context_for, draw
+
+    material = api.blinn_phong_material("BP", scene=scene)
+    obj = bpy.data.objects.new("Sphere", bpy.data.meshes.new("Sphere"))
+    scene.collection.objects.link(obj)
+    obj.data.materials.append(material)
+    context = context_for(scene, obj=obj)
+    labels = [entry[2] for entry in draw(viewport_ui.SHADING_LAB_PT_view3d_material, context)]
+    assert labels == ["Ambient (ka)", "Ambient Light (Ia)", "Diffuse (kd)", "Specular (ks)", "Shininess (p)",
+                      "Emission"]
+    assert ("operator", "shading_lab.color_pass_add", None) in draw(viewport_ui.SHADING_LAB_PT_view3d_color_pass,
+                                                                    context)
+    api.color_pass(scene)
+    assert ("prop", "show_in_viewport", None) in draw(viewport_ui.SHADING_LAB_PT_view3d_color_pass, context)
