@@ -21,6 +21,7 @@ materials = importlib.import_module(f"{PACKAGE}.addon.materials")
 compat = importlib.import_module(f"{PACKAGE}.addon.compat")
 properties = importlib.import_module(f"{PACKAGE}.addon.properties")
 preferences = importlib.import_module(f"{PACKAGE}.addon.preferences")
+viewport_ui = importlib.import_module(f"{PACKAGE}.addon.viewport_ui")
 
 
 class CheckingLayout:
@@ -94,7 +95,7 @@ def demo(api, scene):
     return material, sphere, user, cube, point, sun
 
 
-ALL_PANELS = panels.CLASSES
+ALL_PANELS = panels.CLASSES + tuple(cls for cls in viewport_ui.CLASSES if issubclass(cls, bpy.types.Panel))
 
 
 def test_every_panel_draws_on_an_empty_scene(scene):
@@ -135,10 +136,11 @@ def test_color_pass_panels_draw_every_setting_and_the_compositor_sidebar(api, sc
     helpers.standard_view(scene)
     api.color_pass(scene, encoding="DIFFERENCE", deficiency="DEUTAN", compare=0.3)
     space = types.SimpleNamespace(type="NODE_EDITOR", tree_type="CompositorNodeTree")
-    for panel_class in (panels.SHADING_LAB_PT_color_pass, panels.SHADING_LAB_PT_color_pass_compositor):
+    for panel_class in (panels.SHADING_LAB_PT_color_pass, panels.SHADING_LAB_PT_color_pass_compositor,
+                        viewport_ui.SHADING_LAB_PT_view3d_color_pass):
         log = draw(panel_class, context_for(scene, space=space))
         drawn = {entry[1] for entry in log if entry[0] == "prop"}
-        assert drawn == {"encoding", "gamma", "difference_gain", "storage_bits", "storage_encoding", "deficiency",
+        assert drawn == {"show_in_viewport", "encoding", "gamma", "difference_gain", "storage_bits", "storage_encoding", "deficiency",
                          "severity", "method", "use_compare", "compare"}
     shader_space = types.SimpleNamespace(type="NODE_EDITOR", tree_type="ShaderNodeTree")
     assert not panels.SHADING_LAB_PT_color_pass_compositor.poll(context_for(scene, space=shader_space))

@@ -58,6 +58,9 @@ def snapshot():
                    for o in bpy.data.objects if o.type == "LIGHT"},
         "images": sorted((image.name, image.filepath) for image in bpy.data.images),
         "active": view_layer.objects.active.name if view_layer.objects.active else None,
+        "3D views' compositor": {(screen.name, index): space.shading.use_compositor  # screens are not undone
+                                 for screen in bpy.data.screens for index, area in enumerate(screen.areas)
+                                 for space in area.spaces if space.type == "VIEW_3D"},
         "selected": sorted(o.name for o in view_layer.objects.selected),
     }
 
@@ -195,7 +198,7 @@ def stage_with_pass(api, stage):
 PANEL_EDITS = [  # every setting the Color Pass panel shows, changed as the panel changes it
     ("encoding", "GAMMA"), ("gamma", 1.8), ("difference_gain", 25.0), ("storage_bits", 6),
     ("storage_encoding", "LINEAR"), ("deficiency", "TRITAN"), ("severity", 0.4), ("method", "BRETTEL1997"),
-    ("use_compare", False), ("compare", 0.3),
+    ("use_compare", False), ("compare", 0.3), ("show_in_viewport", True),
 ]
 
 
