@@ -141,6 +141,15 @@ def record_split(g, *, left, right, position):
     return node.out
 
 
+def record_alpha(g, color, alpha):
+    """Record color with its alpha replaced by alpha (Set Alpha, Replace Alpha)."""
+    if IS_5:  # the mode is a menu input
+        node = g.add("CompositorNodeSetAlpha", {"Image": color, "Alpha": alpha, "Type": "Replace Alpha"})
+    else:
+        node = g.add("CompositorNodeSetAlpha", {"Image": color, "Alpha": alpha}, mode="REPLACE_ALPHA")
+    return node.out
+
+
 # -- materials ----------------------------------------------------------------------------------
 def material_uses_nodes(material) -> bool:
     """Whether the material renders its node tree (4.5's use_nodes; 5.x materials always do)."""

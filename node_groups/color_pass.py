@@ -8,7 +8,9 @@ display-linear value x (clip(srgb_decode(Image), 0, 1), or clip(Image, 0, 1)) is
   2. stored with N bits in LINEAR or SRGB storage encoding (N = 0: not quantised),
   3. shown with the chosen encoding, giving the display code c,
 and the group outputs srgb_decode(c), so that the scene's 'Standard' view writes c (written
-without the decode where it cancels an encode: exact, and cheaper).
+without the decode where it cancels an encode: exact, and cheaper), with the input's alpha
+(the maths nodes work on RGB and would make it 1: a transparent background, such as Material
+Preview's in the viewport, would turn black).
 
 The graph is generated for the pass's settings (only the steps in use), so the numbers it
 holds are the pass's own and nothing is computed that is not shown.
@@ -88,13 +90,14 @@ def _color_pass_graph(g, *, encoded_input, encoding, gamma, difference_gain, sto
         g.frame("Comparison: without the pass | with it")
         shown = compat.record_split(g, left=unprocessed, right=shown, position=compare)
     g.frame(None)
-    g.output(Image=shown)
+    alpha = g.add("CompositorNodeSeparateColor", {"Image": g.input("Image")})["Alpha"]
+    g.output(Image=compat.record_alpha(g, shown, alpha))
 
 
 COLOR_PASS = GroupSpec(
     id="color_pass",
     name=COLOR_PASS_NAME,
-    version=1,
+    version=2,
     tree_type="CompositorNodeTree",
     inputs=(Socket("Image", "COLOR", (0.0, 0.0, 0.0, 1.0),
                    description="The render (display-encoded when a view transform node comes first)"),),

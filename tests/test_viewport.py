@@ -173,3 +173,39 @@ def test_the_sidebar_panels_draw_with_the_shared_functions(api, scene):
                                                                     context)
     api.color_pass(scene)
     assert ("prop", "show_in_viewport", None) in draw(viewport_ui.SHADING_LAB_PT_view3d_color_pass, context)
+
+
+# -- Material Preview's background: the pass keeps the render's alpha ---------------------------------
+DEUTAN_RED = (0.8, 0.0, 0.0253)
+"""A red the deutan model shows as the olive of GREEN below (see tests/gui/drive_ui.py)."""
+TOLERANCE_FLOAT32 = 1e-6  # float32 maths in the compositor against float64: measured 6e-8
+
+
+@pytest.mark.parametrize("compare", [None, 0.5])
+def test_the_pass_keeps_a_transparent_background_transparent(api, scene, compare):
+    """Material Preview renders the background transparent (the viewport draws its own behind
+    it); the pass's maths nodes made it opaque black. Here: a transparent Cycles film, the top
+    half an emissive plane: the background keeps alpha 0 (and no colour), the plane is the
+    model's simulated colour, opaque."""
+    import numpy as np
+
+    import helpers
+    from conftest import PACKAGE as package
+
+    cvd = importlib.import_module(f"{package}.addon.maths.cvd")
+    helpers.exact_cycles(scene, 8, 8)
+    scene.render.film_transparent = True
+    material, tree = helpers.new_material("Red")
+    emission = tree.nodes.new("ShaderNodeEmission")
+    emission.inputs["Color"].default_value = (*DEUTAN_RED, 1.0)
+    tree.links.new(emission.outputs[0], tree.nodes.new("ShaderNodeOutputMaterial").inputs["Surface"])
+    plane = helpers.add_plane(scene, material, location=(0.0, 0.5, 0.0), size=1.0)
+    plane.scale = (4.0, 1.0, 1.0)
+    helpers.add_camera(scene, (0.0, 0.0, 5.0), ortho_scale=2.0)
+    api.color_pass(scene, deficiency="DEUTAN", compare=compare)
+    pixels, _path = helpers.render(scene, f"viewport-alpha-{compare}")
+    background, top = pixels[4:], pixels[:4, 5:]  # right of the split (its column 4 is still the left)
+    assert np.all(background == 0.0)
+    expected = np.clip(cvd.simulate_linear(np.array(DEUTAN_RED), "DEUTAN"), 0.0, 1.0)
+    assert np.abs(top[..., :3] - expected).max() <= TOLERANCE_FLOAT32
+    assert np.all(top[..., 3] == 1.0)
