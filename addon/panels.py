@@ -35,9 +35,11 @@ CLASSIC_LABELS = {
     "linear": "Linear (k1, 1/m)",
     "quadratic": "Quadratic (k2, 1/m²)",
 }
-TOP_ORDER = -1
-"""bl_order of the panels shown near the top of their tab: before Blender's own (order 0),
-after the tab's header-less panels (slot list, engine), which Blender keeps on top."""
+TOP_OF_TAB = {"HIDE_HEADER"}
+"""bl_options of the panels shown near the top of their tab: Blender places a header-less
+panel with the tab's other header-less ones (the slot list, the render engine), before every
+panel with a header (bl_order cannot: it is >= 0 and Blender's own panels are 0). Such a panel
+draws its own title; its subpanels keep their headers."""
 LIGHT_ICONS = {"POINT": "LIGHT_POINT", "SUN": "LIGHT_SUN", "SPOT": "LIGHT_SPOT", "AREA": "LIGHT_AREA"}
 
 
@@ -90,7 +92,7 @@ class SHADING_LAB_PT_material(bpy.types.Panel):
     bl_space_type = "PROPERTIES"
     bl_region_type = "WINDOW"
     bl_context = "material"
-    bl_order = TOP_ORDER
+    bl_options = TOP_OF_TAB
 
     @classmethod
     def poll(cls, context):
@@ -98,6 +100,7 @@ class SHADING_LAB_PT_material(bpy.types.Panel):
 
     def draw(self, context):
         layout = self.layout
+        layout.label(text=self.bl_label, icon="SHADING_RENDERED")
         material = active_material(context)
         node = materials.group_node(material) if material is not None else None
         if node is None:
@@ -274,13 +277,14 @@ class SHADING_LAB_PT_color_pass(bpy.types.Panel):
     bl_space_type = "PROPERTIES"
     bl_region_type = "WINDOW"
     bl_context = "render"
-    bl_order = TOP_ORDER
+    bl_options = TOP_OF_TAB
 
     @classmethod
     def poll(cls, context):
         return context.scene is not None
 
     def draw(self, context):
+        self.layout.label(text="Shading Lab Color Pass", icon="SHADING_RENDERED")
         draw_color_pass(self.layout, context.scene)
 
 
