@@ -297,6 +297,16 @@ def _poll_scene(cls, context):
     return True
 
 
+def poll_active_pass(cls, context):
+    """The context's scene can be edited and has an active colour pass (else why not)."""
+    if not _poll_scene(cls, context):
+        return False
+    if color_pass.state(context.scene) is None:
+        cls.poll_message_set("The scene has no color pass")
+        return False
+    return True
+
+
 class SHADING_LAB_OT_color_pass_add(bpy.types.Operator):
     """Add the Shading Lab color pass to the scene's compositor (with the add-on preferences' settings) and show it in the 3D views; Remove puts everything back exactly"""  # noqa: E501
 
@@ -331,12 +341,7 @@ class SHADING_LAB_OT_color_pass_remove(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        if not _poll_scene(cls, context):
-            return False
-        if color_pass.state(context.scene) is None:
-            cls.poll_message_set("The scene has no color pass")
-            return False
-        return True
+        return poll_active_pass(cls, context)
 
     def execute(self, context):
         try:

@@ -5,8 +5,8 @@ that shows it (addon/viewport.py keeps the views and the scene's record)."""
 
 import bpy
 
-from . import color_pass, panels, viewport
-from .operators import _poll_scene
+from . import panels, viewport
+from .operators import poll_active_pass
 
 
 class SHADING_LAB_OT_viewport_show(bpy.types.Operator):
@@ -18,10 +18,7 @@ class SHADING_LAB_OT_viewport_show(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        if not _poll_scene(cls, context):
-            return False
-        if color_pass.state(context.scene) is None:
-            cls.poll_message_set("The scene has no color pass")
+        if not poll_active_pass(cls, context):
             return False
         space = context.space_data
         if space is None or space.type != "VIEW_3D":
@@ -89,7 +86,7 @@ CLASSES = (SHADING_LAB_OT_viewport_show, SHADING_LAB_PT_view3d_color_pass, SHADI
 
 
 def register():
-    bpy.types.VIEW3D_HT_header.append(draw_header_note)
+    bpy.types.VIEW3D_HT_header.prepend(draw_header_note)  # at its start: the end is often cut off
 
 
 def unregister():

@@ -13,6 +13,7 @@ they are filled, the viewport's highlight against where the lecture's model puts
 after the light moves, and the panel after Switch Back and Remove against the panel before.
 """
 
+import importlib
 import json
 import math
 import os
@@ -24,18 +25,21 @@ import time
 import bpy
 import numpy as np
 import pytest
+from conftest import PACKAGE
 from scratch import scratch_dir
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 OUT = ROOT / "out" / "ui"
 IS_BINARY = bool(bpy.app.binary_path)
+cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
 SCREENSHOTS = ("00-material-before", "01-material-panel", "02-viewport", "03-viewport-light-moved",
                "04-light-panel", "06-color-pass-panel", "07-compositor-sidebar", "09-add-menu-search",
-               "10-new-material-panel")
+               "10-new-material-panel", "14-viewport-pass-live-window", "17-viewport-sidebar")
 OPERATORS_UNDONE = ("Convert to Blinn-Phong", "Preset Plastic", "Select Light", "Set Classic Light Settings",
                     "Add Color Pass", "Deficiency", "Add menu: Color Pass", "Add menu: SRGB_ENCODE",
                     "Add menu: BLINN_PHONG", "Switch Back to Original", "Remove Color Pass",
-                    "New Blinn-Phong Material")
+                    "New Blinn-Phong Material", "Add Color Pass (viewport)", "Show Color Pass in This View",
+                    "Remove Color Pass (viewport)")
 
 
 def _free_display():
@@ -148,6 +152,47 @@ if IS_BINARY:
                 rows.min(), rows.max(), columns.min(), columns.max())
 
 
+    def test_gui_viewport_shows_the_pass_live_deutan_olive_right_of_the_split(gui_report):
+        """The viewport (Cycles, Rendered, camera view) with the pass added from the UI
+        (Show in Viewport on by default), Deuteranopia and the split at 0.5: left of the split
+        the strips' own colours, right of it both strips one olive, the sRGB codes of the deutan
+        model (addon/maths/cvd.py, Viénot 1999) of their colours under the Standard view (the
+        scene's own here, so no view transform comes first). The red and green have equal
+        luminance for a deuteranope, whose luminance is carried by the L cones (and S): they
+        differ only in M-cone response, so the model shows them alike (as Rec.709 luminance
+        twins, red (0.8, 0, 0) and green (0, 0.238, 0), its olives differ by 19 codes)."""
+        original, live = (screenshot_codes(name) for name in ("13-viewport-original", "14-viewport-pass-live"))
+        colours = gui_report["deutan_colours"]
+        strips = strip_masks(original, colours)
+        frame = camera_frame(strips)
+        split = (frame[2] + frame[3]) / 2  # the compositor's split at 0.5 of the camera frame
+        columns = np.arange(original.shape[1])
+        left, right = columns < split - SPLIT_MARGIN, columns > split + SPLIT_MARGIN
+        olives = [srgb_codes(np.clip(cvd.simulate_linear(np.array(colours[name]), "DEUTAN"), 0.0, 1.0))
+                  for name in ("red", "green")]
+        assert np.array_equal(olives[0], olives[1]), olives  # the model: one olive
+        for name, mask in strips.items():
+            assert mask[:, left].sum() > STRIP_MIN_PIXELS and mask[:, right].sum() > STRIP_MIN_PIXELS, name
+            own = np.abs(live[mask & left] - srgb_codes(colours[name])).max()
+            olive = np.abs(live[mask & right] - olives[0]).max()
+            assert own <= TOLERANCE_VIEWPORT_CODES and olive <= TOLERANCE_VIEWPORT_CODES, (name, own, olive)
+
+
+    def test_gui_viewport_without_the_pass_shows_its_original_pixels(gui_report):
+        """Show in Viewport off, and after Remove Color Pass: the camera frame's pixels are the
+        viewport's before the pass; every 3D view of every workspace has its own setting back
+        (checked in the run), and the view that no longer shows the active pass says so in its
+        header (whose pixels changed)."""
+        original = screenshot_codes("13-viewport-original")
+        top, bottom, first, last = camera_frame(strip_masks(original, gui_report["deutan_colours"]))
+        for name in ("15-viewport-pass-hidden", "18-viewport-removed"):
+            codes = screenshot_codes(name)
+            assert np.abs(codes[top:bottom, first:last] - original[top:bottom, first:last]).max() <= \
+                TOLERANCE_VIEWPORT_CODES, name
+        assert gui_report["header_note"] == "Color pass not shown: viewport compositor off"
+        assert np.any(screenshot_codes("16-viewport-header-note") != screenshot_codes("13-viewport-header"))
+
+
 # -- reading the screenshots ---------------------------------------------------------------------------
 # Blender's default theme (5.2): a slider's fill and a selected button ("item", #4772B3) and a
 # slider's or unselected button's inside ("inner", #545454).
@@ -166,6 +211,15 @@ ICON_PIXELS = 20  # a list row's preview icon: 16 x 16 at the default UI scale
 # the closed form, in sphere radii: measured 0.014 (the viewport's 2 samples, AgX).
 TOLERANCE_HIGHLIGHT_RADII = 0.05
 SHARE_SILHOUETTE_CHANGED = 0.01  # the sphere's outline in the two shots (measured 0.003: noise)
+# The viewport's codes of flat emissive strips (2 samples, no dither, Standard view) against the
+# sRGB codes of their values and of the deutan model's: measured 0 codes, with the pass live and
+# without it; 1 allows the display's rounding of a value at a code's edge.
+TOLERANCE_VIEWPORT_CODES = 1
+SPLIT_MARGIN = 3  # pixels either side of the split line left out
+# The compositor's domain starts a row inside the camera border Blender draws (measured: the
+# strip's top row, 211, unprocessed); the frame's outermost pixels are left out.
+FRAME_EDGE = 2
+STRIP_MIN_PIXELS = 10000  # each strip covers about 180 000 pixels on either side of the split
 
 
 def screenshot_codes(name):
@@ -225,6 +279,24 @@ def widget_fills(codes):
         widget_end = end + 1 + rest.max() if len(rest) and rest.min() <= 3 else end
         fills.append((end - start + 1) / (widget_end - start + 1))
     return fills
+
+
+def strip_masks(codes, colours):
+    """{"red", "green"}: where the viewport shows the strip's own colour, inside the camera
+    frame but for FRAME_EDGE pixels along its border."""
+    strips = {name: np.all(np.abs(codes - srgb_codes(colours[name])) <= TOLERANCE_VIEWPORT_CODES, axis=-1)
+              for name in ("red", "green")}
+    top, bottom, first, last = camera_frame(strips)
+    inside = np.zeros(codes.shape[:2], dtype=bool)
+    inside[top + FRAME_EDGE:bottom - FRAME_EDGE, first + FRAME_EDGE:last - FRAME_EDGE] = True
+    return {name: mask & inside for name, mask in strips.items()}
+
+
+def camera_frame(strips):
+    """(top, bottom, first, last) rows and columns (end exclusive) of the strips' pixels: the
+    camera frame, which the viewport compositor processes."""
+    rows, columns = np.nonzero(strips["red"] | strips["green"])
+    return rows.min(), rows.max() + 1, columns.min(), columns.max() + 1
 
 
 def red_sphere(codes):

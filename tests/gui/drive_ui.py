@@ -99,7 +99,15 @@ def state():
                    for obj in scene.objects if obj.type == "LIGHT"},
         "active": bpy.context.view_layer.objects.active.name if bpy.context.view_layer.objects.active else None,
         "nodes_in_material": len(material.node_tree.nodes) if material else 0,
+        "views": view_settings(),
     }
+
+
+def view_settings():
+    """{"screen/area index": use_compositor} of every 3D view of the file (screens are not undone)."""
+    return {f"{screen.name}/{index}": space.shading.use_compositor
+            for screen in bpy.data.screens for index, area in enumerate(screen.areas)
+            for space in area.spaces if space.type == "VIEW_3D"}
 
 
 def run_with_undo(label, kind, operator, expect, *, region_kind="WINDOW", **properties):
@@ -141,19 +149,24 @@ def _first_difference(a, b, path=""):
 
 
 # -- the scene ---------------------------------------------------------------------------------------
-def build_scene():
-    bpy.context.preferences.view.show_splash = False
-    scene = bpy.context.scene
-    for obj in list(scene.objects):
-        bpy.data.objects.remove(obj)
+def viewport_cycles(scene):
+    """Rendered shading by Cycles on the CPU, 2 samples, full resolution, Standard view, no world."""
     scene.render.engine = "CYCLES"
     scene.cycles.device = "CPU"
     scene.cycles.preview_samples = 2
     scene.cycles.use_preview_denoising = False
     scene.render.preview_pixel_size = "1"
     helpers.standard_view(scene)
-    scene.view_settings.view_transform = "AgX"
     scene.world = None
+
+
+def build_scene():
+    bpy.context.preferences.view.show_splash = False
+    scene = bpy.context.scene
+    for obj in list(scene.objects):
+        bpy.data.objects.remove(obj)
+    viewport_cycles(scene)
+    scene.view_settings.view_transform = "AgX"
     bpy.ops.mesh.primitive_uv_sphere_add(segments=48, ring_count=24, radius=1.0)
     sphere = bpy.context.object
     sphere.name = "Sphere"
@@ -195,7 +208,7 @@ def properties_tab(context_name):
     redraw()  # lay the tab out, so that it can scroll
     with override("PROPERTIES"):
         for _ in range(25):
-            bpy.ops.view2d.scroll_down(page=True)  # Shading Lab's panels are at the bottom
+            bpy.ops.view2d.scroll_up(page=True)  # Shading Lab's panels are at the top
     redraw()
 
 
@@ -327,28 +340,30 @@ def step_compositor():
     space.show_region_ui = True
 
 
-_TAB_SCAN = [0]
+def sidebar_tab_steps(kind, label, clicks=24):
+    """Steps that click down the sidebar's tab strip of the editor, as a person would, until
+    Shading Lab's tab is shown (Region.active_panel_category is read-only), one click per
+    tick, then check that it is shown."""
+    clicked = [0]
 
+    def step_sidebar_tab():
+        sidebar = region(area(kind), "UI")
+        if sidebar.active_panel_category == "Shading Lab":
+            return
+        win = window()
+        x = sidebar.x + sidebar.width - 10
+        y = sidebar.y + sidebar.height - 30 - 25 * clicked[0]
+        clicked[0] += 1
+        win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=x, y=y)
+        win.event_simulate(type="LEFTMOUSE", value="PRESS", x=x, y=y)
+        win.event_simulate(type="LEFTMOUSE", value="RELEASE", x=x, y=y)
 
-def step_sidebar_tab():
-    """Click down the sidebar's tab strip, as a person would, until Shading Lab's tab is shown
-    (Region.active_panel_category is read-only); one click per tick."""
-    sidebar = region(area("NODE_EDITOR"), "UI")
-    if sidebar.active_panel_category == "Shading Lab":
-        return
-    win = window()
-    x = sidebar.x + sidebar.width - 10
-    y = sidebar.y + sidebar.height - 30 - 25 * _TAB_SCAN[0]
-    _TAB_SCAN[0] += 1
-    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=x, y=y)
-    win.event_simulate(type="LEFTMOUSE", value="PRESS", x=x, y=y)
-    win.event_simulate(type="LEFTMOUSE", value="RELEASE", x=x, y=y)
+    def step_sidebar_check():
+        sidebar = region(area(kind), "UI")
+        check(f"{label} shows the Shading Lab tab", sidebar.active_panel_category == "Shading Lab",
+              sidebar.active_panel_category)
 
-
-def step_sidebar_check():
-    sidebar = region(area("NODE_EDITOR"), "UI")
-    check("Compositor sidebar shows the Shading Lab tab", sidebar.active_panel_category == "Shading Lab",
-          sidebar.active_panel_category)
+    return [(step_sidebar_tab, 0.3)] * clicks + [(step_sidebar_check, 0.5)]
 
 
 def step_compositor_screenshot():
@@ -435,16 +450,136 @@ def step_new_material_screenshot():
     screenshot("10-new-material-panel", "PROPERTIES")
     screenshot("11-window")
 
+# -- the colour pass live in the viewport -------------------------------------------------------------
+DEUTAN_RED = (0.8, 0.0, 0.0253)
+DEUTAN_GREEN = (0.0, 0.3311, 0.0)
+"""Emission colours the test expects to read as one olive for DEUTAN (tests/test_gui.py)."""
+OWN_VIEW_SETTINGS = ("CAMERA", "ALWAYS", "DISABLED")
+"""The other 3D views' own settings, cycled over them (the shown view's own: DISABLED)."""
+
+
+def view_3d():
+    return area("VIEW_3D").spaces[0]
+
+
+def viewport_rect(kind="WINDOW"):
+    r = region(area("VIEW_3D"), kind)
+    return (r.x, r.y, r.width, r.height)
+
+
+def step_cvd_scene():
+    """A new scene in the window: a red strip above a green one, both emissive, filling the
+    camera's view (Standard view, no dither: the viewport shows the codes of the values)."""
+    import importlib
+
+    api = importlib.import_module(f"{extension_loader.PACKAGE}.api")
+    scene = bpy.data.scenes.new("Color Vision")
+    window().scene = scene
+    viewport_cycles(scene)
+    scene.render.dither_intensity = 0.0
+    for name, colour, height in (("Red", DEUTAN_RED, 0.5), ("Green", DEUTAN_GREEN, -0.5)):
+        material, tree = helpers.new_material(name)
+        emission = tree.nodes.new("ShaderNodeEmission")
+        emission.inputs["Color"].default_value = (*colour, 1.0)
+        tree.links.new(emission.outputs[0], tree.nodes.new("ShaderNodeOutputMaterial").inputs["Surface"])
+        strip = helpers.add_plane(scene, material, location=(0.0, 0.0, height), size=1.0, name=name)
+        strip.rotation_euler = (1.5708, 0.0, 0.0)
+        strip.scale = (8.0, 1.0, 1.0)
+    helpers.add_camera(scene, (0.0, -6.0, 0.0), (1.5708, 0.0, 0.0), ortho_scale=3.0)
+    # an object with a Blinn-Phong material, out of the camera's view, for the sidebar's Material panel
+    sphere = helpers.add_sphere(scene, api.blinn_phong_material("Lecture Plastic", scene=scene),
+                                location=(20.0, 0.0, 0.0), name="Lecture Sphere")
+    scene.view_layers[0].objects.active = sphere
+    for number, space in enumerate(space for screen in bpy.data.screens for a in screen.areas
+                                   for space in a.spaces if space.type == "VIEW_3D"):
+        space.shading.use_compositor = OWN_VIEW_SETTINGS[number % len(OWN_VIEW_SETTINGS)]
+    space = view_3d()
+    space.shading.use_compositor = "DISABLED"
+    space.shading.type = "RENDERED"
+    space.region_3d.view_perspective = "CAMERA"
+    with override("VIEW_3D"):
+        bpy.ops.view3d.view_center_camera()
+    undo_push("Color vision scene")
+    REPORT["views_before"] = view_settings()
+    REPORT["deutan_colours"] = {"red": DEUTAN_RED, "green": DEUTAN_GREEN}
+
+
+def step_cvd_original():
+    REPORT["viewport_original"] = str(screenshot("13-viewport-original", rect=viewport_rect()))
+    screenshot("13-viewport-header", rect=viewport_rect("HEADER"))
+
+
+def step_cvd_add():
+    run_with_undo("Add Color Pass (viewport)", "PROPERTIES", bpy.ops.shading_lab.color_pass_add,
+                  lambda b, a: set(a["views"].values()) == {"ALWAYS"} and a["views"] != b["views"])
+    settings = bpy.context.scene.shading_lab_pass_settings
+    settings.deficiency = "DEUTAN"
+    settings.use_compare = True
+    undo_push("Deuteranopia, split")
+    check("Add Color Pass shows it in every 3D view", set(view_settings().values()) == {"ALWAYS"}, view_settings())
+
+
+def step_cvd_live():
+    screenshot("14-viewport-pass-live", rect=viewport_rect())
+    screenshot("14-viewport-pass-live-window")
+
+
+def step_cvd_hide():
+    bpy.context.scene.shading_lab_pass_settings.show_in_viewport = False  # the panel's switch
+    undo_push("Show in Viewport off")
+    check("Show in Viewport off puts every 3D view back", view_settings() == REPORT["views_before"],
+          _first_difference(REPORT["views_before"], view_settings()))
+
+
+def step_cvd_hidden():
+    screenshot("15-viewport-pass-hidden", rect=viewport_rect())
+    screenshot("16-viewport-header-note", rect=viewport_rect("HEADER"))
+    viewport = sys.modules[f"{extension_loader.PACKAGE}.addon.viewport"]
+    REPORT["header_note"] = viewport.hidden_reason(bpy.context.scene, view_3d())
+
+
+def step_cvd_show_here():
+    run_with_undo("Show Color Pass in This View", "VIEW_3D", bpy.ops.shading_lab.viewport_show,
+                  lambda b, a: a["views"] == {**b["views"], shown_view_key(): "ALWAYS"})
+    view_3d().show_region_ui = True
+
+
+def shown_view_key():
+    screen = window().screen
+    return f"{screen.name}/{list(screen.areas).index(area('VIEW_3D'))}"
+
+
+def step_cvd_sidebar_screenshot():
+    screenshot("17-viewport-sidebar", "VIEW_3D")
+    view_3d().show_region_ui = False
+
+
+def step_cvd_remove():
+    run_with_undo("Remove Color Pass (viewport)", "PROPERTIES", bpy.ops.shading_lab.color_pass_remove,
+                  lambda b, a: a["views"] == REPORT["views_before"])
+
+
+def step_cvd_removed():
+    screenshot("18-viewport-removed", rect=viewport_rect())
+
+
+CVD_STEPS = [
+    (step_cvd_scene, 10.0), (step_cvd_original, 0.5), (step_cvd_add, 10.0), (step_cvd_live, 0.5),
+    (step_cvd_hide, 8.0), (step_cvd_hidden, 0.5), (step_cvd_show_here, 1.0),
+    *sidebar_tab_steps("VIEW_3D", "3D view sidebar"), (step_cvd_sidebar_screenshot, 0.5),
+    (step_cvd_remove, 8.0), (step_cvd_removed, 0.5),
+]
+
 
 STEPS = [
     (step_start, 1.0), (step_material_before, 8.0), (step_convert, 0.5), (step_material_after, 0.5),
     (step_preset, 0.5), (step_viewport_before_move, 8.0), (step_move_light, 0.5),
     (step_viewport_after_move, 6.0), (step_light_panel, 0.5), (step_light_screenshot, 0.5),
-    (step_color_pass, 0.5), (step_deficiency, 0.5), (step_render_screenshot, 0.5), (step_compositor, 0.5), (step_view_all, 0.5), *[(step_sidebar_tab, 0.3)] * 24, (step_sidebar_check, 0.5),
+    (step_color_pass, 0.5), (step_deficiency, 0.5), (step_render_screenshot, 0.5), (step_compositor, 0.5), (step_view_all, 0.5), *sidebar_tab_steps("NODE_EDITOR", "Compositor sidebar"),
     (step_compositor_screenshot, 0.5), (step_compositor_add, 0.5), (step_shader_editor, 0.5),
     (step_view_all, 0.5), (step_add_menu_open, 0.5), (step_add_menu_call, 0.5), (step_add_menu_search, 0.5), (step_add_menu_screenshot, 0.5),
     (step_shader_add, 0.5), (step_switch_back, 0.5), (step_put_back_screenshot, 0.5), (step_new_material, 0.5),
-    (step_new_material_screenshot, 0.5),
+    (step_new_material_screenshot, 0.5), *CVD_STEPS,
 ]
 _next = [0]
 
