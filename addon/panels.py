@@ -100,7 +100,7 @@ class SHADING_LAB_PT_material(bpy.types.Panel):
 
     def draw(self, context):
         layout = self.layout
-        layout.label(text=self.bl_label, icon="SHADING_RENDERED")
+        layout.label(text="Shading Lab", icon="SHADING_RENDERED")
         material = active_material(context)
         node = materials.group_node(material) if material is not None else None
         if node is None:
