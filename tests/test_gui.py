@@ -178,6 +178,22 @@ if IS_BINARY:
             assert own <= TOLERANCE_VIEWPORT_CODES and olive <= TOLERANCE_VIEWPORT_CODES, (name, own, olive)
 
 
+    def test_gui_viewport_material_preview_keeps_its_background_right_of_the_split(gui_report):
+        """Material Preview draws its background transparent; the pass keeps the alpha (it
+        used to make it opaque black): the background above the strips is the same right of
+        the split, where the pass processes it, as left of it, and not black."""
+        original = screenshot_codes("13-viewport-original")
+        top, _bottom, first, last = camera_frame(strip_masks(original, gui_report["deutan_colours"]))
+        codes = screenshot_codes("14-viewport-material-preview")
+        band = codes[top - BACKGROUND_GAP - BACKGROUND_ROWS:top - BACKGROUND_GAP]
+        split, inset = (first + last) / 2, (last - first) // 10  # inset: clear of the toolbar
+        columns = np.arange(codes.shape[1])
+        left = band[:, (columns > first + inset) & (columns < split - SPLIT_MARGIN)]
+        right = band[:, (columns > split + SPLIT_MARGIN) & (columns < last - inset)]
+        assert left.min() > BLACK_CODES and np.abs(right - left[:, :1]).max() <= TOLERANCE_VIEWPORT_CODES, (
+            left.min(), left.max(), right.min(), right.max())
+
+
     def test_gui_viewport_without_the_pass_shows_its_original_pixels(gui_report):
         """Show in Viewport off, and after Remove Color Pass: the camera frame's pixels are the
         viewport's before the pass; every 3D view of every workspace has its own setting back
@@ -219,6 +235,9 @@ SPLIT_MARGIN = 3  # pixels either side of the split line left out
 # The compositor's domain starts a row inside the camera border Blender draws (measured: the
 # strip's top row, 211, unprocessed); the frame's outermost pixels are left out.
 FRAME_EDGE = 2
+BACKGROUND_ROWS = 20  # rows of background above the strips read in Material Preview,
+BACKGROUND_GAP = 10  # this far above them (EEVEE's filter blurs the strip's edge over 2 rows)
+BLACK_CODES = 20  # the viewport's background (theme grey, 63) is well above: black it is not
 STRIP_MIN_PIXELS = 10000  # each strip covers about 180 000 pixels on either side of the split
 
 

@@ -150,6 +150,10 @@ REFUSALS = [  # (operator, how to get there, the reason the user reads)
     ("node_group_add", lambda: editor("NODE_EDITOR", tree_type="ShaderNodeTree",
                                       node_tree=lambda: bpy.data.node_groups["Linked Group"]),
      "Node tree 'Linked Group' cannot be edited"),
+    ("viewport_show", lambda: {}, "The scene has no color pass"),
+    ("viewport_show", with_pass, "Needs a 3D view"),
+    ("viewport_show", lambda: with_pass() or editor("VIEW_3D"),  # Add Color Pass showed it there
+     "This 3D view already shows the color pass"),
     ("chromaticity_diagram", lambda: {}, "Needs an Image editor showing an image"),
     ("chromaticity_diagram", lambda: editor("IMAGE_EDITOR", image=None), "Needs an Image editor showing an image"),
 ]

@@ -468,8 +468,9 @@ def viewport_rect(kind="WINDOW"):
 
 
 def step_cvd_scene():
-    """A new scene in the window: a red strip above a green one, both emissive, filling the
-    camera's view (Standard view, no dither: the viewport shows the codes of the values)."""
+    """A new scene in the window: a red strip above a green one, both emissive, across the
+    camera's view with the background above and below them (Standard view, no dither: the
+    viewport shows the codes of the values)."""
     import importlib
 
     api = importlib.import_module(f"{extension_loader.PACKAGE}.api")
@@ -477,14 +478,14 @@ def step_cvd_scene():
     window().scene = scene
     viewport_cycles(scene)
     scene.render.dither_intensity = 0.0
-    for name, colour, height in (("Red", DEUTAN_RED, 0.5), ("Green", DEUTAN_GREEN, -0.5)):
+    for name, colour, height in (("Red", DEUTAN_RED, 0.25), ("Green", DEUTAN_GREEN, -0.25)):
         material, tree = helpers.new_material(name)
         emission = tree.nodes.new("ShaderNodeEmission")
         emission.inputs["Color"].default_value = (*colour, 1.0)
         tree.links.new(emission.outputs[0], tree.nodes.new("ShaderNodeOutputMaterial").inputs["Surface"])
         strip = helpers.add_plane(scene, material, location=(0.0, 0.0, height), size=1.0, name=name)
         strip.rotation_euler = (1.5708, 0.0, 0.0)
-        strip.scale = (8.0, 1.0, 1.0)
+        strip.scale = (8.0, 0.5, 1.0)
     helpers.add_camera(scene, (0.0, -6.0, 0.0), (1.5708, 0.0, 0.0), ortho_scale=3.0)
     # an object with a Blinn-Phong material, out of the camera's view, for the sidebar's Material panel
     sphere = helpers.add_sphere(scene, api.blinn_phong_material("Lecture Plastic", scene=scene),
@@ -522,6 +523,15 @@ def step_cvd_add():
 def step_cvd_live():
     screenshot("14-viewport-pass-live", rect=viewport_rect())
     screenshot("14-viewport-pass-live-window")
+
+
+def step_cvd_material_preview():
+    view_3d().shading.type = "MATERIAL"
+
+
+def step_cvd_material_preview_shot():
+    screenshot("14-viewport-material-preview", rect=viewport_rect())
+    view_3d().shading.type = "RENDERED"
 
 
 def step_cvd_hide():
@@ -565,6 +575,7 @@ def step_cvd_removed():
 
 CVD_STEPS = [
     (step_cvd_scene, 10.0), (step_cvd_original, 0.5), (step_cvd_add, 10.0), (step_cvd_live, 0.5),
+    (step_cvd_material_preview, 30.0), (step_cvd_material_preview_shot, 8.0),
     (step_cvd_hide, 8.0), (step_cvd_hidden, 0.5), (step_cvd_show_here, 1.0),
     *sidebar_tab_steps("VIEW_3D", "3D view sidebar"), (step_cvd_sidebar_screenshot, 0.5),
     (step_cvd_remove, 8.0), (step_cvd_removed, 0.5),
