@@ -90,7 +90,7 @@ def set_classic_light(light_object, *, intensity=1.0, constant=1.0, linear=0.0, 
 
 def color_pass(scene, *, encoding="SRGB", gamma=2.2, difference_gain=10.0, storage_bits=0,
                storage_encoding="SRGB", compare=None, deficiency=None, severity=1.0, method="AUTO",
-               show_in_viewport=False) -> None:
+               show_in_viewport=None) -> None:
     """Add the colour pass to the scene's compositor, or update it in place.
 
     For each pixel's display-linear value x (the render as the scene's view transform shows
@@ -102,14 +102,16 @@ def color_pass(scene, *, encoding="SRGB", gamma=2.2, difference_gain=10.0, stora
     (|srgb(x) - x^(1/gamma)| * difference_gain). compare: None, or a split position in (0, 1)
     with the image as without the pass on its left. show_in_viewport: True turns on the
     viewport compositor of the 3D views showing the scene (so they show the pass live), False
-    puts their own settings back; a script's default leaves the user's views alone.
+    puts their own settings back, None leaves the views as they are (a new pass: not shown).
     """
-    show_in_viewport = checks.flag(show_in_viewport, "show_in_viewport")
+    if show_in_viewport is not None and not isinstance(show_in_viewport, bool):
+        raise ValueError(f"show_in_viewport={checks.describe(show_in_viewport)}: expected None, True or False")
     color_pass_setup.apply(scene, dict(
         encoding=encoding, gamma=gamma, difference_gain=difference_gain, storage_bits=storage_bits,
         storage_encoding=storage_encoding, compare=compare, deficiency=deficiency, severity=severity,
         method=method))
-    (viewport.show if show_in_viewport else viewport.hide)(scene)
+    if show_in_viewport is not None:
+        (viewport.show if show_in_viewport else viewport.hide)(scene)
 
 
 def cvd_sheet(scene, filepath, *, deficiencies=(None, "PROTAN", "DEUTAN", "TRITAN"), severity=1.0,

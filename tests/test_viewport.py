@@ -46,17 +46,19 @@ def test_show_in_viewport_turns_every_view_on_and_remove_puts_each_back(api, sce
     assert viewport.VIEW_KEY not in scene
 
 
-def test_a_script_leaves_the_views_alone_by_default(api, scene, views):
+def test_a_script_leaves_the_views_as_they_are_unless_asked(api, scene, views):
     api.color_pass(scene)
     assert view_settings() == views
     assert not scene.shading_lab_pass_settings.show_in_viewport
     api.color_pass(scene, show_in_viewport=True)
-    api.color_pass(scene, encoding="GAMMA")  # a full set of settings: False hides again
+    api.color_pass(scene, encoding="GAMMA")  # a script changing a setting of a pass shown in the UI
+    assert set(view_settings().values()) == {"ALWAYS"}
+    api.color_pass(scene, encoding="GAMMA", show_in_viewport=False)
     assert view_settings() == views
 
 
 def test_show_in_viewport_refuses_a_non_boolean_and_changes_nothing(api, scene, views):
-    with pytest.raises(ValueError, match=r"show_in_viewport=1: expected True or False"):
+    with pytest.raises(ValueError, match=r"show_in_viewport=1: expected None, True or False"):
         api.color_pass(scene, show_in_viewport=1)
     assert color_pass.state(scene) is None and view_settings() == views
 
