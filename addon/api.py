@@ -6,7 +6,7 @@ import bpy
 from .scene import color_pass as color_pass_setup
 from .scene import chromaticity as chromaticity_setup
 from .scene import spectral as spectral_setup
-from .scene import lights, materials
+from .scene import lights, materials, viewport
 from .maths import checks
 from .params import color_pass as pass_params
 from .params import material as material_params
@@ -86,7 +86,8 @@ def set_classic_light(light_object, *, intensity=1.0, constant=1.0, linear=0.0, 
 def color_pass(scene, *, encoding=_PASS["encoding"], gamma=_PASS["gamma"],
                difference_gain=_PASS["difference_gain"], storage_bits=_PASS["storage_bits"],
                storage_encoding=_PASS["storage_encoding"], compare=_PASS["compare"],
-               deficiency=_PASS["deficiency"], severity=_PASS["severity"], method=_PASS["method"]) -> None:
+               deficiency=_PASS["deficiency"], severity=_PASS["severity"], method=_PASS["method"],
+               show_in_viewport=None) -> None:
     """Add the colour pass to the scene's compositor, or update it in place.
 
     For each pixel's display-linear value x (the render as the scene's view transform shows
@@ -96,12 +97,18 @@ def color_pass(scene, *, encoding=_PASS["encoding"], gamma=_PASS["gamma"],
     storage_encoding "LINEAR" or "SRGB", and shows it with encoding "SRGB" (correct),
     "GAMMA" (x^(1/gamma)), "LINEAR" (not encoded), "DOUBLE" (encoded twice) or "DIFFERENCE"
     (|srgb(x) - x^(1/gamma)| * difference_gain). compare: None, or a split position in (0, 1)
-    with the image as without the pass on its left.
+    with the image as without the pass on its left. show_in_viewport: True turns on the
+    viewport compositor of the 3D views showing the scene (so they show the pass live), False
+    puts their own settings back, None leaves the views as they are (a new pass: not shown).
     """
+    if show_in_viewport is not None and not isinstance(show_in_viewport, bool):
+        raise ValueError(f"show_in_viewport={checks.describe(show_in_viewport)}: expected None, True or False")
     color_pass_setup.apply(scene, dict(
         encoding=encoding, gamma=gamma, difference_gain=difference_gain, storage_bits=storage_bits,
         storage_encoding=storage_encoding, compare=compare, deficiency=deficiency, severity=severity,
         method=method))
+    if show_in_viewport is not None:
+        (viewport.show if show_in_viewport else viewport.hide)(scene)
 
 
 def cvd_sheet(scene, filepath, *, deficiencies=(None, "PROTAN", "DEUTAN", "TRITAN"), severity=1.0,
@@ -115,8 +122,9 @@ def cvd_sheet(scene, filepath, *, deficiencies=(None, "PROTAN", "DEUTAN", "TRITA
 
 
 def remove_color_pass(scene) -> None:
-    """Remove the colour pass and put the scene's compositor and view settings back exactly."""
-    color_pass_setup.remove(scene)
+    """Remove the colour pass and put the scene's compositor and view settings, and the 3D
+    views' compositor settings, back exactly."""
+    viewport.remove_pass(scene)
 
 
 def batch(argv) -> int:

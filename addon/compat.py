@@ -131,6 +131,13 @@ def split_node_settings(*, left, right, position):
     return {"Image": right, "Image_001": left}, {"axis": "X", "factor": round(position * 100)}
 
 
+def set_alpha_settings(*, color, alpha):
+    """(inputs, properties) of a Set Alpha node that replaces color's alpha by alpha."""
+    if IS_5:  # the mode is a menu input
+        return {"Image": color, "Alpha": alpha, "Type": "Replace Alpha"}, {}
+    return {"Image": color, "Alpha": alpha}, {"mode": "REPLACE_ALPHA"}
+
+
 # -- materials ----------------------------------------------------------------------------------
 def material_uses_nodes(material) -> bool:
     """Whether the material renders its node tree (4.5's use_nodes; 5.x materials always do)."""

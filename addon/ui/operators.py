@@ -9,7 +9,7 @@ import bpy
 from bl_operators.presets import AddPresetBase
 from bpy.props import EnumProperty, FloatProperty, StringProperty
 
-from ..scene import color_pass, lights, materials
+from ..scene import color_pass, lights, materials, viewport
 from . import preferences
 from ..maths import checks
 from ..params import material as material_params
@@ -304,8 +304,18 @@ def _poll_scene(cls, context):
     return True
 
 
+def poll_active_pass(cls, context):
+    """The context's scene can be edited and has an active colour pass (else why not)."""
+    if not _poll_scene(cls, context):
+        return False
+    if color_pass.state(context.scene) is None:
+        cls.poll_message_set("The scene has no color pass")
+        return False
+    return True
+
+
 class SHADING_LAB_OT_color_pass_add(bpy.types.Operator):
-    """Add the Shading Lab color pass to the scene's compositor (with the add-on preferences' settings); Remove puts everything back exactly"""  # noqa: E501
+    """Add the Shading Lab color pass to the scene's compositor (with the add-on preferences' settings) and show it in the 3D views; Remove puts everything back exactly"""  # noqa: E501
 
     bl_idname = "shading_lab.color_pass_add"
     bl_label = "Add Color Pass"
@@ -325,11 +335,12 @@ class SHADING_LAB_OT_color_pass_add(bpy.types.Operator):
             color_pass.apply(context.scene, preferences.pass_settings(context))
         except ValueError as error:
             return _report_error(self, error)
+        viewport.show(context.scene)
         return {"FINISHED"}
 
 
 class SHADING_LAB_OT_color_pass_remove(bpy.types.Operator):
-    """Remove the color pass and put back the scene's compositor, view and stamp settings exactly"""
+    """Remove the color pass and put back the scene's compositor, view and stamp settings and the 3D views' compositor settings exactly"""  # noqa: E501
 
     bl_idname = "shading_lab.color_pass_remove"
     bl_label = "Remove Color Pass"
@@ -337,16 +348,11 @@ class SHADING_LAB_OT_color_pass_remove(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        if not _poll_scene(cls, context):
-            return False
-        if color_pass.state(context.scene) is None:
-            cls.poll_message_set("The scene has no color pass")
-            return False
-        return True
+        return poll_active_pass(cls, context)
 
     def execute(self, context):
         try:
-            color_pass.remove(context.scene)
+            viewport.remove_pass(context.scene)
         except ValueError as error:
             return _report_error(self, error)
         return {"FINISHED"}

@@ -27,6 +27,11 @@ CLASSIC_LABELS = {
     "linear": "Linear (k1, 1/m)",
     "quadratic": "Quadratic (k2, 1/m²)",
 }
+TOP_OF_TAB = {"HIDE_HEADER"}
+"""bl_options of the panels shown near the top of their tab: Blender places a header-less
+panel with the tab's other header-less ones (the slot list, the render engine), before every
+panel with a header (bl_order cannot: it is >= 0 and Blender's own panels are 0). Such a panel
+draws its own title; its subpanels keep their headers."""
 LIGHT_ICONS = {"POINT": "LIGHT_POINT", "SUN": "LIGHT_SUN", "SPOT": "LIGHT_SPOT", "AREA": "LIGHT_AREA"}
 
 
@@ -88,6 +93,7 @@ class SHADING_LAB_PT_material(bpy.types.Panel):
     bl_space_type = "PROPERTIES"
     bl_region_type = "WINDOW"
     bl_context = "material"
+    bl_options = TOP_OF_TAB
 
     @classmethod
     def poll(cls, context):
@@ -95,6 +101,7 @@ class SHADING_LAB_PT_material(bpy.types.Panel):
 
     def draw(self, context):
         layout = self.layout
+        layout.label(text="Shading Lab", icon="SHADING_RENDERED")
         material = active_material(context)
         node = materials.group_node(material) if material is not None else None
         if node is None:
@@ -131,11 +138,14 @@ class SHADING_LAB_PT_material_coefficients(_MaterialSubpanel, bpy.types.Panel):
     bl_label = "Coefficients"
 
     def draw(self, context):
-        layout = self.layout
-        layout.use_property_split = True
-        node = blinn_phong_node(context)
-        for row in COEFFICIENTS:
-            _socket(layout, node, row.socket, row.label, slider=row.draw == "slider")
+        draw_coefficients(self.layout, blinn_phong_node(context))
+
+
+def draw_coefficients(layout, node):
+    """The Blinn-Phong node's coefficients (the Material tab and the 3D view's sidebar)."""
+    layout.use_property_split = True
+    for row in COEFFICIENTS:
+        _socket(layout, node, row.socket, row.label, slider=row.draw == "slider")
 
 
 class SHADING_LAB_PT_material_terms(_MaterialSubpanel, bpy.types.Panel):
@@ -224,6 +234,7 @@ def draw_color_pass(layout, scene):
     layout.use_property_split = True
     layout.use_property_decorate = False
     column = layout.column()
+    column.prop(settings, "show_in_viewport")
     column.prop(settings, "encoding")
     sub = column.column()
     sub.active = settings.encoding in ("GAMMA", "DIFFERENCE")
@@ -268,12 +279,14 @@ class SHADING_LAB_PT_color_pass(bpy.types.Panel):
     bl_space_type = "PROPERTIES"
     bl_region_type = "WINDOW"
     bl_context = "render"
+    bl_options = TOP_OF_TAB
 
     @classmethod
     def poll(cls, context):
         return context.scene is not None
 
     def draw(self, context):
+        self.layout.label(text="Shading Lab Color Pass", icon="SHADING_RENDERED")
         draw_color_pass(self.layout, context.scene)
 
 

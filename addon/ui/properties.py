@@ -12,7 +12,7 @@ show the preferences' defaults and the setters do nothing (the panel hides them 
 import bpy
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, PointerProperty
 
-from ..scene import color_pass
+from ..scene import color_pass, viewport
 from . import preferences
 from ..params import color_pass as pass_params
 from ..params import parameter
@@ -101,6 +101,15 @@ def _set_compare(self, value):
         change(self.id_data, compare=value)
 
 
+def _get_show_in_viewport(self):
+    return viewport.is_shown(self.id_data)
+
+
+def _set_show_in_viewport(self, value):
+    if color_pass.state(self.id_data) is not None:
+        (viewport.show if value else viewport.hide)(self.id_data)
+
+
 class SHADING_LAB_PG_color_pass(bpy.types.PropertyGroup):
     """The scene's colour pass settings, read from and written to its pass record."""
 
@@ -114,6 +123,10 @@ class SHADING_LAB_PG_color_pass(bpy.types.PropertyGroup):
     method: _setting("method")
     use_compare: BoolProperty(name="Comparison Split", get=_get_use_compare, set=_set_use_compare,
                               description="Show the image without the pass on the left of a split")
+    show_in_viewport: BoolProperty(
+        name="Show in Viewport", get=_get_show_in_viewport, set=_set_show_in_viewport,
+        description="Turn on the viewport compositor of the 3D views, so they show the pass live; "
+                    "off (or Remove) puts each view's own setting back")
     compare: FloatProperty(name=_COMPARE.label, description=_COMPARE.tooltip, get=_get_compare, set=_set_compare,
                            **_COMPARE.ui_options)
 

@@ -3,7 +3,7 @@
 import bpy
 
 from . import (chromaticity_operators, cli, handlers, menus, operators, panels, preferences, properties,
-               spectral_operators)
+               spectral_operators, viewport_ui)
 
 CLASSES = (
     *preferences.CLASSES,
@@ -13,9 +13,10 @@ CLASSES = (
     *chromaticity_operators.CLASSES,
     *menus.CLASSES,
     *panels.CLASSES,
+    *viewport_ui.CLASSES,
 )
 
-MODULES = (handlers, properties, operators, menus, cli)
+MODULES = (handlers, properties, operators, menus, cli, viewport_ui)
 """Modules with register()/unregister() of their own, run after the classes are registered."""
 
 
