@@ -26,6 +26,7 @@ BENCHMARKS = (
     ("eevee_first_render", "bench_eevee.py"),
     ("node_costs", "bench_node_costs.py"),
     ("legibility_maths", "bench_legibility_maths.py"),
+    ("light_add", "bench_light_add.py"),
 )
 OTHER_BLENDERS = (
     ("4.5", [str(BENCH.parent / ".venv-4.5" / "bin" / "python")], BENCH.parent / ".venv-4.5" / "bin" / "python"),

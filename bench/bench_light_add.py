@@ -1,0 +1,77 @@
+"""Benchmark 8: EEVEE time from adding a light to the next finished render, Shading Lab over
+Principled, at 4 -> 5 and 16 -> 17 lights. Goal: <= 2x Principled.
+
+Each measurement runs in a fresh process (bench/light_add_probe.py) with Mesa's shader disk
+cache off, alternating the two materials; medians over the processes. The steady-render ratio
+(the same scene rendered again, nothing changed) is reported beside it: it is the material's
+own per-frame cost, the part of the ratio a recompile does not explain. The first render
+(shader compilation) and the number of light slots are reported for each count.
+"""
+
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import common  # noqa: E402
+
+NAME = "light_add"
+PROBE = common.BENCH / "light_add_probe.py"
+COUNTS = (4, 16)
+MATERIALS = ("blinn_phong", "principled")
+GOAL = 2.0
+
+
+def probe(which, count):
+    env = dict(os.environ, MESA_SHADER_CACHE_DISABLE="true",
+               BLENDER_USER_RESOURCES=common.scratch_dir("shading-lab-bench-fresh-"))
+    result = subprocess.run([sys.executable, str(PROBE), "--", which, str(count)], capture_output=True,
+                            text=True, timeout=1200, env=env)
+    if result.returncode != 0 or "PROBE" not in result.stdout:
+        raise RuntimeError(f"light_add_probe.py {which} {count} failed ({result.returncode}):\n"
+                           f"{result.stdout[-2000:]}\n{result.stderr[-2000:]}")
+    return json.loads(result.stdout.split("PROBE", 1)[1].splitlines()[0])
+
+
+def run(quick=False):
+    repeats = 1 if quick else 3
+    probes = {f"{which}_{count}": [] for count in COUNTS for which in MATERIALS}
+    for repeat in range(repeats):
+        for count in COUNTS:
+            for which in (MATERIALS if repeat % 2 == 0 else MATERIALS[::-1]):
+                probes[f"{which}_{count}"].append(probe(which, count))
+
+    def median(key, step, clock="seconds"):
+        return common.median([p[clock][step] for p in probes[key]])
+
+    figures, ratios, meets = {}, {}, {}
+    for count in COUNTS:
+        case = f"{count}->{count + 1}"
+        figures[case] = {which: {step: median(f"{which}_{count}", step)
+                                 for step in ("first", "steady", "after_add", "steady_after_add")}
+                         for which in MATERIALS}
+        shading_lab, principled = figures[case]["blinn_phong"], figures[case]["principled"]
+        ratios[case] = {
+            "after_add": shading_lab["after_add"] / principled["after_add"],
+            "steady": shading_lab["steady"] / principled["steady"],
+            "after_add_cpu": (median(f"blinn_phong_{count}", "after_add", "cpu_seconds")
+                              / median(f"principled_{count}", "after_add", "cpu_seconds")),
+        }
+        meets[f"after_add_ratio_{case}"] = ratios[case]["after_add"] <= GOAL
+    return {
+        "settings": {"scene": "bench 2's scene (three spheres on a plane, add_many_lights), 48x48, EEVEE, "
+                              "one TAA sample, shadows and ray tracing off; a point light added",
+                     "repeats": repeats, "mesa_shader_cache": "disabled", "process": "fresh per measurement"},
+        "seconds": figures,
+        "ratios": ratios,
+        "light_slots": {f"{count}": probes[f"blinn_phong_{count}"][0]["light_nodes"] for count in COUNTS},
+        "goals": {"after_add_ratio": GOAL},
+        "meets_goals": meets,
+        "probes": probes,
+    }
+
+
+if __name__ == "__main__":
+    common.main(NAME, run)
