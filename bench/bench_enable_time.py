@@ -9,10 +9,8 @@
 Medians over several processes, alternating the two kinds.
 """
 
-import json
 import os
 import pathlib
-import subprocess
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
@@ -30,11 +28,7 @@ def probe(mode):
                    "-P", str(PROBE), "--", mode]
     else:
         command = [sys.executable, str(PROBE), "--", mode]
-    result = subprocess.run(command, capture_output=True, text=True, timeout=120, env=env)
-    if result.returncode != 0 or "PROBE" not in result.stdout:
-        raise RuntimeError(f"enable_probe.py {mode} failed ({result.returncode}):\n{result.stdout[-2000:]}\n"
-                           f"{result.stderr[-2000:]}")
-    return json.loads(result.stdout.split("PROBE", 1)[1].splitlines()[0])
+    return common.run_probe(command, env, timeout=120)
 
 
 def run(quick=False):

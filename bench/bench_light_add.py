@@ -8,10 +8,8 @@ own per-frame cost, the part of the ratio a recompile does not explain. The firs
 (shader compilation) and the number of light slots are reported for each count.
 """
 
-import json
 import os
 import pathlib
-import subprocess
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
@@ -27,12 +25,7 @@ GOAL = 2.0
 def probe(which, count):
     env = dict(os.environ, MESA_SHADER_CACHE_DISABLE="true",
                BLENDER_USER_RESOURCES=common.scratch_dir("shading-lab-bench-fresh-"))
-    result = subprocess.run([sys.executable, str(PROBE), "--", which, str(count)], capture_output=True,
-                            text=True, timeout=1200, env=env)
-    if result.returncode != 0 or "PROBE" not in result.stdout:
-        raise RuntimeError(f"light_add_probe.py {which} {count} failed ({result.returncode}):\n"
-                           f"{result.stdout[-2000:]}\n{result.stderr[-2000:]}")
-    return json.loads(result.stdout.split("PROBE", 1)[1].splitlines()[0])
+    return common.run_probe([sys.executable, str(PROBE), "--", which, str(count)], env, timeout=1200)
 
 
 def run(quick=False):

@@ -294,6 +294,17 @@ class Times(dict):
     cpu: dict
 
 
+def run_probe(command: list, env: dict, timeout: float) -> dict:
+    """Run a probe script in a fresh process; return the JSON of its line "PROBE{...}"."""
+    import subprocess
+
+    result = subprocess.run(command, capture_output=True, text=True, timeout=timeout, env=env)
+    if result.returncode != 0 or "PROBE" not in result.stdout:
+        raise RuntimeError(f"{' '.join(command[-3:])} failed ({result.returncode}):\n{result.stdout[-2000:]}\n"
+                           f"{result.stderr[-2000:]}")
+    return json.loads(result.stdout.split("PROBE", 1)[1].splitlines()[0])
+
+
 def median(values):
     return statistics.median(values)
 
