@@ -6,6 +6,10 @@ cache off, alternating the two materials; medians over the processes. The steady
 (the same scene rendered again, nothing changed) is reported beside it: it is the material's
 own per-frame cost, the part of the ratio a recompile does not explain. The first render
 (shader compilation) and the number of light slots are reported for each count.
+
+Each figure is given in wall seconds and in the process's CPU seconds (all threads, Mesa's
+llvmpipe included): on a machine shared with other work, wall time is mostly the others'
+load, so the goal is judged on CPU time.
 """
 
 import os
@@ -39,28 +43,25 @@ def run(quick=False):
     def median(key, step, clock="seconds"):
         return common.median([p[clock][step] for p in probes[key]])
 
-    figures, ratios, meets = {}, {}, {}
+    figures, ratios, meets = {"seconds": {}, "cpu_seconds": {}}, {}, {}
     for count in COUNTS:
         case = f"{count}->{count + 1}"
-        figures[case] = {which: {step: median(f"{which}_{count}", step)
-                                 for step in ("first", "steady", "after_add", "steady_after_add")}
-                         for which in MATERIALS}
-        shading_lab, principled = figures[case]["blinn_phong"], figures[case]["principled"]
-        ratios[case] = {
-            "after_add": shading_lab["after_add"] / principled["after_add"],
-            "steady": shading_lab["steady"] / principled["steady"],
-            "after_add_cpu": (median(f"blinn_phong_{count}", "after_add", "cpu_seconds")
-                              / median(f"principled_{count}", "after_add", "cpu_seconds")),
-        }
-        meets[f"after_add_ratio_{case}"] = ratios[case]["after_add"] <= GOAL
+        for clock, table in figures.items():
+            table[case] = {which: {step: median(f"{which}_{count}", step, clock)
+                                   for step in ("first", "steady", "after_add", "steady_after_add")}
+                           for which in MATERIALS}
+        ratios[case] = {f"{step}{suffix}": table[case]["blinn_phong"][step] / table[case]["principled"][step]
+                        for suffix, table in (("", figures["seconds"]), ("_cpu", figures["cpu_seconds"]))
+                        for step in ("after_add", "steady")}
+        meets[f"after_add_cpu_ratio_{case}"] = ratios[case]["after_add_cpu"] <= GOAL
     return {
         "settings": {"scene": "bench 2's scene (three spheres on a plane, add_many_lights), 48x48, EEVEE, "
                               "one TAA sample, shadows and ray tracing off; a point light added",
                      "repeats": repeats, "mesa_shader_cache": "disabled", "process": "fresh per measurement"},
-        "seconds": figures,
+        **figures,
         "ratios": ratios,
         "light_slots": {f"{count}": probes[f"blinn_phong_{count}"][0]["light_nodes"] for count in COUNTS},
-        "goals": {"after_add_ratio": GOAL},
+        "goals": {"after_add_cpu_ratio": GOAL},
         "meets_goals": meets,
         "probes": probes,
     }
