@@ -1,4 +1,4 @@
-"""Benchmark 8: EEVEE time from adding a light to the next finished render, Shading Lab over
+"""Benchmark 9: EEVEE time from adding a light to the next finished render, Shading Lab over
 Principled, at 4 -> 5 and 16 -> 17 lights. Goal: <= 2x Principled.
 
 Each measurement runs in a fresh process (bench/light_add_probe.py) with Mesa's shader disk

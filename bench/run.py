@@ -156,6 +156,21 @@ def _legibility_rows(legibility: dict) -> list:
     ]
 
 
+def _light_add_rows(light_add: dict) -> list:
+    label, goal = "9. EEVEE light added", light_add["goals"]["after_add_cpu_ratio"]
+    lines = []
+    for case, ratios in light_add["ratios"].items():
+        cpu = light_add["cpu_seconds"][case]
+        lines.append(f"| {label} | {case} lights: next render after the add, Shading Lab / Principled | CPU time "
+                     f"{ratios['after_add_cpu']:.2f} ({cpu['blinn_phong']['after_add']:.2f} s / "
+                     f"{cpu['principled']['after_add']:.2f} s; wall {ratios['after_add']:.2f}; slots "
+                     f"{light_add['light_slots'][case.split('->')[0]]}) | <= {goal:.0f} | "
+                     f"{_status(light_add['meets_goals'][f'after_add_cpu_ratio_{case}'])} |")
+        lines.append(f"| {label} | {case} lights: steady render (nothing changed), Shading Lab / Principled | "
+                     f"CPU time {ratios['steady_cpu']:.2f} (wall {ratios['steady']:.2f}) | | |")
+    return lines
+
+
 def readme(results: dict) -> str:
     first = next(iter(results.values()), {})
     lines = [
@@ -255,6 +270,9 @@ def readme(results: dict) -> str:
     legibility = results.get("legibility_maths")
     if legibility:
         lines += _legibility_rows(legibility)
+    light_add = results.get("light_add")
+    if light_add:
+        lines += _light_add_rows(light_add)
     lines += ["", "Benchmark wall times: " + ", ".join(
         f"{name} {r.get('benchmark_seconds', 0):.0f} s" for name, r in results.items()), ""]
     return "\n".join(lines)
