@@ -14,6 +14,7 @@ import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import common  # noqa: E402
+import scenes  # noqa: E402  (dev/, on the path through common)
 
 SIZE = 48
 
@@ -29,10 +30,9 @@ def light_nodes(scene):
 def main():
     which, count = sys.argv[sys.argv.index("--") + 1], int(sys.argv[sys.argv.index("--") + 2])
     api = common.load_extension()
-    compat = __import__(f"{common.PACKAGE}.addon.compat", fromlist=["EEVEE_ENGINE"])
     scene = common.empty_scene()
     common.render_settings(scene, SIZE, SIZE, 1)
-    scene.render.engine = compat.EEVEE_ENGINE
+    scene.render.engine = scenes.EEVEE_ENGINE
     scene.eevee.taa_render_samples = 1
     scene.eevee.use_shadows = False  # the materials are emissions: only the shading is timed
     scene.eevee.use_raytracing = False

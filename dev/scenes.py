@@ -12,6 +12,10 @@ from scratch import scratch_dir
 
 OUT = pathlib.Path(scratch_dir("shading-lab-renders-"))
 
+EEVEE_ENGINE = "BLENDER_EEVEE" if bpy.app.version >= (5, 0, 0) else "BLENDER_EEVEE_NEXT"
+"""The EEVEE render engine id (4.5 calls EEVEE Next by its own id); the extension itself never
+picks EEVEE, so this is here for the tests and benchmarks that render with it."""
+
 
 def exact_cycles(scene, width=64, height=64):
     """Cycles settings under which a render is the shader evaluated once at each pixel centre."""

@@ -11,11 +11,9 @@ import tempfile
 import bpy
 import numpy as np
 
-from scenes import (add_camera, add_light, add_plane, add_sphere, add_uv_plane, exact_cycles,  # noqa: F401
-                    known_colors_scene, load_pixels, new_material, render, standard_view)  # (helpers.NAME in tests)
-
-EEVEE_ENGINE = "BLENDER_EEVEE" if bpy.app.version >= (5, 0, 0) else "BLENDER_EEVEE_NEXT"
-"""The EEVEE render engine id (4.5 calls EEVEE Next by its own id); only tests render with EEVEE."""
+from scenes import (EEVEE_ENGINE, add_camera, add_light, add_plane, add_sphere, add_uv_plane,  # noqa: F401
+                    exact_cycles, known_colors_scene, load_pixels, new_material, render,  # (helpers.NAME in tests)
+                    standard_view)
 
 LIGHT_TYPES = ("POINT", "SUN", "SPOT", "AREA")
 """Every type of Blender light. Test matrices parametrize over this one list (a test about
