@@ -4,8 +4,10 @@ index.html:
     .venv/bin/python examples/lecture_figures.py [--out DIR]          (default: out/)
     blender -b -P examples/lecture_figures.py -- --out DIR
 
-Uses only the add-on's API for what is rendered; Pillow (from the development environment)
-lays out panels and writes the captions.
+Each figure's scenes are the add-on's lecture scenes (addon/scene/lecture.py: the definitions
+the Lecture Scenes command builds in a file), rendered here with the add-on's API (colour pass,
+cvd sheet, chromaticity diagram); Pillow (from the development environment) lays out panels and
+writes the captions.
 """
 
 import argparse
@@ -21,9 +23,8 @@ import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "dev"))  # the development loader and scene builders (shared with tests/)
+sys.path.insert(0, str(ROOT / "dev"))  # the development loader (shared with tests/)
 
-import scenes  # noqa: E402
 from scratch import scratch_dir  # noqa: E402
 
 SCRATCH = pathlib.Path(scratch_dir("shading-lab-figures-"))
@@ -41,24 +42,20 @@ def load_api():
 
 
 api = load_api()
-PANEL = (256, 256)
-RAMP_SIZE = (352, 64)
+lecture = importlib.import_module(api.__name__.rsplit(".", 1)[0] + ".addon.scene.lecture")
+PANEL = lecture.PANEL
+RAMP_SIZE = lecture.RAMP_SIZE
 LAYOUT = (8, 18, 22)  # padding, label height, caption height (pixels)
 FONT = ImageFont.load_default()
 
 
 # -- rendering ----------------------------------------------------------------------------------
-def new_scene(width=PANEL[0], height=PANEL[1], samples=8):
+def built(key):
+    """A fresh file whose scene is the lecture scene of this key (addon/scene/lecture.py, the
+    definitions the Lecture Scenes command builds), unmarked."""
     bpy.ops.wm.read_homefile(use_factory_startup=True, use_empty=True)
     scene = bpy.context.scene
-    scene.render.engine = "CYCLES"
-    scene.cycles.samples = samples
-    scene.cycles.use_denoising = False
-    scene.render.resolution_x, scene.render.resolution_y = width, height
-    scene.render.resolution_percentage = 100
-    scene.render.dither_intensity = 0.0
-    scene.view_settings.view_transform = "Standard"
-    scene.world = None
+    lecture.BY_KEY[key].build(scene)
     return scene
 
 
@@ -73,59 +70,19 @@ def render(scene):
     return np.asarray(Image.open(path).convert("RGB"))
 
 
-def add(scene, obj):
-    scene.collection.objects.link(obj)
-    return obj
+def panels(*keys):
+    """[(label, render)] of these lecture scenes, each in a fresh file."""
+    return [(lecture.BY_KEY[key].label, render(built(key))) for key in keys]
 
 
-def sphere(scene, material, location=(0.0, 0.0, 0.0), radius=1.0):
-    bpy.ops.mesh.primitive_uv_sphere_add(segments=64, ring_count=32, radius=radius, location=location)
-    obj = bpy.context.active_object
-    bpy.ops.object.shade_smooth()
-    obj.data.materials.append(material)
-    return obj
-
-
-def floor(scene, material, size=12.0, z=-1.0):
-    bpy.ops.mesh.primitive_plane_add(size=size, location=(0.0, 0.0, z))
-    bpy.context.active_object.data.materials.append(material)
-
-
-def camera(scene, location=(0.0, 0.0, 6.0), rotation=(0.0, 0.0, 0.0), ortho_scale=None, lens=50.0):
-    data = bpy.data.cameras.new("Camera")
-    if ortho_scale:
-        data.type, data.ortho_scale = "ORTHO", ortho_scale
-    else:
-        data.lens = lens
-    obj = add(scene, bpy.data.objects.new("Camera", data))
-    obj.location, obj.rotation_euler = location, rotation
-    scene.camera = obj
-    return obj
-
-
-def light(scene, kind, name=None, location=(0.0, 0.0, 0.0), rotation=(0.0, 0.0, 0.0), color=(1.0, 1.0, 1.0),
-          **settings):
-    data = bpy.data.lights.new(name or kind.title(), kind)
-    data.color = color
-    for key, value in settings.items():
-        setattr(data, key, value)
-    obj = add(scene, bpy.data.objects.new(name or kind.title(), data))
-    obj.location, obj.rotation_euler = location, rotation
-    return obj
-
-
-def sun_from_right(scene):
-    """A sun shining from +X (its local +Z turned to +X), like the lecture's figures."""
-    return light(scene, "SUN", rotation=(0.0, math.radians(80), 0.0))
-
-
-def lecture_sphere(**material):
-    """The lecture's sphere, lit from the right, seen head-on."""
-    scene = new_scene()
-    sphere(scene, api.blinn_phong_material(scene=scene, **material))
-    camera(scene, ortho_scale=2.4)
-    sun_from_right(scene)
-    return scene
+def pass_panels(key):
+    """[(label, render)] of one lecture scene through each of its colour passes."""
+    scene = built(key)
+    rendered = []
+    for label, settings in lecture.BY_KEY[key].passes:
+        api.color_pass(scene, **settings)
+        rendered.append((label, render(scene)))
+    return rendered
 
 
 # -- layout ---------------------------------------------------------------------------------------
@@ -153,142 +110,67 @@ def figure(panels, caption, columns=None, sizes=False):
 
 # -- the figures ----------------------------------------------------------------------------------
 def fig_ambient():
-    panels = [(label, render(lecture_sphere(terms=terms, specular=(0.0, 0.0, 0.0))))
-              for label, terms in (("Without ambient", ("DIFFUSE",)), ("With ambient", ("AMBIENT", "DIFFUSE")))]
-    return figure(panels, "Light is coming from the right: ambient light lifts the unlit side to ka Ia")
+    return figure(panels("ambient_without", "ambient_with"),
+                  "Light is coming from the right: ambient light lifts the unlit side to ka Ia")
 
 
 def fig_terms():
-    panels = [(label, render(lecture_sphere(terms=terms, ambient=(0.15, 0.15, 0.2))))
-              for label, terms in (("Ambient ka Ia", ("AMBIENT",)), ("Diffuse (Lambert)", ("DIFFUSE",)),
-                                   ("Specular (Blinn-Phong)", ("SPECULAR",)),
-                                   ("Sum: Blinn-Phong reflectance", ("AMBIENT", "DIFFUSE", "SPECULAR")))]
-    return figure(panels, "Ambient + Diffuse + Specular = Blinn-Phong reflectance model")
+    return figure(panels("term_ambient", "term_diffuse", "term_specular", "term_sum"),
+                  "Ambient + Diffuse + Specular = Blinn-Phong reflectance model")
 
 
 def fig_exponent():
-    panels = [(f"p = {p}", render(lecture_sphere(shininess=float(p), specular=(0.8, 0.8, 0.8))))
-              for p in (1, 8, 32, 128, 512)]
-    return figure(panels, "The Phong exponent p: a larger p gives a smaller, sharper highlight")
+    return figure(panels(*(f"exponent_{p}" for p in lecture.EXPONENTS)),
+                  "The Phong exponent p: a larger p gives a smaller, sharper highlight")
 
 
 def fig_coloured_lights():
-    scene = new_scene(384, 256)
-    sphere(scene, api.blinn_phong_material(scene=scene, diffuse=(0.8, 0.8, 0.8), specular=(0.6, 0.6, 0.6)))
-    camera(scene, ortho_scale=2.6)
-    light(scene, "SUN", rotation=(0.0, math.radians(60), 0.0), color=(1.0, 0.25, 0.2))
-    light(scene, "SUN", rotation=(0.0, math.radians(-60), 0.0), color=(0.2, 0.35, 1.0))
-    light(scene, "SUN", rotation=(math.radians(-55), 0.0, 0.0), color=(0.25, 1.0, 0.3))
-    return figure([("Red, green and blue suns", render(scene))],
+    return figure(panels("coloured_lights"),
                   "Several lights: diffuse and specular terms add up per light, colours componentwise")
 
 
 def fig_phong():
-    q = 16.0
-    panels = [("Phong (r.v)^16", render(lecture_sphere(specular_model="PHONG", shininess=q))),
-              ("Blinn-Phong (n.h)^64", render(lecture_sphere(shininess=4 * q)))]
-    return figure(panels, "Phong against Blinn-Phong: the same highlight size needs about 4x the exponent")
+    return figure(panels("phong", "blinn_phong"),
+                  "Phong against Blinn-Phong: the same highlight size needs about 4x the exponent")
 
 
 def fig_gamma_shading():
-    panels = [("Linear space (correct)", render(lecture_sphere(diffuse=(0.6, 0.3, 0.1)))),
-              ("Gamma space (the mistake)", render(lecture_sphere(diffuse=(0.6, 0.3, 0.1), shading_space="GAMMA")))]
-    return figure(panels, "Shading must be computed in linear space: shaded in gamma space the falloff is wrong")
+    return figure(panels("linear_shading", "gamma_shading"),
+                  "Shading must be computed in linear space: shaded in gamma space the falloff is wrong")
 
 
 def fig_local_model():
-    scene = new_scene(384, 256, samples=16)
-    material = api.blinn_phong_material(scene=scene, diffuse=(0.7, 0.35, 0.2))
-    sphere(scene, material, location=(0.0, 0.0, 0.0))
-    floor(scene, api.blinn_phong_material("Floor", scene=scene, diffuse=(0.6, 0.6, 0.6), specular=(0.0, 0.0, 0.0)))
-    camera(scene, location=(0.0, -6.5, 2.2), rotation=(math.radians(75), 0.0, 0.0), lens=40.0)
-    point = light(scene, "POINT", location=(2.5, -1.5, 3.0), shadow_soft_size=0.1, energy=800.0)
-    api.set_classic_light(point, intensity=12.0, quadratic=1.0)
-    ours = render(scene)
-    principled, _tree = scenes.new_material("Principled", empty=False)
-    bsdf = next(n for n in principled.node_tree.nodes if n.bl_idname == "ShaderNodeBsdfPrincipled")
-    bsdf.inputs["Base Color"].default_value = (0.7, 0.35, 0.2, 1.0)
-    bsdf.inputs["Roughness"].default_value = 0.4
-    for obj in scene.objects:
-        if obj.type == "MESH":
-            obj.data.materials[0] = principled
-    scene.cycles.samples = 64
-    return figure([("Blinn-Phong: a local model", ours), ("Cycles path tracing (Principled BSDF)", render(scene))],
+    return figure(panels("local_model", "path_tracing"),
                   "What a local model does not capture: shadows and light bounced between objects")
 
 
-def ramp_scene(values=np.round(np.arange(11) * 0.1, 1)):
-    """An orthographic view of emission patches with these linear values."""
-    width, height = RAMP_SIZE
-    scene = new_scene(width, height, samples=1)
-    camera(scene, location=(0.0, 0.0, 5.0), ortho_scale=2.0 * width / height)
-    patch = width / height * 2.0 / len(values)
-    for index, value in enumerate(values):
-        bpy.ops.mesh.primitive_plane_add(size=1.0, location=(-width / height + patch * (index + 0.5), 0.0, 0.0))
-        plane = bpy.context.active_object
-        plane.scale = (patch, 2.0, 1.0)
-        material, tree = scenes.new_material(f"Value {value}")
-        emission = tree.nodes.new("ShaderNodeEmission")
-        emission.inputs["Color"].default_value = (value, value, value, 1.0)
-        output = tree.nodes.new("ShaderNodeOutputMaterial")
-        tree.links.new(emission.outputs[0], output.inputs["Surface"])
-        plane.data.materials.append(material)
-    return scene
-
-
 def fig_ramp():
-    scene = ramp_scene()
-    api.color_pass(scene, encoding="LINEAR")
-    linear = render(scene)
-    api.color_pass(scene, encoding="SRGB")
-    encoded = render(scene)
-    return figure([("Values 0.0 ... 1.0 stored without encoding (linear)", linear),
-                   ("The same values sRGB-encoded (what the display expects)", encoded)],
+    return figure(pass_panels("grey_ramp"),
                   "A grey ramp in 0.1 steps: linear encoding against gamma (sRGB) encoding", columns=1)
 
 
-def smooth_ramp_scene(top):
-    """A horizontal ramp of linear values 0 ... top, one value per pixel column."""
-    scene = new_scene(*RAMP_SIZE, samples=1)
-    width, height = RAMP_SIZE
-    values = np.linspace(0.0, top, width)
-    scenes.known_colors_scene(scene, np.repeat(np.repeat(values[None, :, None], height, axis=0), 3, axis=2))
-    return scene
-
-
 def fig_banding():
-    scene = smooth_ramp_scene(0.25)
-    panels = []
-    for storage in ("LINEAR", "SRGB"):
-        api.color_pass(scene, storage_bits=5, storage_encoding=storage)
-        panels.append((f"Linear values 0 ... 0.25 stored with 5 bits, {storage.lower()} storage", render(scene)))
-    return figure(panels, "Why gamma encoding: 5-bit storage bands the darks when stored linearly", columns=1)
+    return figure(pass_panels("banding"), "Why gamma encoding: 5-bit storage bands the darks when stored linearly",
+                  columns=1)
 
 
 def fig_difference():
-    scene = smooth_ramp_scene(1.0)
-    api.color_pass(scene, encoding="DIFFERENCE", gamma=2.2, difference_gain=10.0)
-    return figure([("|srgb(x) - x^(1/2.2)| x 10 for x = 0 ... 1", render(scene))],
+    return figure(pass_panels("srgb_vs_gamma"),
                   "sRGB is not a pure gamma 2.2: their difference is largest in the darks", columns=1)
 
 
-def demo_scene(width=448, height=252, samples=8):
-    scene = new_scene(width, height, samples)
-    importlib.import_module(api.__name__.rsplit(".", 1)[0] + ".addon.scene.demo").build_demo_scene(
-        scene, resolution=(width, height))
-    scene.cycles.samples = samples
-    return scene
+def demo_scene():
+    """The split comparison's scene (the demo at 448 x 252) without its colour pass."""
+    return built("split_comparison")
 
 
 def fig_split():
-    scene = demo_scene()
-    api.color_pass(scene, encoding="LINEAR", compare=0.5)
-    return figure([("Left: correct sRGB output | right: not encoded", render(scene))],
+    return figure(pass_panels("split_comparison"),
                   "A split comparison on a shaded scene: forgetting the output encoding darkens everything")
 
 
 def fig_cvd():
-    scene = demo_scene(320, 180)
+    scene = built("colour_blindness")
     path = SCRATCH / "cvd_sheet.png"
     api.cvd_sheet(scene, str(path), deficiencies=(None, "DEUTAN", "TRITAN"))
     return figure([("api.cvd_sheet: the add-on's own labelled comparison", np.asarray(Image.open(path).convert("RGB")))],
@@ -296,13 +178,8 @@ def fig_cvd():
 
 
 def fig_severity():
-    scene = demo_scene(192, 108)
-    panels = []
-    for deficiency in ("PROTAN", "DEUTAN"):
-        for severity in (0.0, 0.25, 0.5, 0.75, 1.0):
-            api.color_pass(scene, deficiency=deficiency, severity=severity)
-            panels.append((f"{deficiency.title()} {severity:g}", render(scene)))
-    return figure(panels, "Severity: anomalous trichromacy (Machado 2009) up to dichromacy (Vienot 1999)", columns=5)
+    return figure(pass_panels("severity"),
+                  "Severity: anomalous trichromacy (Machado 2009) up to dichromacy (Vienot 1999)", columns=5)
 
 
 def spectral_module():
@@ -356,7 +233,7 @@ def fig_spectra():
 
 
 def fig_chromaticity():
-    scene = demo_scene(320, 180)
+    scene = built("chromaticity")
     folder = SCRATCH
     scene.render.image_settings.file_format = "PNG"
     scene.render.filepath = str(folder / "render.png")

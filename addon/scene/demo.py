@@ -17,7 +17,7 @@ SPHERES = (  # name, location, diffuse kd, specular ks, shininess p
 )
 
 
-def _mesh_object(scene, name, build, material, location=(0.0, 0.0, 0.0)):
+def mesh_object(scene, name, build, material, location=(0.0, 0.0, 0.0)):
     mesh = bpy.data.meshes.new(name)
     bm = bmesh.new()
     build(bm)
@@ -32,11 +32,12 @@ def _mesh_object(scene, name, build, material, location=(0.0, 0.0, 0.0)):
     return obj
 
 
-def _material(name, scene, **keywords):
+def blinn_phong(name, scene, **keywords):
+    """A Blinn-Phong material with these API keywords (checked), lit by the scene's lights."""
     return materials.new_material(name, scene, material_params.socket_values(**keywords))
 
 
-def _light(scene, kind, name, location, rotation, color, **settings):
+def light(scene, kind, name, location, rotation, color, **settings):
     data = bpy.data.lights.new(name, kind)
     data.color = color
     for key, value in settings.items():
@@ -53,19 +54,19 @@ def build_demo_scene(scene=None, *, resolution=(640, 360)):
     if scene is None:
         scene = bpy.data.scenes.new("Shading Lab Demo")
     for index, (name, location, diffuse, specular, shininess) in enumerate(SPHERES):
-        material = _material(name, scene, diffuse=diffuse, specular=specular, shininess=shininess,
+        material = blinn_phong(name, scene, diffuse=diffuse, specular=specular, shininess=shininess,
                              ambient=(0.05, 0.05, 0.06))
-        _mesh_object(scene, name, lambda bm: bmesh.ops.create_uvsphere(bm, u_segments=64, v_segments=32,
+        mesh_object(scene, name, lambda bm: bmesh.ops.create_uvsphere(bm, u_segments=64, v_segments=32,
                                                                           radius=1.0), material, location)
-    floor = _material("Floor", scene, diffuse=(0.5, 0.5, 0.5), specular=(0.1, 0.1, 0.1), shininess=8.0,
+    floor = blinn_phong("Floor", scene, diffuse=(0.5, 0.5, 0.5), specular=(0.1, 0.1, 0.1), shininess=8.0,
                       ambient=(0.05, 0.05, 0.05))
-    _mesh_object(scene, "Floor", lambda bm: bmesh.ops.create_grid(bm, x_segments=1, y_segments=1, size=6.0),
+    mesh_object(scene, "Floor", lambda bm: bmesh.ops.create_grid(bm, x_segments=1, y_segments=1, size=6.0),
                  floor)
-    _light(scene, "SUN", "Sun", (0.0, 0.0, 6.0), (math.radians(40), 0.0, math.radians(30)), (1.0, 0.95, 0.85))
-    point = _light(scene, "POINT", "Point", (-3.0, -2.5, 3.0), (0.0, 0.0, 0.0), (0.4, 0.6, 1.0),
+    light(scene, "SUN", "Sun", (0.0, 0.0, 6.0), (math.radians(40), 0.0, math.radians(30)), (1.0, 0.95, 0.85))
+    point = light(scene, "POINT", "Point", (-3.0, -2.5, 3.0), (0.0, 0.0, 0.0), (0.4, 0.6, 1.0),
                    shadow_soft_size=0.0)
     lights.set_classic_light(point, intensity=8.0, constant=1.0, linear=0.0, quadratic=1.0)
-    spot = _light(scene, "SPOT", "Spot", (3.0, -3.0, 4.5), (math.radians(40), 0.0, math.radians(45)),
+    spot = light(scene, "SPOT", "Spot", (3.0, -3.0, 4.5), (math.radians(40), 0.0, math.radians(45)),
                   (1.0, 0.6, 0.3), spot_size=math.radians(40), spot_blend=0.3, shadow_soft_size=0.0)
     lights.set_classic_light(spot, intensity=1.5, constant=1.0, linear=0.0, quadratic=0.0)
     camera = bpy.data.objects.new("Camera", bpy.data.cameras.new("Camera"))
