@@ -6,14 +6,14 @@ import bpy
 from .scene import color_pass as color_pass_setup
 from .scene import chromaticity as chromaticity_setup
 from .scene import spectral as spectral_setup
-from .scene import lights, materials, viewport
+from .scene import lecture, lights, materials, viewport
 from .maths import checks
 from .params import color_pass as pass_params
 from .params import material as material_params
 
 __all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light", "convert_material",
            "restore_material", "color_pass", "remove_color_pass", "cvd_sheet", "light_color_from_spectrum",
-           "chromaticity_diagram", "batch"]
+           "chromaticity_diagram", "lecture_scenes", "batch"]
 
 _MATERIAL = material_params.DEFAULTS  # the defaults, as addon/params declares them
 _PASS = pass_params.DEFAULTS
@@ -125,6 +125,17 @@ def remove_color_pass(scene) -> None:
     """Remove the colour pass and put the scene's compositor and view settings, and the 3D
     views' compositor settings, back exactly."""
     viewport.remove_pass(scene)
+
+
+def lecture_scenes(names=None) -> list:
+    """Add the lecture figures' scenes to the current file, each a scene named "Lecture NN:
+    Title" with its camera, lights, Blinn-Phong materials (or colour pass) and a note of what it
+    shows (the custom property "shading_lab_lecture_note"); return them in order. names: None
+    (all) or a list of their keys ("ambient_without", "ambient_with", "term_ambient", ... as
+    addon/scene/lecture.py's DEFINITIONS). Making a scene again replaces the one this function
+    made before (it is marked), except the current scene, which is kept as it is; a scene of
+    yours with the same name is never touched (the new one gets Blender's ".001" name)."""
+    return lecture.make_scenes(lecture.check_keys(names), current=bpy.context.scene)
 
 
 def batch(argv) -> int:

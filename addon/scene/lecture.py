@@ -308,7 +308,10 @@ def check_keys(names):
         return [definition.key for definition in DEFINITIONS]
     if isinstance(names, str):
         raise ValueError(f"names={names!r}: expected None or a list of lecture scene keys, e.g. [{names!r}]")
-    keys = list(names)
+    try:
+        keys = list(names)
+    except TypeError:
+        raise ValueError(f"names={names!r}: expected None or a list of lecture scene keys") from None
     unknown = [key for key in keys if key not in BY_KEY]
     if unknown:
         raise ValueError(f"names={keys!r}: {unknown[0]!r} is not a lecture scene; the keys are {', '.join(BY_KEY)}")
@@ -316,33 +319,50 @@ def check_keys(names):
 
 
 def make_scenes(keys, current=None):
-    """Make the lecture scenes of these keys in the file (each replacing the one made before
-    for its key, except current, which is kept as it is); return them in order."""
-    made = []
-    for key in keys:
-        existing = made_scene(key)
-        if existing is not None and existing == current:
-            made.append(existing)
-            continue
-        if existing is not None:
-            remove(existing)
-        made.append(make(BY_KEY[key]))
-    return made
+    """Make the lecture scenes of these keys in the file, each replacing the one made before
+    for its key, except current, which is kept as it is; return them in order. All or
+    nothing: if one fails, the scenes made so far are removed and the old ones kept."""
+    old = {key: made_scene(key) for key in keys}
+    made = {}
+    try:
+        for key in keys:
+            if old[key] is None or old[key] != current:
+                made[key] = make(BY_KEY[key])
+    except BaseException:
+        for scene in made.values():
+            remove(scene)
+        raise
+    for key, scene in made.items():
+        if old[key] is not None:
+            remove(old[key])
+        scene.name = scene_name(BY_KEY[key])  # the old one's name is free now (a user's stays)
+    return [made.get(key, old[key]) for key in keys]
 
 
 def make(definition):
+    """A new lecture scene of this definition; it and every datablock made for it marked (if
+    building fails, what was made is removed)."""
     before = {name: {id_.as_pointer() for id_ in getattr(bpy.data, name)} for name in MADE_TYPES}
     scene = bpy.data.scenes.new(scene_name(definition))
-    definition.build(scene)
-    if definition.passes:
-        with_pass(scene, definition.passes[definition.opening][1])
+    scene[MARK] = definition.key
+    try:
+        definition.build(scene)
+        if definition.passes:
+            with_pass(scene, definition.passes[definition.opening][1])
+    except BaseException:
+        _mark_new(before, definition.key)
+        remove(scene)
+        raise
+    _mark_new(before, definition.key)
+    scene[NOTE] = definition.note
+    return scene
+
+
+def _mark_new(before, key):
     for name in MADE_TYPES:
         for id_ in getattr(bpy.data, name):
             if id_.as_pointer() not in before[name]:
-                id_[MARK] = definition.key
-    scene[MARK] = definition.key
-    scene[NOTE] = definition.note
-    return scene
+                id_[MARK] = key
 
 
 def remove(scene):

@@ -2,7 +2,7 @@
 
 import bpy
 
-from . import (chromaticity_operators, cli, handlers, menus, operators, panels, preferences, properties,
+from . import (chromaticity_operators, cli, handlers, lecture_ui, menus, operators, panels, preferences, properties,
                spectral_operators, viewport_ui)
 
 CLASSES = (
@@ -14,9 +14,10 @@ CLASSES = (
     *menus.CLASSES,
     *panels.CLASSES,
     *viewport_ui.CLASSES,
+    *lecture_ui.CLASSES,
 )
 
-MODULES = (handlers, properties, operators, menus, cli, viewport_ui)
+MODULES = (handlers, properties, operators, menus, cli, viewport_ui, lecture_ui)
 """Modules with register()/unregister() of their own, run after the classes are registered."""
 
 
