@@ -113,6 +113,12 @@ def active(name):
     return {}
 
 
+def edit_mode(name):
+    active(name)
+    bpy.ops.object.mode_set(mode="EDIT")
+    return {}
+
+
 def with_pass():
     helpers.standard_view(bpy.context.scene)
     bpy.ops.shading_lab.color_pass_add()
@@ -158,6 +164,8 @@ REFUSALS = [  # (operator, how to get there, the reason the user reads)
      "This 3D view already shows the color pass"),
     ("chromaticity_diagram", lambda: {}, "Needs an Image editor showing an image"),
     ("chromaticity_diagram", lambda: editor("IMAGE_EDITOR", image=None), "Needs an Image editor showing an image"),
+    ("lecture_scenes", lambda: edit_mode("Cube"),
+     "Switch to Object Mode first: in other modes undo could not remove the scenes"),
 ]
 
 CODE_WORDS = re.compile(r"[_\[\]{}<>=]|\w\(|\b(None|True|False|context|bpy|poll|obj|self|cls)\b")
@@ -216,6 +224,7 @@ def poll_message_patterns():
 
 NOT_REACHABLE = {
     "No scene": "a context without a scene crashes Blender (temp_override(scene=None) segfaults in 5.0.1)",
+    "Wait for the render to finish": "no render job runs while a test's Python does (a render from Python blocks)",
 }
 """Poll messages no test can produce, and why."""
 
