@@ -21,6 +21,8 @@ compat = extension_module("addon.compat")
 properties = extension_module("addon.ui.properties")
 preferences = extension_module("addon.ui.preferences")
 viewport_ui = extension_module("addon.ui.viewport_ui")
+lecture_ui = extension_module("addon.ui.lecture_ui")
+lecture = extension_module("addon.scene.lecture")
 
 
 class CheckingLayout:
@@ -69,9 +71,13 @@ class _Properties:
         assert name in self._names, f"the operator has no property {name!r}"
 
 
+SIDEBAR_WIDTH = 300  # pixels, about the 3D view sidebar's default width at UI scale 1
+
+
 def context_for(scene, *, obj=None, material=None, light=None, space=None):
     return types.SimpleNamespace(scene=scene, object=obj, material=material, light=light, space_data=space,
-                                 preferences=bpy.context.preferences, view_layer=bpy.context.view_layer)
+                                 preferences=bpy.context.preferences, view_layer=bpy.context.view_layer,
+                                 region=types.SimpleNamespace(width=SIDEBAR_WIDTH))
 
 
 def draw(panel_class, context):
@@ -94,7 +100,8 @@ def demo(api, scene):
     return material, sphere, user, cube, point, sun
 
 
-ALL_PANELS = panels.CLASSES + tuple(cls for cls in viewport_ui.CLASSES if issubclass(cls, bpy.types.Panel))
+ALL_PANELS = panels.CLASSES + tuple(cls for cls in viewport_ui.CLASSES + lecture_ui.CLASSES
+                                    if issubclass(cls, bpy.types.Panel))
 
 
 def test_every_panel_draws_on_an_empty_scene(scene):
@@ -129,6 +136,17 @@ def test_every_panel_draws_with_and_without_blinn_phong_materials(api, scene):
     bare = bpy.data.lights.new("Bare", "SPOT")
     log = draw(panels.SHADING_LAB_PT_light, context_for(scene, light=bare))
     assert ("operator", "shading_lab.light_classic_settings", "Add Classic Settings") in log
+
+
+def test_the_lecture_panel_offers_the_command_and_shows_a_lecture_scenes_note(api, scene):
+    log = draw(lecture_ui.SHADING_LAB_PT_view3d_lecture, context_for(scene))
+    assert log == [("operator", "shading_lab.lecture_scenes", None)]  # a user's scene: no note
+    (made,) = api.lecture_scenes(["phong"])
+    log = draw(lecture_ui.SHADING_LAB_PT_view3d_lecture, context_for(made))
+    lines = [entry[1] for entry in log[1:]]
+    assert log[0] == ("operator", "shading_lab.lecture_scenes", None) and len(lines) > 1
+    assert " ".join(lines) == made[lecture.NOTE]  # the whole note, wrapped to the sidebar
+    assert all(len(line) * lecture_ui.LABEL_CHARACTER_PIXELS <= SIDEBAR_WIDTH for line in lines)
 
 
 def test_color_pass_panels_draw_every_setting_and_the_compositor_sidebar(api, scene):

@@ -58,10 +58,14 @@ class SHADING_LAB_PT_view3d_lecture(_SidebarPanel, bpy.types.Panel):
 
     bl_label = "Lecture"
 
+    @classmethod
+    def poll(cls, context):
+        return context.scene is not None
+
     def draw(self, context):
         layout = self.layout
         layout.operator(SHADING_LAB_OT_lecture_scenes.bl_idname, icon="SCENE_DATA")
-        note = context.scene.get(lecture.NOTE) if context.scene is not None else None
+        note = context.scene.get(lecture.NOTE)
         if isinstance(note, str):
             box = layout.box()
             width = max(20, int(context.region.width / (LABEL_CHARACTER_PIXELS * context.preferences.view.ui_scale)))
