@@ -48,6 +48,7 @@ def new_compositor(scene):
         tree = scene.node_tree
         tree.nodes.clear()
     layers = tree.nodes.new("CompositorNodeRLayers")
+    layers.scene = scene  # a new node renders the window's scene, which need not be this one
     output = tree.nodes.new("NodeGroupOutput" if IS_5 else "CompositorNodeComposite")
     layers.location = (-600.0, 0.0)
     output.location = (400.0, 0.0)
@@ -157,6 +158,11 @@ def set_still_image_output(image_settings):
     """Make the output a still image (5.x's media_type; 4.5 has only file formats)."""
     if hasattr(image_settings, "media_type"):
         image_settings.media_type = "IMAGE"
+
+
+FACTORY_SAMPLING_PATTERN = "TABULATED_SOBOL" if bpy.app.version[:2] == (5, 0) else "AUTOMATIC"
+"""Cycles' sampling pattern in the factory startup file's scene (5.0.1's startup file has
+Tabulated Sobol; 4.5's and 5.2's, like every new scene, Automatic)."""
 
 
 def working_space() -> str:

@@ -62,6 +62,7 @@ def built(key):
 def render(scene):
     """The render as its 8-bit PNG's codes (H, W, 3) uint8."""
     path = SCRATCH / "render.png"
+    path.unlink(missing_ok=True)  # a render that fails writes nothing: never read the last one
     scene.render.image_settings.file_format = "PNG"
     scene.render.image_settings.color_mode = "RGB"
     scene.render.image_settings.color_depth = "8"

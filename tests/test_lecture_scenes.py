@@ -3,7 +3,12 @@ file, each named, with its camera and a note, and rendering as the lecture's mod
 replaces only the scenes it made, never a user's scene of the same name nor the current scene,
 and one undo removes them all."""
 
+import importlib
+import pathlib
+import sys
+
 import bpy
+import numpy as np
 import pytest
 
 import helpers
@@ -142,3 +147,30 @@ def test_the_add_menu_and_the_sidebar_offer_the_command():
     assert lecture_ui.draw_add_menu in bpy.types.VIEW3D_MT_add._dyn_ui_initialize()
     panel = bpy.types.SHADING_LAB_PT_view3d_lecture
     assert (panel.bl_space_type, panel.bl_region_type, panel.bl_category) == ("VIEW_3D", "UI", "Shading Lab")
+
+
+EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / "examples"
+PANEL_SCALE_PERCENT = 25  # the figures' panels at a quarter of their size: 64 to 112 pixels wide
+
+
+@pytest.fixture(scope="module")
+def figures_module():
+    sys.path.insert(0, str(EXAMPLES))
+    try:
+        return importlib.import_module("lecture_figures")
+    finally:
+        sys.path.remove(str(EXAMPLES))
+
+
+@pytest.mark.parametrize("key", ["coloured_lights", "path_tracing", "split_comparison"])
+def test_a_lecture_scene_in_a_users_file_renders_as_its_figure_panel(api, user_file, figures_module, key):
+    """The scene the command adds next to the user's renders the very pixels the figure script's
+    panel has (there built in a fresh file), code for code."""
+    (made,) = api.lecture_scenes([key])
+    made.render.resolution_percentage = PANEL_SCALE_PERCENT
+    ours = figures_module.render(made)
+    panel_scene = figures_module.built(key)
+    for _label, settings in lecture.BY_KEY[key].passes[:1]:
+        api.color_pass(panel_scene, **settings)
+    panel_scene.render.resolution_percentage = PANEL_SCALE_PERCENT
+    assert np.array_equal(ours, figures_module.render(panel_scene))

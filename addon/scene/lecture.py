@@ -48,8 +48,10 @@ class Definition:
 
 # -- building blocks ----------------------------------------------------------------------------
 def configure(scene, size=PANEL, samples=8):
-    """The figures' render settings: Cycles without denoising, Standard view, no world."""
+    """The figures' render settings: Cycles without denoising, the factory startup file's
+    sampling pattern (a new scene's can differ), Standard view, no world."""
     scene.render.engine = "CYCLES"
+    scene.cycles.sampling_pattern = compat.FACTORY_SAMPLING_PATTERN
     scene.cycles.samples = samples
     scene.cycles.use_denoising = False
     scene.render.resolution_x, scene.render.resolution_y = size
