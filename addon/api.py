@@ -8,12 +8,13 @@ from .scene import chromaticity as chromaticity_setup
 from .scene import spectral as spectral_setup
 from .scene import lights, materials, viewport
 from .maths import checks
+from .maths import legibility as legibility_maths
 from .params import color_pass as pass_params
 from .params import material as material_params
 
 __all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light", "convert_material",
            "restore_material", "color_pass", "remove_color_pass", "cvd_sheet", "light_color_from_spectrum",
-           "chromaticity_diagram", "batch"]
+           "chromaticity_diagram", "legibility_report", "batch"]
 
 _MATERIAL = material_params.DEFAULTS  # the defaults, as addon/params declares them
 _PASS = pass_params.DEFAULTS
@@ -125,6 +126,30 @@ def remove_color_pass(scene) -> None:
     """Remove the colour pass and put the scene's compositor and view settings, and the 3D
     views' compositor settings, back exactly."""
     viewport.remove_pass(scene)
+
+
+def legibility_report(scene, *, deficiencies=("PROTAN", "DEUTAN", "TRITAN"), severity=1.0, method="AUTO",
+                      by="MATERIAL", min_pixels=legibility_maths.DEFAULT_MIN_PIXELS,
+                      threshold=legibility_maths.CONFUSABLE_DELTA_E, distinct_at=legibility_maths.DISTINCT_DELTA_E,
+                      filepath=None) -> dict:
+    """Render the scene once (Cycles, its own view transform, the compositor off) and say which
+    pairs of its materials (by="MATERIAL") or objects (by="OBJECT") become confusable for a
+    viewer with each deficiency (PROTAN, DEUTAN, TRITAN, ACHROMAT at severity 0..1, by method).
+
+    Each region's colour is the per-channel median of its visible pixels in display-linear
+    sRGB; a region with fewer than min_pixels is "TOO_SMALL", one with none (hidden, or seen
+    only in a mirror: the index pass names the mirror) "HIDDEN", and both are left out of the
+    pairs. For every other pair: CIEDE2000 ("delta_e") and the WCAG 2 contrast ratio
+    ("contrast_ratio"), keyed "NORMAL" and by deficiency; a pair is confusable for a deficiency
+    when its CIEDE2000 is at least distinct_at (default 10) in normal vision and below
+    threshold (default 5) under the deficiency. Returns the JSON-ready dict ("regions",
+    "pairs", "confusable", "settings", "thresholds"), also written to filepath (.json) if
+    given. The scene's settings are put back exactly."""
+    from .scene import legibility as legibility_check
+
+    return legibility_check.report(scene, deficiencies=deficiencies, severity=severity, method=method, by=by,
+                             min_pixels=min_pixels, distinct_at=distinct_at, confusable_below=threshold,
+                             filepath=filepath)
 
 
 def batch(argv) -> int:

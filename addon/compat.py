@@ -159,6 +159,19 @@ def set_still_image_output(image_settings):
         image_settings.media_type = "IMAGE"
 
 
+def set_multilayer_exr_output(image_settings):
+    """Make the output a multilayer OpenEXR (every pass; 5.x's media_type, 4.5's file format)."""
+    if hasattr(image_settings, "media_type"):
+        image_settings.media_type = "MULTI_LAYER_IMAGE"
+    else:
+        image_settings.file_format = "OPEN_EXR_MULTILAYER"
+
+
+INDEX_PASS_CHANNELS = {"MATERIAL": "Material Index.X", "OBJECT": "Object Index.X"} if IS_5 else {
+    "MATERIAL": "IndexMA.X", "OBJECT": "IndexOB.X"}
+"""The index passes' channel names in a multilayer EXR, after the view layer's name and a dot."""
+
+
 def working_space() -> str:
     """The blend file's scene-linear working space (5.0 can change it; 4.5: Linear Rec.709)."""
     colorspace = getattr(bpy.data, "colorspace", None)

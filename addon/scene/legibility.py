@@ -1,0 +1,169 @@
+"""The legibility check of a scene (issue #14): one render with the user's engine and view
+transform, each material's (or object's) visible pixels from Cycles' index pass made for it,
+and the verdicts of addon/maths/legibility.py on the regions' colours.
+
+The render's colours are display-linear: the Combined pass saved as a 16-bit PNG through the
+scene's view transform (on the sRGB display), decoded with the piecewise sRGB curve; the
+compositor is off for that render (the colour pass would show simulated colours, and another
+compositor would move pixels away from the index pass). The index pass comes from the same
+render, saved as an uncompressed multilayer EXR. Every setting changed for it (pass indices,
+the view layer's index pass, compositing, dithering, output path and format) is put back
+exactly, whatever happens.
+"""
+
+import contextlib
+import json
+import os
+import tempfile
+
+import bpy
+import numpy as np
+
+from .. import compat
+from ..maths import checks, exr_io, legibility, png_io, regions, srgb
+
+BY = ("MATERIAL", "OBJECT")
+PNG_MAX_CODE = 65535
+IMAGE_SETTINGS = ("media_type", "file_format", "color_mode", "color_depth", "exr_codec")
+"""The output settings the check changes, in the order they are put back (5.x's media_type
+first: setting it changes file_format)."""
+
+
+def _visible_objects(scene, view_layer):
+    return [obj for obj in scene.objects
+            if obj.type in {"MESH", "CURVE", "SURFACE", "META", "FONT"}
+            and not obj.hide_render and obj.visible_get(view_layer=view_layer)]
+
+
+def _region_ids(scene, view_layer, by):
+    """The datablocks whose pixels are regions, in a stable order (materials by first use)."""
+    objects = _visible_objects(scene, view_layer)
+    if by == "OBJECT":
+        return objects
+    materials = []
+    for obj in objects:
+        for slot in obj.material_slots:
+            if slot.material is not None and slot.material not in materials:
+                materials.append(slot.material)
+    return materials
+
+
+def check(scene, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below, filepath):
+    """Check every argument before anything is changed; ValueError names the first at fault."""
+    checks.editable(scene, "scene")
+    if scene.camera is None:
+        raise ValueError(f"scene={scene.name!r}: the scene has no camera to render with")
+    if scene.render.engine != "CYCLES":
+        raise ValueError(f"scene.render.engine={scene.render.engine!r}: the legibility check finds regions "
+                         "from Cycles' index passes; render with 'CYCLES'")
+    if scene.display_settings.display_device != "sRGB":
+        raise ValueError(f"scene.display_settings.display_device={scene.display_settings.display_device!r}: "
+                         "the check decodes display-linear values of the 'sRGB' display only")
+    checks.choice(by, "by", BY)
+    distinct_at = checks.real(distinct_at, "distinct_at", 0.0)
+    checks.real(confusable_below, "threshold", 0.0, distinct_at)  # the API's name for it
+    # The maths checks every other setting the same way on no regions, before the render.
+    legibility.legibility_report([], deficiencies=deficiencies, severity=severity, method=method,
+                                 min_pixels=min_pixels, distinct_at=distinct_at,
+                                 confusable_below=confusable_below)
+    if filepath is not None:
+        if not isinstance(filepath, (str, os.PathLike)) or not os.fspath(filepath).lower().endswith(".json"):
+            raise ValueError(f"filepath={filepath!r}: expected None or a path ending in .json")
+        folder = os.path.dirname(os.path.abspath(bpy.path.abspath(os.fspath(filepath))))
+        if not os.path.isdir(folder):
+            raise ValueError(f"filepath={filepath!r}: the folder {folder!r} does not exist")
+
+
+@contextlib.contextmanager
+def _kept(items):
+    """Put back each (owner, attribute) as it was, in the given order, whatever happens."""
+    kept = [(owner, name, getattr(owner, name)) for owner, name in items if hasattr(owner, name)]
+    try:
+        yield
+    finally:
+        for owner, name, value in kept:
+            if getattr(owner, name) != value:
+                setattr(owner, name, value)
+
+
+def _save_render(scene, path, set_output):
+    image_settings = scene.render.image_settings
+    set_output(image_settings)
+    bpy.data.images["Render Result"].save_render(path, scene=scene)
+
+
+def _display_linear_png(scene, path):
+    def png16(image_settings):
+        compat.set_still_image_output(image_settings)
+        image_settings.file_format, image_settings.color_mode, image_settings.color_depth = "PNG", "RGB", "16"
+
+    _save_render(scene, path, png16)
+    image = bpy.data.images.load(path, check_existing=False)
+    try:
+        image.colorspace_settings.name = "Non-Color"  # the stored codes, decoded below
+        pixels = np.empty(image.size[0] * image.size[1] * image.channels, dtype=np.float32)
+        image.pixels.foreach_get(pixels)
+        channels = image.channels
+        width, height = image.size
+    finally:
+        bpy.data.images.remove(image)
+    codes = np.rint(pixels.reshape(height, width, channels)[::-1, :, :3] * PNG_MAX_CODE) / PNG_MAX_CODE
+    return srgb.srgb_decode(codes)
+
+
+def _index_pass(scene, view_layer, by, path):
+    def exr(image_settings):
+        compat.set_multilayer_exr_output(image_settings)
+        image_settings.color_depth, image_settings.exr_codec = "32", "NONE"
+
+    _save_render(scene, path, exr)
+    channels = exr_io.read_exr(path)
+    return np.rint(channels[f"{view_layer.name}.{compat.INDEX_PASS_CHANNELS[by]}"]).astype(np.int64)
+
+
+def _render(scene, view_layer, by, ids):
+    use_pass = "use_pass_material_index" if by == "MATERIAL" else "use_pass_object_index"
+    render = scene.render
+    kept = [(view_layer, use_pass), (render, "use_compositing"), (render, "dither_intensity"),
+            (render, "filepath")] + [(render.image_settings, name) for name in IMAGE_SETTINGS]
+    kept += [(datablock, "pass_index") for datablock in ids]
+    with _kept(kept), tempfile.TemporaryDirectory(prefix="shading-lab-legibility-") as folder:
+        setattr(view_layer, use_pass, True)
+        render.use_compositing, render.dither_intensity = False, 0.0
+        for label, datablock in enumerate(ids, start=1):
+            datablock.pass_index = label
+        bpy.ops.render.render(write_still=False, scene=scene.name, layer=view_layer.name)
+        image = _display_linear_png(scene, os.path.join(folder, "combined.png"))
+        labels = _index_pass(scene, view_layer, by, os.path.join(folder, "index.exr"))
+    view_layer.update()  # the evaluated view layer, too, without the index pass again
+    return image, labels
+
+
+def _view_layer(scene):
+    layer = bpy.context.view_layer
+    return layer if bpy.context.scene == scene and layer is not None else scene.view_layers[0]
+
+
+def report(scene, *, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below,
+           filepath=None) -> dict:
+    check(scene, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below, filepath)
+    view_layer = _view_layer(scene)
+    ids = _region_ids(scene, view_layer, by)
+    image, labels = _render(scene, view_layer, by, ids)
+    found = regions.region_statistics(image, labels, {label: datablock.name
+                                                      for label, datablock in enumerate(ids, start=1)})
+    result = legibility.legibility_report(found, deficiencies=deficiencies, severity=severity, method=method,
+                                          min_pixels=min_pixels, distinct_at=distinct_at,
+                                          confusable_below=confusable_below)
+    result["settings"].update(by=by, engine=scene.render.engine, view_layer=view_layer.name,
+                              view_transform=scene.view_settings.view_transform,
+                              look=scene.view_settings.look, resolution=[image.shape[1], image.shape[0]],
+                              colors="display-linear sRGB, the view transform's output on the sRGB display")
+    if filepath is not None:
+        write_json(result, os.path.abspath(bpy.path.abspath(os.fspath(filepath))))
+    return result
+
+
+def write_json(result: dict, path: str) -> None:
+    """The report as indented JSON, written atomically."""
+    png_io.write_atomic(path, (json.dumps(result, indent=2) + "\n").encode())

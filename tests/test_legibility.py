@@ -1,0 +1,153 @@
+"""api.legibility_report (issue #14): one Cycles render, each material's or object's pixels from
+its index pass, the verdicts for each deficiency; scenes with known answers, CIEDE2000 against
+colour-science on the rendered region colours, WCAG 2 contrast by hand, the scene put back."""
+
+import json
+
+import colour
+import numpy as np
+import pytest
+
+import bad_input
+import helpers
+
+# An orange and a green of similar lightness that protan and deutan simulations map to nearly
+# one colour (CIEDE2000 14 apart, under 2.5 for PROTAN and DEUTAN, 30 for TRITAN).
+ORANGE, GREEN = (0.9, 0.5, 0.05), (0.36, 0.67, 0.05)
+BLACK, WHITE = (0.0, 0.0, 0.0), (1.0, 1.0, 1.0)
+SIZE = (48, 24)
+# 16-bit PNG codes decoded: a flat emission's display-linear value is within 1 / 65535 of the
+# emission colour (measured: 7.6e-6 at most); colour-science is given the same rendered colours.
+COLOR_TOLERANCE = 2e-5
+DELTA_E_TOLERANCE = 1e-3  # the issue's; measured: 0 (the same colours, the same function)
+
+
+def emission(name, rgb):
+    material, tree = helpers.new_material(name)
+    node = tree.nodes.new("ShaderNodeEmission")
+    node.inputs["Color"].default_value = (*rgb, 1.0)
+    output = tree.nodes.new("ShaderNodeOutputMaterial")
+    tree.links.new(node.outputs[0], output.inputs["Surface"])
+    return material
+
+
+def two_plane_scene(scene, left, right):
+    """Two flat-coloured planes side by side filling the view, each its own material."""
+    helpers.exact_cycles(scene, *SIZE)
+    helpers.add_camera(scene, (0.0, 0.0, 5.0), ortho_scale=4.0)
+    planes = []
+    for x, (name, rgb) in zip((-1.0, 1.0), (left, right)):
+        planes.append(helpers.add_plane(scene, emission(name, rgb), location=(x, 0.0, 0.0), size=2.0,
+                                        name=f"{name} plane"))
+    return planes
+
+
+def independent_delta_e(rgb_1, rgb_2):
+    """CIEDE2000 of two linear sRGB colours, by colour-science alone (no extension code)."""
+    lab = [colour.XYZ_to_Lab(colour.RGB_to_XYZ(np.asarray(rgb), colour.RGB_COLOURSPACES["sRGB"],
+                                              apply_cctf_decoding=False),
+                             colour.RGB_COLOURSPACES["sRGB"].whitepoint) for rgb in (rgb_1, rgb_2)]
+    return float(colour.delta_E(*lab, method="CIE 2000"))
+
+
+def wcag_by_hand(rgb_1, rgb_2):
+    luminances = sorted(0.2126 * r + 0.7152 * g + 0.0722 * b for r, g, b in (rgb_1, rgb_2))
+    return (luminances[1] + 0.05) / (luminances[0] + 0.05)
+
+
+def test_orange_and_green_confusable_for_protan_and_deutan_not_tritan(api, scene, tmp_path):
+    two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
+    path = tmp_path / "report.json"
+    report = api.legibility_report(scene, filepath=str(path))
+    regions = {region["name"]: region for region in report["regions"]}
+    assert set(regions) == {"Orange", "Green"}
+    for name, rgb in (("Orange", ORANGE), ("Green", GREEN)):
+        assert regions[name]["status"] == "OK"
+        assert regions[name]["pixel_count"] == SIZE[0] * SIZE[1] // 2
+        np.testing.assert_allclose(regions[name]["color"], rgb, atol=COLOR_TOLERANCE)
+    (pair,) = report["pairs"]
+    assert {pair["a"], pair["b"]} == {"Orange", "Green"}
+    assert pair["confusable"] == {"PROTAN": True, "DEUTAN": True, "TRITAN": False}
+    assert report["confusable"] is True
+    orange, green = regions["Orange"]["color"], regions["Green"]["color"]
+    assert pair["delta_e"]["NORMAL"] == pytest.approx(independent_delta_e(orange, green), abs=DELTA_E_TOLERANCE)
+    assert pair["contrast_ratio"]["NORMAL"] == pytest.approx(wcag_by_hand(orange, green), rel=1e-12)
+    assert json.loads(path.read_text()) == report
+
+
+def test_black_and_white_never_confusable_and_contrast_21(api, scene):
+    two_plane_scene(scene, ("Black", BLACK), ("White", WHITE))
+    report = api.legibility_report(scene, deficiencies=("PROTAN", "DEUTAN", "TRITAN", "ACHROMAT"))
+    (pair,) = report["pairs"]
+    assert report["confusable"] is False
+    assert not any(pair["confusable"].values())
+    for vision in ("NORMAL", "PROTAN", "DEUTAN", "TRITAN", "ACHROMAT"):
+        assert pair["contrast_ratio"][vision] == pytest.approx(21.0, abs=1e-3)  # 16-bit white: 1 - 0
+        assert pair["delta_e"][vision] == pytest.approx(100.0, abs=0.1)
+
+
+def test_hidden_and_too_small_regions_are_reported(api, scene):
+    two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
+    behind = helpers.add_plane(scene, emission("Behind", WHITE), location=(0.0, 0.0, -1.0), size=1.0)
+    tiny = helpers.add_plane(scene, emission("Tiny", WHITE), location=(0.0, 0.0, 0.5), size=0.2)
+    report = api.legibility_report(scene, by="OBJECT", min_pixels=10)
+    regions = {region["name"]: region for region in report["regions"]}
+    assert regions[behind.name]["status"] == "HIDDEN" and regions[behind.name]["pixel_count"] == 0
+    assert regions[tiny.name]["status"] == "TOO_SMALL"
+    assert 0 < regions[tiny.name]["pixel_count"] < 10
+    assert {frozenset((pair["a"], pair["b"])) for pair in report["pairs"]} == {
+        frozenset(("Orange plane", "Green plane"))}
+
+
+def enabled_sockets_only(compositing):
+    """A Render Layers node keeps a pass's socket, disabled, once the pass was switched on and
+    off (as Blender's own checkbox leaves it): compare the sockets the user sees."""
+    for node in (compositing["compositor"] or {"nodes": {}})["nodes"].values():
+        node["outputs"] = [socket for socket in node["outputs"] if socket.get("enabled", True)]
+    return compositing
+
+
+def scene_state(scene):
+    materials = {material.name: material.pass_index for material in helpers.bpy.data.materials}
+    objects = {obj.name: obj.pass_index for obj in scene.objects}
+    layers = {layer.name: helpers.dump_rna(layer) for layer in scene.view_layers}
+    return (materials, objects, layers, helpers.dump_rna(scene.render),
+            enabled_sockets_only(helpers.dump_compositing(scene)))
+
+
+@pytest.mark.parametrize("by", ["MATERIAL", "OBJECT"])
+def test_the_scene_is_put_back_exactly(api, scene, tmp_path, by):
+    orange_plane, _green = two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
+    orange_plane.pass_index, orange_plane.active_material.pass_index = 7, 4
+    scene.render.filepath = "//frames/shot_"
+    scene.render.image_settings.file_format = "JPEG"
+    api.color_pass(scene, deficiency="DEUTAN")
+    before = scene_state(scene)
+    report = api.legibility_report(scene, by=by)
+    assert report["confusable"] is True  # the colour pass's simulation was not measured
+    assert scene_state(scene) == before
+
+
+@pytest.mark.parametrize("keyword, value, allowed", [
+    ("deficiencies", ("DEUTAN", "COLOURBLIND"), "PROTAN"),
+    ("deficiencies", (), "non-empty"),
+    ("severity", 1.5, r"\[0, 1\]"),
+    ("by", "LIGHT", "MATERIAL"),
+    ("threshold", -1.0, r"\[0, 10\]"),
+    ("distinct_at", float("nan"), ">= 0"),
+    ("min_pixels", -1, ""),
+    ("filepath", "report.txt", ".json"),
+])
+def test_bad_input_names_the_parameter_and_changes_nothing(api, scene, keyword, value, allowed):
+    two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
+    before = scene_state(scene)
+    with pytest.raises(ValueError, match=bad_input.named(keyword, value, allowed)):
+        api.legibility_report(scene, **{keyword: value})
+    assert scene_state(scene) == before
+
+
+def test_a_scene_without_camera_is_refused(api, scene):
+    two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
+    scene.camera = None
+    with pytest.raises(ValueError, match=bad_input.named("scene", scene.name, "no camera")):
+        api.legibility_report(scene)
