@@ -151,3 +151,39 @@ def test_a_scene_without_camera_is_refused(api, scene):
     scene.camera = None
     with pytest.raises(ValueError, match=bad_input.named("scene", scene.name, "no camera")):
         api.legibility_report(scene)
+
+
+# -- the batch check: blender -c shading_lab check ... / api.batch(["check", ...]) ----------------
+def saved(scene, tmp_path, left, right):
+    two_plane_scene(scene, left, right)
+    path = tmp_path / "scene.blend"
+    helpers.bpy.ops.wm.save_as_mainfile(filepath=str(path), copy=True)
+    return path
+
+
+def test_check_command_exits_3_when_confusable_and_writes_the_report(api, scene, tmp_path, capsys):
+    blend = saved(scene, tmp_path, ("Orange", ORANGE), ("Green", GREEN))
+    out = tmp_path / "check"
+    capsys.readouterr()  # the save's message
+    assert api.batch(["check", "--blend", str(blend), "--out", str(out), "--json"]) == 3
+    printed = json.loads(capsys.readouterr().out)
+    written = json.loads((out / "legibility.json").read_text())
+    assert printed == written
+    assert written["pairs"][0]["confusable"] == {"PROTAN": True, "DEUTAN": True, "TRITAN": False}
+    assert api.batch(["check", "--blend", str(blend), "--out", str(out), "--deficiencies", "TRITAN"]) == 0
+
+
+def test_check_command_exits_0_when_legible_one_report_per_frame(api, scene, tmp_path):
+    blend = saved(scene, tmp_path, ("Black", BLACK), ("White", WHITE))
+    out = tmp_path / "check"
+    assert api.batch(["check", "--blend", str(blend), "--out", str(out), "--frames", "1-2"]) == 0
+    for frame in (1, 2):
+        assert json.loads((out / f"legibility-frame-{frame}.json").read_text())["confusable"] is False
+
+
+def test_check_command_failures(api, scene, tmp_path, capsys):
+    assert api.batch(["check", "--blend", str(tmp_path / "missing.blend")]) == 1
+    assert "missing.blend: no such file" in capsys.readouterr().err
+    blend = saved(scene, tmp_path, ("Black", BLACK), ("White", WHITE))
+    assert api.batch(["check", "--blend", str(blend), "--out", str(tmp_path), "--severity", "2"]) == 2
+    assert "severity=2.0: expected a finite real number in [0, 1]" in capsys.readouterr().err

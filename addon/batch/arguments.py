@@ -2,6 +2,7 @@
 
 import argparse
 
+from ..maths import cvd, legibility
 from .grid import FRAME_AXES, MATERIAL_AXES, PASS_AXES, parse_frames, parse_part, parse_positive, parse_resolution
 
 PROG = "blender -c shading_lab"
@@ -37,7 +38,7 @@ def build_parser(prog=PROG):
     top = argparse.ArgumentParser(
         prog=prog, formatter_class=argparse.RawDescriptionHelpFormatter,
         description="Shading Lab's command line (from Python: api.batch([\"render\", ...]) returns the exit "
-                    "code). Its one subcommand, render, and every option it takes:")
+                    "code). Its subcommands, render and check (`check --help`), and every option render takes:")
     subcommands = top.add_subparsers(dest="command", metavar="COMMAND", required=True)
     render = subcommands.add_parser(
         "render", formatter_class=argparse.RawDescriptionHelpFormatter, help="render a grid of variants",
@@ -76,6 +77,63 @@ def build_parser(prog=PROG):
     runs.add_argument("--thumb-width", metavar="PX", type=parse_positive, default=320,
                       help="shrink sheet tiles wider than this by a whole factor (default: 320)")
     top.epilog = render.format_help()
+    top.subcommand_parsers = {"render": render, "check": _add_check(subcommands)}
     return top, render
+
+
+CHECK_EXAMPLES = """outputs in --out: legibility.json (with --frames: legibility-frame-<N>.json per frame),
+written under a hidden .partial-* name, then renamed; --json also prints the report to stdout
+(with --frames: {"<frame>": report, ...}).
+
+examples:
+  blender -c shading_lab check --blend figure.blend --out out/check
+  blender -c shading_lab check --blend shot.blend --frames 1,50,100 --deficiencies DEUTAN,PROTAN --json
+
+exit codes: 0 legible (no pair confusable), 3 some pair is confusable for some deficiency
+(a pipeline gates on it), 1 failure (missing file, no camera, an engine other than Cycles),
+2 bad arguments."""
+CONFUSABLE_EXIT = 3
+
+
+def parse_deficiencies(token):
+    names = tuple(name.strip() for name in token.split(","))
+    try:
+        return legibility.check_deficiencies(names)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{token!r}: expected distinct names from {', '.join(cvd.DEFICIENCIES)}, "
+                                         "separated by commas") from None
+
+
+def _add_check(subcommands):
+    check = subcommands.add_parser(
+        "check", formatter_class=argparse.RawDescriptionHelpFormatter,
+        help="the legibility check: which materials become confusable for colour-blind viewers",
+        description="Render a .blend once per frame with Cycles and report which pairs of its materials "
+                    "(or objects) are clearly distinct in normal vision and confusable for a deficiency "
+                    "(api.legibility_report; README, 'Legibility check').",
+        epilog=CHECK_EXAMPLES)
+    check.set_defaults(demo=False)
+    check.add_argument("--blend", metavar="FILE", required=True, help="the .blend to check (never modified)")
+    check.add_argument("--scene", metavar="NAME", help="the scene to check (default: the file's active scene)")
+    check.add_argument("--frames", metavar="LIST", type=parse_frames,
+                       help="frames to check, e.g. 1,10 or 1-4 (default: the file's current frame)")
+    check.add_argument("--out", metavar="DIR", default=".", help="output folder (made if missing; default: .)")
+    check.add_argument("--json", action="store_true", help="also print the report as JSON to stdout")
+    measure = check.add_argument_group("the check (api.legibility_report's keywords)")
+    measure.add_argument("--deficiencies", metavar="LIST", type=parse_deficiencies,
+                         default=("PROTAN", "DEUTAN", "TRITAN"),
+                         help=f"comma-separated, of {', '.join(cvd.DEFICIENCIES)} (default: PROTAN,DEUTAN,TRITAN)")
+    measure.add_argument("--severity", metavar="S", type=float, default=1.0, help="0..1 (default: 1)")
+    measure.add_argument("--method", choices=cvd.METHODS, default="AUTO", help="simulation model (default: AUTO)")
+    measure.add_argument("--by", choices=("MATERIAL", "OBJECT"), default="MATERIAL",
+                         help="regions: one per material or per object (default: MATERIAL)")
+    measure.add_argument("--min-pixels", metavar="N", type=int, default=legibility.DEFAULT_MIN_PIXELS,
+                         help=f"smaller regions are reported TOO_SMALL (default: {legibility.DEFAULT_MIN_PIXELS})")
+    measure.add_argument("--threshold", metavar="DE", type=float, default=legibility.CONFUSABLE_DELTA_E,
+                         help="confusable below this CIEDE2000 under the deficiency "
+                              f"(default: {legibility.CONFUSABLE_DELTA_E:g})")
+    measure.add_argument("--distinct-at", metavar="DE", type=float, default=legibility.DISTINCT_DELTA_E,
+                         help=f"distinct from this CIEDE2000 in normal vision (default: {legibility.DISTINCT_DELTA_E:g})")
+    return check
 
 

@@ -39,6 +39,7 @@ import bpy
 
 from .. import compat
 from ..scene import color_pass, demo, materials
+from . import check as check_command
 from .arguments import PROG, build_parser
 from .grid import (MATERIAL_AXES, PASS_AXES, BatchError, UsageError, is_done, make_grid, manifest, parse_axes,
                    share, variant_files)
@@ -252,13 +253,14 @@ def _duration(seconds):
 def main(argv, prog=PROG) -> int:
     """Run the command line argv (the arguments after `blender -c shading_lab`); return the exit code."""
     argv = list(argv)
-    top, render_parser = build_parser(prog)
+    top, _render_parser = build_parser(prog)
     try:
         args = top.parse_args(argv)
     except SystemExit as exit_:  # argparse: --help (0) or a usage error (2), already printed
         return exit_.code if isinstance(exit_.code, int) else 2
+    render_parser = top.subcommand_parsers[args.command]  # the subcommand's, for its messages
     try:
-        return _render(args, argv[1:])
+        return _check(args) if args.command == "check" else _render(args, argv[1:])
     except UsageError as error:
         render_parser.print_usage(sys.stderr)
         print(f"{render_parser.prog}: error: {error}", file=sys.stderr)
@@ -274,6 +276,29 @@ def main(argv, prog=PROG) -> int:
         return 128 + signum
 
 
+def _source_and_out(args) -> str:
+    """Check --blend exists and make --out; return --out's absolute path."""
+    if args.blend is not None and not os.path.isfile(args.blend):
+        raise BatchError(f"--blend {args.blend}: no such file ({os.path.abspath(args.blend)})")
+    out = os.path.abspath(args.out)
+    if os.path.exists(out) and not os.path.isdir(out):
+        raise BatchError(f"--out {args.out}: exists and is not a folder")
+    os.makedirs(out, exist_ok=True)
+    return out
+
+
+def _headless():
+    if not bpy.app.background:
+        raise BatchError("the batch command runs headless (blender -c shading_lab, or blender -b): "
+                         "it opens files and would replace the one open here")
+
+
+def _check(args):
+    _source_and_out(args)
+    _headless()
+    return check_command.run(open_source(args), args)
+
+
 def _render(args, argv):
     axes = parse_axes(args.vary, args.frames)
     if args.sheet_only and args.part:
@@ -281,12 +306,7 @@ def _render(args, argv):
     if args.materials and not any(key in MATERIAL_AXES for key, _ in axes):
         raise UsageError("--materials given but no material parameter is varied")
     validate(axes)
-    if args.blend is not None and not os.path.isfile(args.blend):
-        raise BatchError(f"--blend {args.blend}: no such file ({os.path.abspath(args.blend)})")
-    out = os.path.abspath(args.out)
-    if os.path.exists(out) and not os.path.isdir(out):
-        raise BatchError(f"--out {args.out}: exists and is not a folder")
-    os.makedirs(out, exist_ok=True)
+    out = _source_and_out(args)
     base, variants = make_grid(args, axes)
 
     if args.sheet_only:
@@ -301,9 +321,7 @@ def _render(args, argv):
               file=sys.stderr)
         return 0
 
-    if not bpy.app.background:
-        raise BatchError("the batch command runs headless (blender -c shading_lab, or blender -b): "
-                         "it opens files and would replace the one open here")
+    _headless()
     mine = share(variants, args.part)
     todo = [v for v in mine if not is_done(v, out, args.save_blend)]
     part = f" (part {args.part[0]}/{args.part[1]})" if args.part else ""
