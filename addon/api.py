@@ -131,7 +131,7 @@ def remove_color_pass(scene) -> None:
 def legibility_report(scene, *, deficiencies=("PROTAN", "DEUTAN", "TRITAN"), severity=1.0, method="AUTO",
                       by="MATERIAL", min_pixels=legibility_maths.DEFAULT_MIN_PIXELS,
                       threshold=legibility_maths.CONFUSABLE_DELTA_E, distinct_at=legibility_maths.DISTINCT_DELTA_E,
-                      filepath=None) -> dict:
+                      filepath=None, figure=None) -> dict:
     """Render the scene once (Cycles, its own view transform, the compositor off) and say which
     pairs of its materials (by="MATERIAL") or objects (by="OBJECT") become confusable for a
     viewer with each deficiency (PROTAN, DEUTAN, TRITAN, ACHROMAT at severity 0..1, by method).
@@ -144,12 +144,14 @@ def legibility_report(scene, *, deficiencies=("PROTAN", "DEUTAN", "TRITAN"), sev
     when its CIEDE2000 is at least distinct_at (default 10) in normal vision and below
     threshold (default 5) under the deficiency. Returns the JSON-ready dict ("regions",
     "pairs", "confusable", "settings", "thresholds"), also written to filepath (.json) if
-    given. The scene's settings are put back exactly."""
+    given; figure (.png): normal vision and each deficiency side by side, the regions of
+    confusable pairs outlined in magenta and the worst pairs' numbers (their place in "pairs",
+    from 1) on them. The scene's settings are put back exactly."""
     from .scene import legibility as legibility_check
 
     return legibility_check.report(scene, deficiencies=deficiencies, severity=severity, method=method, by=by,
                              min_pixels=min_pixels, distinct_at=distinct_at, confusable_below=threshold,
-                             filepath=filepath)
+                             filepath=filepath, figure=figure)
 
 
 def batch(argv) -> int:

@@ -10,6 +10,7 @@ import pytest
 
 import bad_input
 import helpers
+from conftest import extension_module
 
 # An orange and a green of similar lightness that protan and deutan simulations map to nearly
 # one colour (CIEDE2000 14 apart, under 2.5 for PROTAN and DEUTAN, 30 for TRITAN).
@@ -169,6 +170,11 @@ def test_check_command_exits_3_when_confusable_and_writes_the_report(api, scene,
     printed = json.loads(capsys.readouterr().out)
     written = json.loads((out / "legibility.json").read_text())
     assert printed == written
+    figure = extension_module("addon.maths.png_io").read_png(written["figure"])
+    srgb = extension_module("addon.maths.srgb")  # anchored by hand in tests/maths/test_legibility_figure.py
+    normal = np.all(figure == srgb.code8(srgb.srgb_encode(np.array(ORANGE))), axis=-1)  # the normal panel's half
+    assert normal.sum() == SIZE[0] * SIZE[1] // 2
+    assert np.all(figure == extension_module("addon.maths.legibility_figure").OUTLINE, axis=-1).any()
     assert written["pairs"][0]["confusable"] == {"PROTAN": True, "DEUTAN": True, "TRITAN": False}
     assert api.batch(["check", "--blend", str(blend), "--out", str(out), "--deficiencies", "TRITAN"]) == 0
 

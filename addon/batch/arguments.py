@@ -81,8 +81,8 @@ def build_parser(prog=PROG):
     return top, render
 
 
-CHECK_EXAMPLES = """outputs in --out: legibility.json (with --frames: legibility-frame-<N>.json per frame),
-written under a hidden .partial-* name, then renamed; --json also prints the report to stdout
+CHECK_EXAMPLES = """outputs in --out: legibility.json and its figure legibility.png (with --frames:
+legibility-frame-<N>.json and .png per frame), written under a hidden .partial-* name, then renamed; --json also prints the report to stdout
 (with --frames: {"<frame>": report, ...}).
 
 examples:

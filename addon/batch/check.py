@@ -1,6 +1,6 @@
 """The batch legibility check: `blender -c shading_lab check --blend FILE [--frames ...]
 [--out DIR] [--json]` (and api.batch(["check", ...])). One report per frame (api.legibility_report),
-written as JSON into --out; the exit code says whether any pair is confusable, so a pipeline
+written as JSON with its figure (PNG) into --out; the exit code says whether any pair is confusable, so a pipeline
 can gate on it (arguments.CHECK_EXAMPLES lists the codes)."""
 
 import json
@@ -12,8 +12,9 @@ from .arguments import CONFUSABLE_EXIT
 from .grid import BatchError, UsageError
 
 
-def report_name(frame) -> str:
-    return "legibility.json" if frame is None else f"legibility-frame-{frame}.json"
+def report_name(frame, extension) -> str:
+    """legibility.EXT, or legibility-frame-N.EXT for a frame given with --frames."""
+    return f"legibility{extension}" if frame is None else f"legibility-frame-{frame}{extension}"
 
 
 def run(scene, args) -> int:
@@ -28,7 +29,8 @@ def run(scene, args) -> int:
             report = legibility_check.report(
                 scene, deficiencies=args.deficiencies, severity=args.severity, method=args.method, by=args.by,
                 min_pixels=args.min_pixels, distinct_at=args.distinct_at, confusable_below=args.threshold,
-                filepath=os.path.join(out, report_name(frame)))
+                filepath=os.path.join(out, report_name(frame, ".json")),
+                figure=os.path.join(out, report_name(frame, ".png")))
         except ValueError as error:
             name = str(error).split("=", 1)[0]
             if name.startswith("scene"):  # the file's fault (no camera, its engine), not the arguments'

@@ -20,7 +20,8 @@ import bpy
 import numpy as np
 
 from .. import compat
-from ..maths import checks, exr_io, legibility, png_io, regions, srgb
+from . import comparison
+from ..maths import checks, exr_io, legibility, legibility_figure, png_io, regions, srgb
 
 BY = ("MATERIAL", "OBJECT")
 PNG_MAX_CODE = 65535
@@ -48,7 +49,7 @@ def _region_ids(scene, view_layer, by):
     return materials
 
 
-def check(scene, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below, filepath):
+def check(scene, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below, filepath, figure):
     """Check every argument before anything is changed; ValueError names the first at fault."""
     checks.editable(scene, "scene")
     if scene.camera is None:
@@ -66,12 +67,18 @@ def check(scene, deficiencies, severity, method, by, min_pixels, distinct_at, co
     legibility.legibility_report([], deficiencies=deficiencies, severity=severity, method=method,
                                  min_pixels=min_pixels, distinct_at=distinct_at,
                                  confusable_below=confusable_below)
-    if filepath is not None:
-        if not isinstance(filepath, (str, os.PathLike)) or not os.fspath(filepath).lower().endswith(".json"):
-            raise ValueError(f"filepath={filepath!r}: expected None or a path ending in .json")
-        folder = os.path.dirname(os.path.abspath(bpy.path.abspath(os.fspath(filepath))))
+    for name, path, extension in (("filepath", filepath, ".json"), ("figure", figure, ".png")):
+        if path is None:
+            continue
+        if not isinstance(path, (str, os.PathLike)) or not os.fspath(path).lower().endswith(extension):
+            raise ValueError(f"{name}={path!r}: expected None or a path ending in {extension}")
+        folder = os.path.dirname(_absolute(path))
         if not os.path.isdir(folder):
-            raise ValueError(f"filepath={filepath!r}: the folder {folder!r} does not exist")
+            raise ValueError(f"{name}={path!r}: the folder {folder!r} does not exist")
+
+
+def _absolute(path) -> str:
+    return os.path.abspath(bpy.path.abspath(os.fspath(path)))
 
 
 @contextlib.contextmanager
@@ -145,8 +152,8 @@ def _view_layer(scene):
 
 
 def report(scene, *, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below,
-           filepath=None) -> dict:
-    check(scene, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below, filepath)
+           filepath=None, figure=None) -> dict:
+    check(scene, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below, filepath, figure)
     view_layer = _view_layer(scene)
     ids = _region_ids(scene, view_layer, by)
     image, labels = _render(scene, view_layer, by, ids)
@@ -159,9 +166,21 @@ def report(scene, *, deficiencies, severity, method, by, min_pixels, distinct_at
                               view_transform=scene.view_settings.view_transform,
                               look=scene.view_settings.look, resolution=[image.shape[1], image.shape[0]],
                               colors="display-linear sRGB, the view transform's output on the sRGB display")
+    if figure is not None:
+        result["figure"] = write_figure(image, labels, result, _absolute(figure))
     if filepath is not None:
-        write_json(result, os.path.abspath(bpy.path.abspath(os.fspath(filepath))))
+        write_json(result, _absolute(filepath))
     return result
+
+
+def write_figure(image, labels, result, path) -> str:
+    """The figure of legibility_figure (each panel labelled as the cvd sheet labels it)."""
+    severity, method = result["settings"]["severity"], result["settings"]["method"]
+    panel_labels = {legibility.NORMAL: comparison.label(None, severity, method)}
+    panel_labels.update({deficiency: comparison.label(deficiency, severity, method)
+                         for deficiency in result["settings"]["deficiencies"]})
+    png_io.write_atomic(path, png_io.png_bytes(legibility_figure.figure(image, labels, result, panel_labels)))
+    return path
 
 
 def write_json(result: dict, path: str) -> None:
