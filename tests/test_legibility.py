@@ -193,3 +193,18 @@ def test_check_command_failures(api, scene, tmp_path, capsys):
     blend = saved(scene, tmp_path, ("Black", BLACK), ("White", WHITE))
     assert api.batch(["check", "--blend", str(blend), "--out", str(tmp_path), "--severity", "2"]) == 2
     assert "severity=2.0: expected a finite real number in [0, 1]" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("setting, value", [("engine", "EEVEE"), ("display", "Display P3")])
+def test_other_engines_and_displays_are_refused(api, scene, setting, value):
+    two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
+    if setting == "engine":
+        scene.render.engine = value = helpers.EEVEE_ENGINE
+        name = "scene.render.engine"
+    else:
+        scene.display_settings.display_device = value
+        name = "scene.display_settings.display_device"
+    before = scene_state(scene)
+    with pytest.raises(ValueError, match=bad_input.named(name, value, "CYCLES|sRGB")):
+        api.legibility_report(scene)
+    assert scene_state(scene) == before
