@@ -86,6 +86,17 @@ def add_light_ring(api, scene, count):
     return lights
 
 
+def emission_material(name, color, strength=1.0):
+    """A material that emits color at strength: in Cycles at 1 sample, exactly that value."""
+    material, tree = new_material(name)
+    emission = tree.nodes.new("ShaderNodeEmission")
+    emission.inputs["Color"].default_value = (*color, 1.0)
+    emission.inputs["Strength"].default_value = strength
+    output = tree.nodes.new("ShaderNodeOutputMaterial")
+    tree.links.new(emission.outputs[0], output.inputs["Surface"])
+    return material
+
+
 def probe_material(output):
     """An emission material showing one Geometry output (or 'Backfacing' as grey)."""
     material, tree = new_material(f"Probe {output}")

@@ -23,22 +23,13 @@ COLOR_TOLERANCE = 2e-5
 DELTA_E_TOLERANCE = 1e-3  # the issue's; measured: 0 (the same colours, the same function)
 
 
-def emission(name, rgb):
-    material, tree = helpers.new_material(name)
-    node = tree.nodes.new("ShaderNodeEmission")
-    node.inputs["Color"].default_value = (*rgb, 1.0)
-    output = tree.nodes.new("ShaderNodeOutputMaterial")
-    tree.links.new(node.outputs[0], output.inputs["Surface"])
-    return material
-
-
 def two_plane_scene(scene, left, right):
     """Two flat-coloured planes side by side filling the view, each its own material."""
     helpers.exact_cycles(scene, *SIZE)
     helpers.add_camera(scene, (0.0, 0.0, 5.0), ortho_scale=4.0)
     planes = []
     for x, (name, rgb) in zip((-1.0, 1.0), (left, right)):
-        planes.append(helpers.add_plane(scene, emission(name, rgb), location=(x, 0.0, 0.0), size=2.0,
+        planes.append(helpers.add_plane(scene, helpers.emission_material(name, rgb), location=(x, 0.0, 0.0), size=2.0,
                                         name=f"{name} plane"))
     return planes
 
@@ -89,8 +80,8 @@ def test_black_and_white_never_confusable_and_contrast_21(api, scene):
 
 def test_hidden_and_too_small_regions_are_reported(api, scene):
     two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
-    behind = helpers.add_plane(scene, emission("Behind", WHITE), location=(0.0, 0.0, -1.0), size=1.0)
-    tiny = helpers.add_plane(scene, emission("Tiny", WHITE), location=(0.0, 0.0, 0.5), size=0.2)
+    behind = helpers.add_plane(scene, helpers.emission_material("Behind", WHITE), location=(0.0, 0.0, -1.0), size=1.0)
+    tiny = helpers.add_plane(scene, helpers.emission_material("Tiny", WHITE), location=(0.0, 0.0, 0.5), size=0.2)
     report = api.legibility_report(scene, by="OBJECT", min_pixels=10)
     regions = {region["name"]: region for region in report["regions"]}
     assert regions[behind.name]["status"] == "HIDDEN" and regions[behind.name]["pixel_count"] == 0

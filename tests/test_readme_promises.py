@@ -58,16 +58,6 @@ def test_restore_material_puts_back_its_render_settings(api, scene):
     assert (helpers.dump_rna(material), helpers.dump_rna(material.cycles)) == before
 
 
-def emission_material(name, color, strength):
-    material, tree = helpers.new_material(name)
-    emission = tree.nodes.new("ShaderNodeEmission")
-    emission.inputs["Color"].default_value = (*color, 1.0)
-    emission.inputs["Strength"].default_value = strength
-    output = tree.nodes.new("ShaderNodeOutputMaterial")
-    tree.links.new(emission.outputs[0], output.inputs["Surface"])
-    return material
-
-
 def diffuse_material(name, color):
     material, tree = helpers.new_material(name)
     bsdf = tree.nodes.new("ShaderNodeBsdfDiffuse")
@@ -91,7 +81,7 @@ def test_a_local_model_has_no_shadows_and_no_bounced_light(api, scene):
     material = make(api, scene)
     helpers.add_light(scene, "POINT", location=(5.0, 0.0, 0.0))
     open_, _ = helpers.render(scene, "local-open")
-    wall = helpers.add_plane(scene, emission_material("Wall", (1.0, 1.0, 1.0), 5.0), location=(3.0, 0.0, 0.0),
+    wall = helpers.add_plane(scene, helpers.emission_material("Wall", (1.0, 1.0, 1.0), 5.0), location=(3.0, 0.0, 0.0),
                              size=6.0)
     wall.rotation_euler = (0.0, np.pi / 2, 0.0)
     blocked, _ = helpers.render(scene, "local-blocked")
@@ -115,7 +105,7 @@ def test_a_blinn_phong_surface_is_black_to_diffuse_rays_and_not_a_light(api, sce
     bright = api.blinn_phong_material("Bright", scene=scene, ambient=(1.0, 1.0, 1.0), emission=(2.0, 2.0, 2.0))
     sphere = helpers.add_sphere(scene, bright, radius=1.2)
     with_blinn_phong, _ = helpers.render(scene, "seen-blinn-phong")
-    sphere.data.materials[0] = emission_material("Black", (0.0, 0.0, 0.0), 0.0)
+    sphere.data.materials[0] = helpers.emission_material("Black", (0.0, 0.0, 0.0), 0.0)
     with_black, _ = helpers.render(scene, "seen-black")
     probes = helpers.probe(scene, "seen")
     plane_pixels = probes["Position"][..., 2] < -1.0
@@ -123,7 +113,7 @@ def test_a_blinn_phong_surface_is_black_to_diffuse_rays_and_not_a_light(api, sce
     difference = np.abs(with_blinn_phong - with_black)[plane_pixels]
     assert difference.max() <= TOLERANCE_SAME_RENDER
     assert with_blinn_phong[~plane_pixels & probes["hit"]][..., :3].min() > 1.0, "the sphere itself is bright"
-    sphere.data.materials[0] = emission_material("Glow", (1.0, 1.0, 1.0), 3.0)
+    sphere.data.materials[0] = helpers.emission_material("Glow", (1.0, 1.0, 1.0), 3.0)
     with_glow, _ = helpers.render(scene, "seen-glow")
     assert np.abs(with_glow - with_black)[plane_pixels].max() > 0.01, "a plain emission would light the plane"
 

@@ -82,7 +82,8 @@ def build_parser(prog=PROG):
 
 
 CHECK_EXAMPLES = """outputs in --out: legibility.json and its figure legibility.png (with --frames:
-legibility-frame-<N>.json and .png per frame), written under a hidden .partial-* name, then renamed; --json also prints the report to stdout
+legibility-frame-<N>.json and .png per frame), written under a hidden .partial-* name, then
+renamed; --json also prints the report to stdout
 (with --frames: {"<frame>": report, ...}).
 
 examples:
@@ -133,7 +134,8 @@ def _add_check(subcommands):
                          help="confusable below this CIEDE2000 under the deficiency "
                               f"(default: {legibility.CONFUSABLE_DELTA_E:g})")
     measure.add_argument("--distinct-at", metavar="DE", type=float, default=legibility.DISTINCT_DELTA_E,
-                         help=f"distinct from this CIEDE2000 in normal vision (default: {legibility.DISTINCT_DELTA_E:g})")
+                         help="distinct from this CIEDE2000 in normal vision "
+                              f"(default: {legibility.DISTINCT_DELTA_E:g})")
     return check
 
 
