@@ -142,8 +142,10 @@ def legibility_report(scene, *, deficiencies=("PROTAN", "DEUTAN", "TRITAN"), sev
     pairs. For every other pair: CIEDE2000 ("delta_e") and the WCAG 2 contrast ratio
     ("contrast_ratio"), keyed "NORMAL" and by deficiency; a pair is confusable for a deficiency
     when its CIEDE2000 is at least distinct_at (default 10) in normal vision and below
-    threshold (default 5) under the deficiency. Returns the JSON-ready dict ("regions",
-    "pairs", "confusable", "settings", "thresholds"), also written to filepath (.json) if
+    threshold (default 5) under the deficiency; "fixes" suggests, for each confusable pair,
+    the smallest change to one of its colours (display-linear RGB, lightness first) that makes
+    it distinct for every deficiency. Returns the JSON-ready dict ("regions", "pairs",
+    "confusable", "fixes", "settings", "thresholds"), also written to filepath (.json) if
     given; figure (.png): normal vision and each deficiency side by side, the regions of
     confusable pairs outlined in magenta and the worst pairs' numbers (their place in "pairs",
     from 1) on them. The scene's settings are put back exactly."""

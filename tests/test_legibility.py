@@ -199,3 +199,19 @@ def test_other_engines_and_displays_are_refused(api, scene, setting, value):
     with pytest.raises(ValueError, match=bad_input.named(name, value, "CYCLES|sRGB")):
         api.legibility_report(scene)
     assert scene_state(scene) == before
+
+
+def test_applying_the_suggested_fixes_makes_the_scene_pass(api, scene):
+    two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
+    report = api.legibility_report(scene)
+    (fix,) = report["fixes"]
+    assert {fix["a"], fix["b"]} == {"Orange", "Green"} and fix["change"] in ("Orange", "Green")
+    assert all(0.0 <= value <= 1.0 for value in fix["color"])
+    kept = ({"Orange", "Green"} - {fix["change"]}).pop()
+    assert independent_delta_e(fix["color"], next(r["color"] for r in report["regions"] if r["name"] == kept)) \
+        >= report["thresholds"]["distinct_at"]
+    # Flat emission under the Standard view: the display-linear colour is the emission colour.
+    node = helpers.bpy.data.materials[fix["change"]].node_tree.nodes["Emission"]
+    node.inputs["Color"].default_value = (*fix["color"], 1.0)
+    fixed = api.legibility_report(scene)
+    assert fixed["confusable"] is False and fixed["fixes"] == []

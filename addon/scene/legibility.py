@@ -21,7 +21,7 @@ import numpy as np
 
 from .. import compat
 from . import comparison
-from ..maths import checks, exr_io, legibility, legibility_figure, png_io, regions, srgb
+from ..maths import checks, exr_io, legibility, legibility_figure, legibility_fixes, png_io, regions, srgb
 
 BY = ("MATERIAL", "OBJECT")
 PNG_MAX_CODE = 65535
@@ -166,6 +166,7 @@ def report(scene, *, deficiencies, severity, method, by, min_pixels, distinct_at
                               view_transform=scene.view_settings.view_transform,
                               look=scene.view_settings.look, resolution=[image.shape[1], image.shape[0]],
                               colors="display-linear sRGB, the view transform's output on the sRGB display")
+    result["fixes"] = legibility_fixes.suggest_fixes(result)
     if figure is not None:
         result["figure"] = write_figure(image, labels, result, _absolute(figure))
     if filepath is not None:
