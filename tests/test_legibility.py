@@ -99,11 +99,21 @@ def enabled_sockets_only(compositing):
     return compositing
 
 
+def render_settings(scene):
+    """scene.render's settings, but for 5.x's image_settings.linear_colorspace_settings, which
+    Blender fills in ('' to its default 'sRGB', a value it cannot be set back to) at the first
+    image saved in a session; it is read only when color_management is 'OVERRIDE'."""
+    settings = helpers.dump_rna(scene.render)
+    if settings["image_settings"].get("color_management") != "OVERRIDE":
+        settings["image_settings"].pop("linear_colorspace_settings", None)
+    return settings
+
+
 def scene_state(scene):
     materials = {material.name: material.pass_index for material in helpers.bpy.data.materials}
     objects = {obj.name: obj.pass_index for obj in scene.objects}
     layers = {layer.name: helpers.dump_rna(layer) for layer in scene.view_layers}
-    return (materials, objects, layers, helpers.dump_rna(scene.render),
+    return (materials, objects, layers, render_settings(scene),
             enabled_sockets_only(helpers.dump_compositing(scene)))
 
 
@@ -215,3 +225,36 @@ def test_applying_the_suggested_fixes_makes_the_scene_pass(api, scene):
     node.inputs["Color"].default_value = (*fix["color"], 1.0)
     fixed = api.legibility_report(scene)
     assert fixed["confusable"] is False and fixed["fixes"] == []
+
+
+# -- the UI: Properties -> Render -> Legibility ----------------------------------------------------
+def test_check_legibility_button_lists_pairs_and_selects_their_objects(api, scene):
+    import test_ui  # its CheckingLayout fails on any property or operator that does not exist
+
+    legibility_ui = extension_module("addon.ui.legibility_ui")
+    orange_plane, green_plane = two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
+    context = test_ui.context_for(scene)
+    assert ("label", "Not checked yet") in test_ui.draw(legibility_ui.SHADING_LAB_PT_legibility, context)
+    before = scene_state(scene)
+    assert helpers.bpy.ops.shading_lab.legibility_check() == {"FINISHED"}
+    assert scene_state(scene) == before
+    log = test_ui.draw(legibility_ui.SHADING_LAB_PT_legibility, context)
+    assert ("operator", "shading_lab.legibility_select", "1. Orange / Green") in log
+    assert ("label", "Confusable: Protan, Deutan") in log
+    (fix,) = legibility_ui.RESULTS[scene.name_full]["fixes"]
+    assert ("label", f"Fix: {fix['change']} to {legibility_ui._color_text(fix['color'])}") in log
+    assert helpers.bpy.ops.shading_lab.legibility_select(a="Orange", b="Green") == {"FINISHED"}
+    assert set(helpers.bpy.context.view_layer.objects.selected) == {orange_plane, green_plane}
+
+
+def test_check_legibility_button_says_a_clean_result_and_why_it_cannot_run(api, scene):
+    import test_ui
+
+    legibility_ui = extension_module("addon.ui.legibility_ui")
+    two_plane_scene(scene, ("Black", BLACK), ("White", WHITE))
+    assert helpers.bpy.ops.shading_lab.legibility_check() == {"FINISHED"}
+    log = test_ui.draw(legibility_ui.SHADING_LAB_PT_legibility, test_ui.context_for(scene))
+    assert ("label", "Legible: no pair is confusable") in log
+    assert not [entry for entry in log if entry[1] == "shading_lab.legibility_select"]
+    scene.camera = None
+    assert not helpers.bpy.ops.shading_lab.legibility_check.poll()

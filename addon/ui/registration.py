@@ -2,8 +2,8 @@
 
 import bpy
 
-from . import (chromaticity_operators, cli, handlers, menus, operators, panels, preferences, properties,
-               spectral_operators, viewport_ui)
+from . import (chromaticity_operators, cli, handlers, legibility_ui, menus, operators, panels, preferences,
+               properties, spectral_operators, viewport_ui)
 
 CLASSES = (
     *preferences.CLASSES,
@@ -11,8 +11,10 @@ CLASSES = (
     *operators.CLASSES,
     *spectral_operators.CLASSES,
     *chromaticity_operators.CLASSES,
+    *legibility_ui.CLASSES,
     *menus.CLASSES,
     *panels.CLASSES,
+    *legibility_ui.PANELS,
     *viewport_ui.CLASSES,
 )
 
