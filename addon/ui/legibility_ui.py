@@ -6,6 +6,7 @@ file."""
 import bpy
 from bpy.props import StringProperty
 
+from . import operators
 from .. import api
 
 RESULTS = {}
@@ -67,10 +68,7 @@ class SHADING_LAB_OT_legibility_select(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        if context.view_layer is None:
-            cls.poll_message_set("No view layer")
-            return False
-        return True
+        return operators.poll_view_layer(cls, context)
 
     def execute(self, context):
         names = (self.a, self.b)
@@ -85,11 +83,7 @@ class SHADING_LAB_OT_legibility_select(bpy.types.Operator):
         if not found:
             self.report({"ERROR"}, f"No object in the view layer shows {self.a!r} or {self.b!r}")
             return {"CANCELLED"}
-        for other in context.view_layer.objects.selected:
-            other.select_set(False)
-        for obj in found:
-            obj.select_set(True)
-        context.view_layer.objects.active = found[0]
+        operators.select_only(context.view_layer, found)
         return {"FINISHED"}
 
 

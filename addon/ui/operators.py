@@ -275,10 +275,7 @@ class SHADING_LAB_OT_light_select(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        if context.view_layer is None:
-            cls.poll_message_set("No view layer")
-            return False
-        return True
+        return poll_view_layer(cls, context)
 
     def execute(self, context):
         obj = context.scene.objects.get(self.name)
@@ -286,11 +283,24 @@ class SHADING_LAB_OT_light_select(bpy.types.Operator):
             return _report_error(self, f"No light object {self.name!r} in scene {context.scene.name!r}")
         if obj.name not in context.view_layer.objects:
             return _report_error(self, f"Light {obj.name!r} is not in the view layer {context.view_layer.name!r}")
-        for other in context.view_layer.objects.selected:
-            other.select_set(False)
-        obj.select_set(True)
-        context.view_layer.objects.active = obj
+        select_only(context.view_layer, [obj])
         return {"FINISHED"}
+
+
+def poll_view_layer(cls, context):
+    if context.view_layer is None:
+        cls.poll_message_set("No view layer")
+        return False
+    return True
+
+
+def select_only(view_layer, objects):
+    """Make objects the view layer's only selected ones, the first active."""
+    for other in view_layer.objects.selected:
+        other.select_set(False)
+    for obj in objects:
+        obj.select_set(True)
+    view_layer.objects.active = objects[0]
 
 
 # -- the colour pass ----------------------------------------------------------------------------
