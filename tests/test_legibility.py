@@ -3,6 +3,7 @@ its index pass, the verdicts for each deficiency; scenes with known answers, CIE
 colour-science on the rendered region colours, WCAG 2 contrast by hand, the scene put back."""
 
 import json
+import math
 
 import colour
 import numpy as np
@@ -258,3 +259,23 @@ def test_check_legibility_button_says_a_clean_result_and_why_it_cannot_run(api, 
     assert not [entry for entry in log if entry[1] == "shading_lab.legibility_select"]
     scene.camera = None
     assert not helpers.bpy.ops.shading_lab.legibility_check.poll()
+
+
+def test_an_object_seen_only_in_a_mirror_is_hidden_and_the_mirror_shows_it(api, scene):
+    helpers.exact_cycles(scene, *SIZE)
+    helpers.add_camera(scene, (0.0, 0.0, 5.0), ortho_scale=4.0)
+    mirror_material, tree = helpers.new_material("Mirror")
+    glossy = tree.nodes.new("ShaderNodeBsdfGlossy")
+    glossy.inputs["Roughness"].default_value = 0.0
+    glossy.inputs["Color"].default_value = (1.0, 1.0, 1.0, 1.0)
+    tree.links.new(glossy.outputs[0], tree.nodes.new("ShaderNodeOutputMaterial").inputs["Surface"])
+    mirror = helpers.add_plane(scene, mirror_material, size=1.0, name="Mirror")
+    mirror.rotation_euler = (0.0, math.radians(45.0), 0.0)  # reflects the view rays (-Z) to +X
+    seen = helpers.add_plane(scene, helpers.emission_material("Seen", ORANGE), location=(4.0, 0.0, 0.0), size=4.0,
+                             name="Seen")  # outside the frame (x in [-2, 2]), facing the mirror
+    seen.rotation_euler = (0.0, math.radians(-90.0), 0.0)
+    report = api.legibility_report(scene, min_pixels=1)
+    regions = {region["name"]: region for region in report["regions"]}
+    assert regions["Seen"]["status"] == "HIDDEN" and regions["Seen"]["pixel_count"] == 0
+    assert regions["Mirror"]["status"] == "OK"
+    np.testing.assert_allclose(regions["Mirror"]["color"], ORANGE, atol=COLOR_TOLERANCE)
