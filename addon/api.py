@@ -131,7 +131,7 @@ def remove_color_pass(scene) -> None:
 def legibility_report(scene, *, deficiencies=("PROTAN", "DEUTAN", "TRITAN"), severity=1.0, method="AUTO",
                       by="MATERIAL", min_pixels=legibility_maths.DEFAULT_MIN_PIXELS,
                       threshold=legibility_maths.CONFUSABLE_DELTA_E, distinct_at=legibility_maths.DISTINCT_DELTA_E,
-                      filepath=None, figure=None) -> dict:
+                      filepath=None, figure=None, fixes=False) -> dict:
     """Render the scene once (Cycles, its own view transform, the compositor off) and say which
     pairs of its materials (by="MATERIAL") or objects (by="OBJECT") become confusable for a
     viewer with each deficiency (PROTAN, DEUTAN, TRITAN, ACHROMAT at severity 0..1, by method).
@@ -142,10 +142,10 @@ def legibility_report(scene, *, deficiencies=("PROTAN", "DEUTAN", "TRITAN"), sev
     pairs. For every other pair: CIEDE2000 ("delta_e") and the WCAG 2 contrast ratio
     ("contrast_ratio"), keyed "NORMAL" and by deficiency; a pair is confusable for a deficiency
     when its CIEDE2000 is at least distinct_at (default 10) in normal vision and below
-    threshold (default 5) under the deficiency; "fixes" suggests, for each confusable pair,
-    the smallest change to one of its colours (display-linear RGB, lightness first) that makes
-    it distinct for every deficiency. Returns the JSON-ready dict ("regions", "pairs",
-    "confusable", "fixes", "settings", "thresholds"), also written to filepath (.json) if
+    threshold (default 5) under the deficiency. fixes=True adds "fixes": for each confusable
+    pair, the smallest change to one of its colours (display-linear RGB, lightness first) that
+    makes it distinct for every deficiency. Returns the JSON-ready dict ("regions", "pairs",
+    "confusable", "settings", "thresholds"; "figure", "fixes" when asked), also written to filepath (.json) if
     given; figure (.png): normal vision and each deficiency side by side, the regions of
     confusable pairs outlined in magenta and the worst pairs' numbers (their place in "pairs",
     from 1) on them. The scene's settings are put back exactly."""
@@ -153,7 +153,7 @@ def legibility_report(scene, *, deficiencies=("PROTAN", "DEUTAN", "TRITAN"), sev
 
     return legibility_check.report(scene, deficiencies=deficiencies, severity=severity, method=method, by=by,
                              min_pixels=min_pixels, distinct_at=distinct_at, confusable_below=threshold,
-                             filepath=filepath, figure=figure)
+                             filepath=filepath, figure=figure, fixes=fixes)
 
 
 def batch(argv) -> int:

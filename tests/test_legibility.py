@@ -140,6 +140,8 @@ def test_the_scene_is_put_back_exactly(api, scene, tmp_path, by):
     ("distinct_at", float("nan"), ">= 0"),
     ("min_pixels", -1, ""),
     ("filepath", "report.txt", ".json"),
+    ("figure", "figure.jpg", ".png"),
+    ("fixes", "yes", ""),
 ])
 def test_bad_input_names_the_parameter_and_changes_nothing(api, scene, keyword, value, allowed):
     two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
@@ -214,7 +216,7 @@ def test_other_engines_and_displays_are_refused(api, scene, setting, value):
 
 def test_applying_the_suggested_fixes_makes_the_scene_pass(api, scene):
     two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
-    report = api.legibility_report(scene)
+    report = api.legibility_report(scene, fixes=True)
     (fix,) = report["fixes"]
     assert {fix["a"], fix["b"]} == {"Orange", "Green"} and fix["change"] in ("Orange", "Green")
     assert all(0.0 <= value <= 1.0 for value in fix["color"])
@@ -224,7 +226,7 @@ def test_applying_the_suggested_fixes_makes_the_scene_pass(api, scene):
     # Flat emission under the Standard view: the display-linear colour is the emission colour.
     node = helpers.bpy.data.materials[fix["change"]].node_tree.nodes["Emission"]
     node.inputs["Color"].default_value = (*fix["color"], 1.0)
-    fixed = api.legibility_report(scene)
+    fixed = api.legibility_report(scene, fixes=True)
     assert fixed["confusable"] is False and fixed["fixes"] == []
 
 

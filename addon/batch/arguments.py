@@ -120,6 +120,8 @@ def _add_check(subcommands):
                        help="frames to check, e.g. 1,10 or 1-4 (default: the file's current frame)")
     check.add_argument("--out", metavar="DIR", default=".", help="output folder (made if missing; default: .)")
     check.add_argument("--json", action="store_true", help="also print the report as JSON to stdout")
+    check.add_argument("--fixes", action="store_true",
+                       help="suggest a fix for each confusable pair (\"fixes\" in the report; about 0.3 s a pair)")
     measure = check.add_argument_group("the check (api.legibility_report's keywords)")
     measure.add_argument("--deficiencies", metavar="LIST", type=parse_deficiencies,
                          default=("PROTAN", "DEUTAN", "TRITAN"),

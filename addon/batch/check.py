@@ -30,7 +30,7 @@ def run(scene, args) -> int:
                 scene, deficiencies=args.deficiencies, severity=args.severity, method=args.method, by=args.by,
                 min_pixels=args.min_pixels, distinct_at=args.distinct_at, confusable_below=args.threshold,
                 filepath=os.path.join(out, report_name(frame, ".json")),
-                figure=os.path.join(out, report_name(frame, ".png")))
+                figure=os.path.join(out, report_name(frame, ".png")), fixes=args.fixes)
         except ValueError as error:
             name = str(error).split("=", 1)[0]
             if name.startswith("scene"):  # the file's fault (no camera, its engine), not the arguments'

@@ -12,6 +12,7 @@ exactly, whatever happens.
 """
 
 import contextlib
+import functools
 import json
 import os
 import tempfile
@@ -25,7 +26,7 @@ from ..maths import checks, exr_io, legibility, legibility_figure, legibility_fi
 
 BY = ("MATERIAL", "OBJECT")
 PNG_MAX_CODE = 65535
-IMAGE_SETTINGS = ("media_type", "file_format", "color_mode", "color_depth", "exr_codec")
+IMAGE_SETTINGS = ("media_type", "file_format", "color_mode", "color_depth", "compression", "exr_codec")
 """The output settings the check changes, in the order they are put back (5.x's media_type
 first: setting it changes file_format)."""
 
@@ -49,7 +50,8 @@ def _region_ids(scene, view_layer, by):
     return materials
 
 
-def check(scene, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below, filepath, figure):
+def check(scene, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below, filepath, figure,
+          fixes):
     """Check every argument before anything is changed; ValueError names the first at fault."""
     checks.editable(scene, "scene")
     if scene.camera is None:
@@ -61,6 +63,7 @@ def check(scene, deficiencies, severity, method, by, min_pixels, distinct_at, co
         raise ValueError(f"scene.display_settings.display_device={scene.display_settings.display_device!r}: "
                          "the check decodes display-linear values of the 'sRGB' display only")
     checks.choice(by, "by", BY)
+    checks.flag(fixes, "fixes")
     distinct_at = checks.real(distinct_at, "distinct_at", 0.0)
     checks.real(confusable_below, "threshold", 0.0, distinct_at)  # the API's name for it
     # The maths checks every other setting the same way on no regions, before the render.
@@ -103,6 +106,7 @@ def _display_linear_png(scene, path):
     def png16(image_settings):
         compat.set_still_image_output(image_settings)
         image_settings.file_format, image_settings.color_mode, image_settings.color_depth = "PNG", "RGB", "16"
+        image_settings.compression = 0  # a file read once: saving fast matters, its size not
 
     _save_render(scene, path, png16)
     image = bpy.data.images.load(path, check_existing=False)
@@ -114,8 +118,14 @@ def _display_linear_png(scene, path):
         width, height = image.size
     finally:
         bpy.data.images.remove(image)
-    codes = np.rint(pixels.reshape(height, width, channels)[::-1, :, :3] * PNG_MAX_CODE) / PNG_MAX_CODE
-    return srgb.srgb_decode(codes)
+    codes = np.rint(pixels.reshape(height, width, channels)[::-1, :, :3] * PNG_MAX_CODE).astype(np.int64)
+    return _decoded_codes()[codes]
+
+
+@functools.cache
+def _decoded_codes():
+    """srgb_decode of every 16-bit code (one table lookup per pixel instead of a power)."""
+    return srgb.srgb_decode(np.arange(PNG_MAX_CODE + 1) / PNG_MAX_CODE)
 
 
 def _index_pass(scene, view_layer, by, path):
@@ -152,8 +162,9 @@ def _view_layer(scene):
 
 
 def report(scene, *, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below,
-           filepath=None, figure=None) -> dict:
-    check(scene, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below, filepath, figure)
+           filepath=None, figure=None, fixes=False) -> dict:
+    check(scene, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below, filepath, figure,
+          fixes)
     view_layer = _view_layer(scene)
     ids = _region_ids(scene, view_layer, by)
     image, labels = _render(scene, view_layer, by, ids)
@@ -166,7 +177,8 @@ def report(scene, *, deficiencies, severity, method, by, min_pixels, distinct_at
                               view_transform=scene.view_settings.view_transform,
                               look=scene.view_settings.look, resolution=[image.shape[1], image.shape[0]],
                               colors="display-linear sRGB, the view transform's output on the sRGB display")
-    result["fixes"] = legibility_fixes.suggest_fixes(result)
+    if fixes:  # a search per confusable pair (about 0.3 s each): asked for
+        result["fixes"] = legibility_fixes.suggest_fixes(result)
     if figure is not None:
         result["figure"] = write_figure(image, labels, result, _absolute(figure))
     if filepath is not None:

@@ -42,7 +42,7 @@ class SHADING_LAB_OT_legibility_check(bpy.types.Operator):
         window_manager = context.window_manager
         window_manager.progress_begin(0, 1)
         try:
-            result = api.legibility_report(context.scene)
+            result = api.legibility_report(context.scene, fixes=True)
         except ValueError as error:
             self.report({"ERROR"}, str(error))
             return {"CANCELLED"}

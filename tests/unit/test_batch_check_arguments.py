@@ -14,7 +14,7 @@ def parse(*argv):
 
 def test_defaults_are_the_api_defaults():
     args = parse("--blend", "scene.blend")
-    assert (args.out, args.json, args.frames, args.scene) == (".", False, None, None)
+    assert (args.out, args.json, args.fixes, args.frames, args.scene) == (".", False, False, None, None)
     assert args.deficiencies == ("PROTAN", "DEUTAN", "TRITAN")
     assert (args.severity, args.method, args.by) == (1.0, "AUTO", "MATERIAL")
     assert (args.min_pixels, args.threshold, args.distinct_at) == (
@@ -22,9 +22,9 @@ def test_defaults_are_the_api_defaults():
 
 
 def test_options_are_parsed():
-    args = parse("--blend", "s.blend", "--frames", "1,4-5", "--out", "o", "--json", "--deficiencies",
+    args = parse("--blend", "s.blend", "--frames", "1,4-5", "--out", "o", "--json", "--fixes", "--deficiencies",
                  "DEUTAN, TRITAN", "--by", "OBJECT", "--min-pixels", "9", "--threshold", "4", "--distinct-at", "12")
-    assert (args.frames, args.out, args.json) == ("1,4,5", "o", True)
+    assert (args.frames, args.out, args.json, args.fixes) == ("1,4,5", "o", True, True)
     assert args.deficiencies == ("DEUTAN", "TRITAN")
     assert (args.by, args.min_pixels, args.threshold, args.distinct_at) == ("OBJECT", 9, 4.0, 12.0)
 
