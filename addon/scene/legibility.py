@@ -7,7 +7,7 @@ scene's view transform (on the sRGB display), decoded with the piecewise sRGB cu
 compositor is off for that render (the colour pass would show simulated colours, and another
 compositor would move pixels away from the index pass). The index pass comes from the same
 render, saved as an uncompressed multilayer EXR. Every setting changed for it (pass indices,
-the view layer's index pass, compositing, dithering, output path and format) is put back
+the view layer's index pass, compositing, dithering, output format) is put back
 exactly, whatever happens.
 """
 
@@ -141,8 +141,8 @@ def _index_pass(scene, view_layer, by, path):
 def _render(scene, view_layer, by, ids):
     use_pass = "use_pass_material_index" if by == "MATERIAL" else "use_pass_object_index"
     render = scene.render
-    kept = [(view_layer, use_pass), (render, "use_compositing"), (render, "dither_intensity"),
-            (render, "filepath")] + [(render.image_settings, name) for name in IMAGE_SETTINGS]
+    kept = [(view_layer, use_pass), (render, "use_compositing"), (render, "dither_intensity")]
+    kept += [(render.image_settings, name) for name in IMAGE_SETTINGS]
     kept += [(datablock, "pass_index") for datablock in ids]
     with _kept(kept), tempfile.TemporaryDirectory(prefix="shading-lab-legibility-") as folder:
         setattr(view_layer, use_pass, True)
@@ -152,7 +152,7 @@ def _render(scene, view_layer, by, ids):
         bpy.ops.render.render(write_still=False, scene=scene.name, layer=view_layer.name)
         image = _display_linear_png(scene, os.path.join(folder, "combined.png"))
         labels = _index_pass(scene, view_layer, by, os.path.join(folder, "index.exr"))
-    view_layer.update()  # the evaluated view layer, too, without the index pass again
+    view_layer.update()  # the evaluated view layer, too, as the settings were put back
     return image, labels
 
 
