@@ -14,13 +14,14 @@ import helpers
 from conftest import extension_module
 
 # An orange and a green of similar lightness that protan and deutan simulations map to nearly
-# one colour (CIEDE2000 14 apart, under 2.5 for PROTAN and DEUTAN, 30 for TRITAN).
+# one colour (CIEDE2000 25.8 apart in normal vision, 3.7 for PROTAN, 2.0 for DEUTAN, 30.4 for TRITAN).
 ORANGE, GREEN = (0.9, 0.5, 0.05), (0.36, 0.67, 0.05)
 BLACK, WHITE = (0.0, 0.0, 0.0), (1.0, 1.0, 1.0)
 SIZE = (48, 24)
-# 16-bit PNG codes decoded: a flat emission's display-linear value is within 1 / 65535 of the
-# emission colour (measured: 7.6e-6 at most); colour-science is given the same rendered colours.
-COLOR_TOLERANCE = 2e-5
+# The check reads 16-bit PNG codes: half a code step is up to 1.7e-5 of linear light (at 1.0,
+# where sRGB decoding is steepest), plus the view transform's float error; measured on 4.5.17
+# and 5.0.1: 1.9e-5 (orange's 0.9), 5.2e-6 (green), 0 (black, white).
+COLOR_TOLERANCE = 3e-5
 DELTA_E_TOLERANCE = 1e-3  # the issue's; measured: 0 (the same colours, the same function)
 
 
@@ -75,8 +76,9 @@ def test_black_and_white_never_confusable_and_contrast_21(api, scene):
     assert report["confusable"] is False
     assert not any(pair["confusable"].values())
     for vision in ("NORMAL", "PROTAN", "DEUTAN", "TRITAN", "ACHROMAT"):
-        assert pair["contrast_ratio"][vision] == pytest.approx(21.0, abs=1e-3)  # 16-bit white: 1 - 0
-        assert pair["delta_e"][vision] == pytest.approx(100.0, abs=0.1)
+        # measured: 21 to 1e-14; CIEDE2000 100.0000007 (the published sRGB matrix's white, L* 100.0000007)
+        assert pair["contrast_ratio"][vision] == pytest.approx(21.0, abs=1e-12)
+        assert pair["delta_e"][vision] == pytest.approx(100.0, abs=1e-5)
 
 
 def test_hidden_and_too_small_regions_are_reported(api, scene):
