@@ -283,3 +283,15 @@ def test_an_object_seen_only_in_a_mirror_is_hidden_and_the_mirror_shows_it(api, 
     assert regions["Seen"]["status"] == "HIDDEN" and regions["Seen"]["pixel_count"] == 0
     assert regions["Mirror"]["status"] == "OK"
     np.testing.assert_allclose(regions["Mirror"]["color"], ORANGE, atol=COLOR_TOLERANCE)
+
+
+@pytest.mark.parametrize("left, right, expected", [
+    ("RED", "GREEN", {"PROTAN": True, "DEUTAN": True, "TRITAN": False}),  # equal luminance
+    ("TEAL_GREEN", "TRITAN_BLUE", {"PROTAN": False, "DEUTAN": False, "TRITAN": True}),  # along the S-cone axis
+])
+def test_the_maths_known_answer_pairs_render_to_the_same_verdicts(api, scene, left, right, expected):
+    from maths import legibility_cases as cases  # the colours tests/maths/test_legibility.py derives
+
+    two_plane_scene(scene, (left, getattr(cases, left)), (right, getattr(cases, right)))
+    (pair,) = api.legibility_report(scene)["pairs"]
+    assert pair["confusable"] == expected
