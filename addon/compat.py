@@ -125,8 +125,10 @@ def view_unsupported_reason(view_settings):
 
 def split_node_settings(*, left, right, position):
     """(inputs, properties) of a Split node showing left | right at position (0..1 of the width)."""
-    if IS_5:
-        return {"Image": left, "Image_001": right, "Position": (position, 0.5), "Rotation": math.pi / 2}, {}
+    if IS_5:  # the line through (position, -1): float32(pi / 2) tilts it by 4e-8, which at a position on a
+        # pixel boundary (0.5 of an even width) moved the split one column at the line's anchor row; from below
+        # the image, every row falls on the same side (the column 4.5 splits at, round(position * width))
+        return {"Image": left, "Image_001": right, "Position": (position, -1.0), "Rotation": math.pi / 2}, {}
     # 4.5: an integer percentage; its first image is on the right
     return {"Image": right, "Image_001": left}, {"axis": "X", "factor": round(position * 100)}
 

@@ -17,6 +17,7 @@ holds are the pass's own and nothing is computed that is not shown.
 """
 
 from ..addon import compat
+from ..addon.maths import srgb as srgb_math
 from .builder import GroupSpec, Socket
 from .srgb import decode, encode
 
@@ -24,6 +25,11 @@ COLOR_PASS_NAME = "Shading Lab Color Pass"
 
 _ZERO = (0.0, 0.0, 0.0)
 _ONE = (1.0, 1.0, 1.0)
+
+DIVIDER_CODES = (32, 224)
+"""The split's divider: 8-bit display codes of its two columns, dark on the left side's last
+column, light on the right side's first (the split column), so it shows on light and on dark
+images alike."""
 
 
 def clip01(g, color):
@@ -69,6 +75,23 @@ def _shown(g, q, encoding, gamma, difference_gain):
     return decode(g, clip01(g, g.vmath("SCALE", difference, scale=difference_gain)))
 
 
+def _divider(g, image, alpha, compare):
+    """image with the divider's two columns either side of the split. Their masks are a step
+    (0 left of the split, 1 right, made by a Split node like the comparison's, so the columns
+    are its own) minus the step moved one pixel; the divider's colours are premultiplied by
+    the input's alpha, so a transparent background stays transparent."""
+    zeros = g.math("MULTIPLY", alpha, 0.0)
+    inputs, properties = compat.split_node_settings(left=zeros, right=g.math("ADD", zeros, 1.0), position=compare)
+    step = g.add("CompositorNodeSplit", inputs, **properties).out
+    right = g.add("CompositorNodeTranslate", {"Image": step, "X": 1.0}).out
+    light = g.vmath("SUBTRACT", step, right)  # 1 on the split column only
+    left = g.add("CompositorNodeTranslate", {"Image": light, "X": -1.0}).out
+    for column, code in zip((left, light), DIVIDER_CODES):
+        color = g.vmath("SCALE", (float(srgb_math.srgb_decode(code / 255.0)),) * 3, scale=alpha)
+        image = g.mix("VECTOR", column, image, color, per_component=True)
+    return image
+
+
 def _color_pass_graph(g, *, encoded_input, encoding, gamma, difference_gain, storage_bits, storage_encoding, cvd,
                       cvd_label, compare):
     if encoded_input:
@@ -91,6 +114,9 @@ def _color_pass_graph(g, *, encoded_input, encoding, gamma, difference_gain, sto
         inputs, properties = compat.split_node_settings(left=unprocessed, right=shown, position=compare)
         shown = g.add("CompositorNodeSplit", inputs, **properties).out
     alpha = g.add("CompositorNodeSeparateColor", {"Image": g.input("Image")})["Alpha"]
+    if compare is not None:
+        g.frame("Divider at the split")
+        shown = _divider(g, shown, alpha, compare)
     inputs, properties = compat.set_alpha_settings(color=shown, alpha=alpha)
     g.output(Image=g.add("CompositorNodeSetAlpha", inputs, **properties).out)
 
@@ -98,7 +124,7 @@ def _color_pass_graph(g, *, encoded_input, encoding, gamma, difference_gain, sto
 COLOR_PASS = GroupSpec(
     id="color_pass",
     name=COLOR_PASS_NAME,
-    version=2,
+    version=3,
     tree_type="CompositorNodeTree",
     inputs=(Socket("Image", "COLOR", (0.0, 0.0, 0.0, 1.0),
                    description="The render (display-encoded when a view transform node comes first)"),),
