@@ -133,6 +133,13 @@ def split_node_settings(*, left, right, position):
     return {"Image": right, "Image_001": left}, {"axis": "X", "factor": round(position * 100)}
 
 
+def map_uv_settings(*, image, uv):
+    """(inputs, properties) of a Map UV node sampling image at uv with the nearest texel (exact texel values)."""
+    if IS_5:  # the interpolation is a menu input
+        return {"Image": image, "UV": uv, "Interpolation": "Nearest"}, {}
+    return {"Image": image, "UV": uv}, {"filter_type": "NEAREST"}
+
+
 def set_alpha_settings(*, color, alpha):
     """(inputs, properties) of a Set Alpha node that replaces color's alpha by alpha."""
     if IS_5:  # the mode is a menu input

@@ -17,6 +17,7 @@ holds are the pass's own and nothing is computed that is not shown.
 """
 
 from ..addon import compat
+from ..addon.maths import split_labels as labels_math
 from ..addon.maths import srgb as srgb_math
 from .builder import GroupSpec, Socket
 from .srgb import decode, encode
@@ -75,14 +76,17 @@ def _shown(g, q, encoding, gamma, difference_gain):
     return decode(g, clip01(g, g.vmath("SCALE", difference, scale=difference_gain)))
 
 
-def _divider(g, image, alpha, compare):
-    """image with the divider's two columns either side of the split. Their masks are a step
-    (0 left of the split, 1 right, made by a Split node like the comparison's, so the columns
-    are its own) minus the step moved one pixel; the divider's colours are premultiplied by
-    the input's alpha, so a transparent background stays transparent."""
+def _step(g, alpha, compare):
+    """0 left of the split, 1 right of it: a Split node like the comparison's, so its columns are the same."""
     zeros = g.math("MULTIPLY", alpha, 0.0)
     inputs, properties = compat.split_node_settings(left=zeros, right=g.math("ADD", zeros, 1.0), position=compare)
-    step = g.add("CompositorNodeSplit", inputs, **properties).out
+    return g.add("CompositorNodeSplit", inputs, **properties).out
+
+
+def _divider(g, image, alpha, step):
+    """image with the divider's two columns either side of the split. Their masks are the step
+    minus the step moved one pixel; the divider's colours are premultiplied by the input's
+    alpha, so a transparent background stays transparent."""
     right = g.add("CompositorNodeTranslate", {"Image": step, "X": 1.0}).out
     light = g.vmath("SUBTRACT", step, right)  # 1 on the split column only
     left = g.add("CompositorNodeTranslate", {"Image": light, "X": -1.0}).out
@@ -92,8 +96,45 @@ def _divider(g, image, alpha, compare):
     return image
 
 
+def _labels(g, image, alpha, step, labels):
+    """image with the split's labels over it, as addon/maths/split_labels.overlay draws them.
+
+    labels: (the atlas image, its (width, height), and each label's (x in the atlas, width));
+    the labels are one line high, the atlas's height. Each pixel finds its font pixel in the
+    label's box at its corner (the font scale from the image's own width), reads that texel
+    of the atlas with the nearest texel, and is the texel over the image (premultiplied).
+    """
+    atlas, (atlas_width, height), boxes = labels
+    texture = g.add("CompositorNodeImage", image=atlas)["Image"]
+    size = g.add("ShaderNodeSeparateXYZ", {"Vector": g.add("CompositorNodeImageInfo", {"Image": image})["Dimensions"]})
+    pixel = g.add("CompositorNodeImageCoordinates", {"Image": image})["Pixel"]
+    scale = g.math("MAXIMUM", g.math("FLOOR", g.math("DIVIDE", size["X"], labels_math.WIDTH_PER_FONT_PIXEL)), 1.0)
+    bottom = g.math("SUBTRACT", size["Y"], g.math("MULTIPLY", scale, labels_math.MARGIN + height))
+    step_value = g.add("CompositorNodeSeparateColor", {"Image": step})["Red"]
+    sides = (g.math("SUBTRACT", 1.0, step_value), step_value)
+    for (offset, width), side, is_right in zip(boxes, sides, (False, True)):
+        left = g.math("MULTIPLY", scale, labels_math.MARGIN)
+        if is_right:
+            left = g.math("SUBTRACT", size["X"], g.math("MULTIPLY", scale, labels_math.MARGIN + width))
+        corner = g.combine_xyz(left, bottom).out
+        texel = g.add("ShaderNodeSeparateXYZ", {"Vector": g.vmath("FLOOR", g.vmath(
+            "DIVIDE", g.vmath("SUBTRACT", pixel, corner), g.combine_xyz(scale, scale, 1.0).out))})
+        inside = side
+        for axis, extent in (("X", width), ("Y", height)):
+            inside = g.math("MULTIPLY", inside, g.math("GREATER_THAN", texel[axis], -0.5))
+            inside = g.math("MULTIPLY", inside, g.math("LESS_THAN", texel[axis], extent - 0.5))
+        uv = g.combine_xyz(g.math("DIVIDE", g.math("ADD", texel["X"], offset + 0.5), atlas_width),
+                           g.math("DIVIDE", g.math("ADD", texel["Y"], 0.5), height), 1.0).out
+        inputs, properties = compat.map_uv_settings(image=texture, uv=uv)
+        sample = g.add("CompositorNodeMapUV", inputs, **properties).out
+        weight = g.math("MULTIPLY", inside, alpha)
+        cover = g.math("MULTIPLY", g.add("CompositorNodeSeparateColor", {"Image": sample})["Alpha"], weight)
+        image = g.vmath("MULTIPLY_ADD", image, g.math("SUBTRACT", 1.0, cover), g.vmath("SCALE", sample, scale=weight))
+    return image
+
+
 def _color_pass_graph(g, *, encoded_input, encoding, gamma, difference_gain, storage_bits, storage_encoding, cvd,
-                      cvd_label, compare):
+                      cvd_label, compare, labels=None):
     if encoded_input:
         g.frame("Display-linear x = clip(srgb_decode(image))")
         unprocessed = decode(g, g.input("Image"))
@@ -115,8 +156,12 @@ def _color_pass_graph(g, *, encoded_input, encoding, gamma, difference_gain, sto
         shown = g.add("CompositorNodeSplit", inputs, **properties).out
     alpha = g.add("CompositorNodeSeparateColor", {"Image": g.input("Image")})["Alpha"]
     if compare is not None:
+        step = _step(g, alpha, compare)
+        if labels is not None:
+            g.frame("Labels of the split's sides")
+            shown = _labels(g, shown, alpha, step, labels)
         g.frame("Divider at the split")
-        shown = _divider(g, shown, alpha, compare)
+        shown = _divider(g, shown, alpha, step)
     inputs, properties = compat.set_alpha_settings(color=shown, alpha=alpha)
     g.output(Image=g.add("CompositorNodeSetAlpha", inputs, **properties).out)
 

@@ -12,15 +12,18 @@ import helpers
 from conftest import extension_module
 
 pass_spec = extension_module("node_groups.color_pass")
+pass_params = extension_module("addon.params.color_pass")
+color_pass = extension_module("addon.scene.color_pass")
+split_labels = extension_module("addon.maths.split_labels")
 
 WIDTH, HEIGHT = 64, 16
 SETTINGS = dict(encoding="LINEAR", deficiency="DEUTAN")
 """A pass that changes every colour of the scene below (so the halves tell themselves apart)."""
 
 
-def random_colors():
+def random_colors(width=WIDTH, height=HEIGHT):
     rng = np.random.default_rng(15)
-    return rng.uniform(0.05, 0.95, size=(HEIGHT, WIDTH, 3))
+    return rng.uniform(0.05, 0.95, size=(height, width, 3))
 
 
 def codes(scene, name):
@@ -51,3 +54,29 @@ def test_the_split_shows_both_halves_and_a_divider_between(api, halves, position
     assert np.all(split[:, column] == light), "the split column: the divider's light line"
     assert np.array_equal(split[:, column + 1:], with_pass[:, column + 1:]), "right of the divider: with the pass"
 
+
+
+@pytest.mark.parametrize("settings, position, size", [
+    (dict(deficiency="DEUTAN", method="VIENOT1999"), 0.5, (WIDTH, HEIGHT)),
+    (dict(deficiency="PROTAN", severity=0.6), 0.3, (WIDTH, HEIGHT)),
+    (dict(encoding="GAMMA", storage_bits=4), 0.4, (960, 24)),  # font scale 2: 2 x 2 pixels a font pixel
+])
+def test_the_labels_name_each_side_and_are_the_rasterised_text(api, scene, settings, position, size):
+    """Every pixel is the reference overlay of the rasterised labels (addon/maths/split_labels.py)
+    over the two halves, exactly: the text's own pixels where it is, the image elsewhere."""
+    helpers.known_colors_scene(scene, random_colors(*size))
+    without = codes(scene, "labels-without")
+    api.color_pass(scene, **settings)
+    with_pass = codes(scene, "labels-with")
+    api.color_pass(scene, compare=position, split_labels=True, **settings)
+    labelled = codes(scene, "labels")
+    column = math.ceil(position * size[0])
+    halves = np.concatenate([without[:, :column], with_pass[:, column:]], axis=1) / 255.0
+    texts = pass_params.split_label_texts(color_pass.state(scene)["settings"])
+    expected = np.floor(split_labels.overlay(halves, texts, column) * 255.0 + 0.5)
+    dark, light = pass_spec.DIVIDER_CODES
+    expected[:, column - 1], expected[:, column] = dark, light
+    mismatch = np.argwhere(np.any(labelled != expected, axis=-1))
+    assert mismatch.size == 0, f"{len(mismatch)} pixels differ, first at (row, column) {mismatch[:5].tolist()}"
+    assert np.any(labelled[:, :column - 1] != without[:, :column - 1]), "the left label shows"
+    assert np.any(labelled[:, column + 1:] != with_pass[:, column + 1:]), "the right label shows"

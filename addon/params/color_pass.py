@@ -2,7 +2,7 @@
 identifiers are kept by saved scenes (the pass's JSON record) and users' scripts."""
 
 from ..maths import cvd, srgb
-from .parameter import CHOICE, INTEGER, NONE, REAL, Item, Parameter, by_keyword
+from .parameter import CHOICE, FLAG, INTEGER, NONE, REAL, Item, Parameter, by_keyword
 
 COLOR_PASS = (
     Parameter("encoding", CHOICE, "SRGB", "Encoding", "How the display codes are made from display-linear values",
@@ -44,6 +44,40 @@ COLOR_PASS = (
                      Item("BRETTEL1997", "Brettel 1997", "Two half-planes, each with its own matrix"),
                      Item("MACHADO2009", "Machado 2009", "Matrices interpolated by severity")),
               choices=cvd.METHODS, preference=True),
+    Parameter("split_labels", FLAG, False, "Split Labels",
+              "Name each side of the split in the image (off: clean output); the UI turns it on for new passes"),
 )
 BY_KEYWORD = by_keyword(COLOR_PASS)
 DEFAULTS = {row.keyword: row.default for row in COLOR_PASS}
+
+ANOMALY_LABELS = {"PROTAN": "Protanomaly", "DEUTAN": "Deuteranomaly", "TRITAN": "Tritanomaly",
+                  "ACHROMAT": "Achromatopsia"}
+"""Each deficiency's name below full severity (anomalous trichromacy)."""
+
+
+def _item_label(keyword, identifier):
+    return next(item.label for item in BY_KEYWORD[keyword].items if item.identifier == identifier)
+
+
+def split_label_texts(settings: dict) -> tuple:
+    """The split's labels in the UI's words: ("Normal Vision", what the right side shows),
+    e.g. "Deuteranopia, Viénot 1999" or "Protanomaly 60 %, Machado 2009, Gamma 2.2 encoding"."""
+    parts = []
+    deficiency, severity = settings["deficiency"], settings["severity"]
+    if deficiency is not None:
+        name = _item_label("deficiency", deficiency) if severity == 1.0 else \
+            f"{ANOMALY_LABELS[deficiency]} {100 * severity:g} %"
+        method = cvd.resolve_method(deficiency, severity, settings["method"])
+        parts += [name] + [item.label for item in BY_KEYWORD["method"].items if item.identifier == method]
+    encoding = settings["encoding"]
+    if encoding == "GAMMA":
+        parts.append(f"{_item_label('encoding', encoding)} {settings['gamma']:g} encoding")
+    elif encoding == "DIFFERENCE":
+        parts.append(f"{_item_label('encoding', encoding)} (gamma {settings['gamma']:g}, "
+                     f"gain {settings['difference_gain']:g})")
+    elif encoding != "SRGB" or not parts:
+        parts.append(_item_label("encoding", encoding) + (" encoding" if encoding == "SRGB" else ""))
+    if settings["storage_bits"]:
+        parts.append(f"{settings['storage_bits']}-bit {_item_label('storage_encoding', settings['storage_encoding'])} "
+                     "storage")
+    return _item_label("deficiency", NONE), ", ".join(parts)

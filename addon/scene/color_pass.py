@@ -10,10 +10,12 @@ it survives saving) and :func:`remove` puts it back.
 
 import json
 
+import bpy
+import numpy as np
 
 from .. import compat
 from .groups import build_for_scene, forget, scene_tree
-from ..maths import checks, cvd
+from ..maths import checks, cvd, split_labels
 from ..params import color_pass as pass_params
 from ...node_groups import color_pass as pass_spec
 
@@ -21,6 +23,8 @@ STATE_KEY = "shading_lab_color_pass"
 """On the scene: JSON of the pass's settings and of what it changed."""
 NODE_KEY = "shading_lab_color_pass"
 """On the nodes the pass added to the compositor: their role."""
+LABELS_KEY = "shading_lab_split_labels"
+"""On the scene: its split labels' image (packed, so the file renders them without the add-on)."""
 
 DEFAULTS = pass_params.DEFAULTS
 VIEW_KEYS = ("view_transform", "look", "exposure", "gamma", "use_curve_mapping")
@@ -49,7 +53,7 @@ def note(settings: dict) -> str:
         method = cvd.resolve_method(settings["deficiency"], settings["severity"], settings["method"])
         parts.append(f"{settings['deficiency']} severity {settings['severity']:g} ({method})")
     if settings["compare"] is not None:
-        parts.append(f"split at {settings['compare']:g}")
+        parts.append(f"split at {settings['compare']:g}" + (" with labels" if settings["split_labels"] else ""))
     return "Shading Lab colour pass: " + ", ".join(parts)
 
 
@@ -59,7 +63,28 @@ def _is_plain_standard(view: dict) -> bool:
             and view["gamma"] == 1.0)
 
 
-def _graph_parameters(settings: dict, view: dict) -> dict:
+def _labels_atlas(scene, settings: dict):
+    """The split's labels for the graph (see node_groups/color_pass._labels), their image made
+    or updated; None (and the image removed) when the pass shows no labels."""
+    image = scene.get(LABELS_KEY)
+    if settings["compare"] is None or not settings["split_labels"]:
+        if image is not None:
+            del scene[LABELS_KEY]
+            bpy.data.images.remove(image)
+        return None
+    pixels, boxes = split_labels.atlas(pass_params.split_label_texts(settings))
+    height, width = pixels.shape[:2]
+    if image is not None and tuple(image.size) != (width, height):
+        image.scale(width, height)
+    if image is None:
+        image = bpy.data.images.new("Shading Lab Split Labels", width, height, alpha=True)
+        scene[LABELS_KEY] = image
+    image.pixels.foreach_set(pixels[::-1].astype(np.float32).ravel())
+    image.pack()
+    return image, (width, height), boxes
+
+
+def _graph_parameters(settings: dict, view: dict, labels=None) -> dict:
     vision = label = None
     if settings["deficiency"] is not None:
         matrix_1, matrix_2, normal = cvd.simulation_parameters(
@@ -71,7 +96,7 @@ def _graph_parameters(settings: dict, view: dict) -> dict:
     return dict(encoded_input=not _is_plain_standard(view), encoding=settings["encoding"], gamma=settings["gamma"],
                 difference_gain=settings["difference_gain"], storage_bits=settings["storage_bits"],
                 storage_encoding=settings["storage_encoding"], cvd=vision, cvd_label=label,
-                compare=settings["compare"])
+                compare=settings["compare"], labels=labels)
 
 
 def _rows(matrix):
@@ -81,10 +106,10 @@ def _rows(matrix):
 def pass_group(scene):
     """The scene's colour pass group, built for the active pass's settings (or the defaults)."""
     record = state(scene)
-    settings = record["settings"] if record else check_settings(dict(DEFAULTS))
+    settings = dict(DEFAULTS, **record["settings"]) if record else check_settings(dict(DEFAULTS))
     view = record["view"] if record else _user_view(scene)
     return scene_tree(pass_spec.COLOR_PASS, scene) or build_for_scene(
-        pass_spec.COLOR_PASS, scene, **_graph_parameters(settings, view))
+        pass_spec.COLOR_PASS, scene, **_graph_parameters(settings, view, _labels_atlas(scene, settings)))
 
 
 def state(scene):
@@ -102,7 +127,7 @@ def apply(scene, settings: dict):
         _check_can_add(scene)
     view = record["view"] if record else _user_view(scene)
     parameters = _graph_parameters(settings, view)  # may import colour-science: before any change
-    build_for_scene(pass_spec.COLOR_PASS, scene, **parameters)
+    build_for_scene(pass_spec.COLOR_PASS, scene, **dict(parameters, labels=_labels_atlas(scene, settings)))
     if record is None:
         record = _insert(scene)
     record["settings"] = settings
@@ -188,6 +213,7 @@ def remove(scene):
     for key in STAMP_KEYS:
         setattr(scene.render, key, record["stamp"][key])
     forget(pass_spec.COLOR_PASS, scene)
+    _labels_atlas(scene, dict(record["settings"], compare=None))
     del scene[STATE_KEY]
 
 
