@@ -45,7 +45,8 @@ COLOR_PASS = (
                      Item("MACHADO2009", "Machado 2009", "Matrices interpolated by severity")),
               choices=cvd.METHODS, preference=True),
     Parameter("split_labels", FLAG, False, "Split Labels",
-              "Name each side of the split in the image (off: clean output); the UI turns it on for new passes"),
+              "Name each side of the split in the image (off: clean output); the UI turns it on for new passes",
+              "on or off (names on the split's sides)"),
 )
 BY_KEYWORD = by_keyword(COLOR_PASS)
 DEFAULTS = {row.keyword: row.default for row in COLOR_PASS}

@@ -332,7 +332,7 @@ class SHADING_LAB_OT_color_pass_add(bpy.types.Operator):
 
     def execute(self, context):
         try:
-            color_pass.apply(context.scene, preferences.pass_settings(context))
+            color_pass.apply(context.scene, dict(preferences.pass_settings(context), split_labels=True))
         except ValueError as error:
             return _report_error(self, error)
         viewport.show(context.scene)

@@ -257,6 +257,7 @@ def draw_color_pass(layout, scene):
     sub = column.column()
     sub.active = settings.use_compare
     sub.prop(settings, "compare", slider=True)
+    sub.prop(settings, "split_labels")
     error = properties.LAST_ERROR.get(scene.name_full)
     if error:
         box = layout.box()

@@ -76,7 +76,7 @@ def _setting(key):
     if row.kind == parameter.CHOICE:
         return _enum(key, parameter.enum_items(row), none_value=parameter.NONE if row.optional else None,
                      name=row.label, description=row.tooltip)
-    kind = IntProperty if row.kind == parameter.INTEGER else FloatProperty
+    kind = {parameter.INTEGER: IntProperty, parameter.FLAG: BoolProperty}.get(row.kind, FloatProperty)
     return _plain(kind, key, name=row.label, description=row.tooltip, **row.ui_options)
 
 
@@ -121,6 +121,7 @@ class SHADING_LAB_PG_color_pass(bpy.types.PropertyGroup):
     deficiency: _setting("deficiency")
     severity: _setting("severity")
     method: _setting("method")
+    split_labels: _setting("split_labels")
     use_compare: BoolProperty(name="Comparison Split", get=_get_use_compare, set=_set_use_compare,
                               description="Show the image without the pass on the left of a split")
     show_in_viewport: BoolProperty(
