@@ -5,6 +5,8 @@ the pass on), so every pixel but the divider's is what the split promises, exact
 
 import math
 
+import bpy
+
 import numpy as np
 import pytest
 
@@ -80,3 +82,40 @@ def test_the_labels_name_each_side_and_are_the_rasterised_text(api, scene, setti
     assert mismatch.size == 0, f"{len(mismatch)} pixels differ, first at (row, column) {mismatch[:5].tolist()}"
     assert np.any(labelled[:, :column - 1] != without[:, :column - 1]), "the left label shows"
     assert np.any(labelled[:, column + 1:] != with_pass[:, column + 1:]), "the right label shows"
+
+
+def test_a_saved_file_renders_the_labels_and_divider_without_the_addon(api, scene, tmp_path):
+    """The labels' image is packed in the file and the graph needs no Python: a farm (a fresh
+    Blender without the add-on, auto-run off; tests/scripts/render_file.py) renders it the same."""
+    helpers.exact_cycles(scene, WIDTH, HEIGHT)
+    material, tree = helpers.new_material("Green")
+    emission = tree.nodes.new("ShaderNodeEmission")
+    emission.inputs["Color"].default_value = (0.1, 0.6, 0.2, 1.0)
+    tree.links.new(emission.outputs[0], tree.nodes.new("ShaderNodeOutputMaterial").inputs["Surface"])
+    helpers.add_plane(scene, material, size=4.0)
+    helpers.add_camera(scene, (0.0, 0.0, 5.0), ortho_scale=2.0)
+    api.color_pass(scene, deficiency="DEUTAN", compare=0.5, split_labels=True)
+    ours, _ = helpers.render_codes(scene, "labels-ours")
+    assert color_pass.state(scene) and scene[color_pass.LABELS_KEY].packed_file is not None
+    blend = tmp_path / "labels.blend"
+    bpy.ops.wm.save_as_mainfile(filepath=str(blend), copy=True)
+    farm = tmp_path / "labels-farm.png"
+    helpers.run_blender("render_file.py", blend, farm)
+    assert np.array_equal(helpers.load_pixels(farm)[..., :3], ours)
+    assert np.any(ours[:, :WIDTH // 2 - 1] != ours[HEIGHT - 1, 0]), "the left label is in the image"
+
+
+def test_the_labels_image_comes_and_goes_with_the_labels(api, scene):
+    helpers.known_colors_scene(scene, random_colors())
+    before = set(bpy.data.images)
+    api.color_pass(scene, compare=0.5, split_labels=True)
+    (added,) = set(bpy.data.images) - before
+    assert scene[color_pass.LABELS_KEY] == added and added.packed_file is not None
+    api.color_pass(scene, compare=0.5, split_labels=False)
+    assert set(bpy.data.images) == before and color_pass.LABELS_KEY not in scene
+    api.color_pass(scene, compare=0.5, split_labels=True, deficiency="TRITAN")
+    api.color_pass(scene, compare=None, split_labels=True)  # no split: nothing to label
+    assert set(bpy.data.images) == before
+    api.color_pass(scene, compare=0.5, split_labels=True)
+    api.remove_color_pass(scene)
+    assert set(bpy.data.images) == before and color_pass.LABELS_KEY not in scene
