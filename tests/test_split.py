@@ -105,17 +105,22 @@ def test_a_saved_file_renders_the_labels_and_divider_without_the_addon(api, scen
     assert np.any(ours[:, :WIDTH // 2 - 1] != ours[HEIGHT - 1, 0]), "the left label is in the image"
 
 
+def images():
+    """The file's images but Blender's own (4.5 makes a "Viewer Node" image when a compositor is updated)."""
+    return {image for image in bpy.data.images if image.type not in ("COMPOSITING", "RENDER_RESULT")}
+
+
 def test_the_labels_image_comes_and_goes_with_the_labels(api, scene):
     helpers.known_colors_scene(scene, random_colors())
-    before = set(bpy.data.images)
+    before = images()
     api.color_pass(scene, compare=0.5, split_labels=True)
-    (added,) = set(bpy.data.images) - before
+    (added,) = images() - before
     assert scene[color_pass.LABELS_KEY] == added and added.packed_file is not None
     api.color_pass(scene, compare=0.5, split_labels=False)
-    assert set(bpy.data.images) == before and color_pass.LABELS_KEY not in scene
+    assert images() == before and color_pass.LABELS_KEY not in scene
     api.color_pass(scene, compare=0.5, split_labels=True, deficiency="TRITAN")
     api.color_pass(scene, compare=None, split_labels=True)  # no split: nothing to label
-    assert set(bpy.data.images) == before
+    assert images() == before
     api.color_pass(scene, compare=0.5, split_labels=True)
     api.remove_color_pass(scene)
-    assert set(bpy.data.images) == before and color_pass.LABELS_KEY not in scene
+    assert images() == before and color_pass.LABELS_KEY not in scene
