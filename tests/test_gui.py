@@ -32,6 +32,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 OUT = ROOT / "out" / "ui"
 IS_BINARY = bool(bpy.app.binary_path)
 cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
+DIVIDER_CODES = importlib.import_module(f"{PACKAGE}.node_groups.color_pass").DIVIDER_CODES
 SCREENSHOTS = ("00-material-before", "01-material-panel", "02-viewport", "03-viewport-light-moved",
                "04-light-panel", "06-color-pass-panel", "07-compositor-sidebar", "09-add-menu-search",
                "10-new-material-panel", "14-viewport-pass-live-window", "17-viewport-sidebar")
@@ -179,6 +180,26 @@ if IS_BINARY:
             assert own <= TOLERANCE_VIEWPORT_CODES and olive <= TOLERANCE_VIEWPORT_CODES, (name, own, olive)
 
 
+    def test_gui_viewport_shows_the_split_divider_and_labels(gui_report):
+        """The live viewport's split: through the strips, the divider's dark column and, right
+        of it, its light one (node_groups/color_pass.DIVIDER_CODES), at the split; above the
+        strips, in the frame's top band, the labels' white ink left and right of the split
+        (the Add button turns Split Labels on), which the viewport without the pass has not."""
+        original, live = (screenshot_codes(name) for name in ("13-viewport-original", "14-viewport-pass-live"))
+        strips = strip_masks(original, gui_report["deutan_colours"])
+        top, bottom, first, last = camera_frame(strips)
+        rows = strips["red"].any(axis=1) | strips["green"].any(axis=1)
+        dark, light = DIVIDER_CODES
+        darks = [column for column in range(first, last - 1) if np.all(np.abs(live[rows, column] - dark)
+                 <= TOLERANCE_VIEWPORT_CODES) and np.all(np.abs(live[rows, column + 1] - light) <= TOLERANCE_VIEWPORT_CODES)]
+        split = (first + last) / 2
+        assert len(darks) == 1 and abs(darks[0] + 1 - split) <= SPLIT_MARGIN, (darks, split)
+        for side in (slice(first, darks[0]), slice(darks[0] + 2, last)):
+            white = [np.all(codes[:top, side] == 255, axis=-1) for codes in (live, original)]
+            ink = (white[0] & ~white[1]).sum()
+            assert ink > LABEL_MIN_INK_PIXELS, (side, ink)
+
+
     def test_gui_viewport_material_preview_keeps_its_background_right_of_the_split(gui_report):
         """Material Preview draws its background transparent; the pass keeps the alpha (it
         used to make it opaque black): the background above the strips is the same right of
@@ -243,6 +264,7 @@ FRAME_EDGE = 2
 BACKGROUND_ROWS = 20  # rows of background above the strips read in Material Preview,
 BACKGROUND_GAP = 10  # this far above them (EEVEE's filter blurs the strip's edge over 2 rows)
 BLACK_CODES = 20  # the viewport's background (theme grey, 63) is well above: black it is not
+LABEL_MIN_INK_PIXELS = 50  # a label's white ink: 3x5 glyphs at 2 to 4 pixels a font pixel, hundreds of pixels
 STRIP_MIN_PIXELS = 10000  # each strip covers about 180 000 pixels on either side of the split
 
 
