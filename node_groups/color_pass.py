@@ -12,6 +12,11 @@ without the decode where it cancels an encode: exact, and cheaper), with the inp
 (the maths nodes work on RGB and would make it 1: a transparent background, such as Material
 Preview's in the viewport, would turn black).
 
+With a split (``compare``) the left shows the input unprocessed, with a two-pixel divider at
+the split and, with ``labels``, the sides' names at the top corners, read from a packed
+image (addon/maths/split_labels.py draws them) at the pixel's position: all of it in the
+graph, so the viewport compositor and a render farm without the add-on show the same.
+
 The graph is generated for the pass's settings (only the steps in use), so the numbers it
 holds are the pass's own and nothing is computed that is not shown.
 """
@@ -112,10 +117,10 @@ def _labels(g, image, alpha, step, labels):
     bottom = g.math("SUBTRACT", size["Y"], g.math("MULTIPLY", scale, labels_math.MARGIN + height))
     step_value = g.add("CompositorNodeSeparateColor", {"Image": step})["Red"]
     sides = (g.math("SUBTRACT", 1.0, step_value), step_value)
-    for (offset, width), side, is_right in zip(boxes, sides, (False, True)):
-        left = g.math("MULTIPLY", scale, labels_math.MARGIN)
-        if is_right:
-            left = g.math("SUBTRACT", size["X"], g.math("MULTIPLY", scale, labels_math.MARGIN + width))
+    right_width = boxes[1][1]
+    lefts = (g.math("MULTIPLY", scale, labels_math.MARGIN),  # split_labels.placements: left, right-aligned
+             g.math("SUBTRACT", size["X"], g.math("MULTIPLY", scale, labels_math.MARGIN + right_width)))
+    for (offset, width), side, left in zip(boxes, sides, lefts):
         corner = g.combine_xyz(left, bottom).out
         texel = g.add("ShaderNodeSeparateXYZ", {"Vector": g.vmath("FLOOR", g.vmath(
             "DIVIDE", g.vmath("SUBTRACT", pixel, corner), g.combine_xyz(scale, scale, 1.0).out))})

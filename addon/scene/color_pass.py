@@ -5,7 +5,8 @@ node (the user's view, look, exposure and gamma, so the pass sees what the user 
 the scene's "Shading Lab Color Pass" group. While it is active the scene's own view is
 'Standard' (so nothing is applied twice) and a stamp note names the pass in every written
 file's metadata. What was there before is recorded on the scene (a JSON string property, so
-it survives saving) and :func:`remove` puts it back.
+it survives saving) and :func:`remove` puts it back. A split with labels adds one image, the
+labels' (packed in the file), which goes with the labels.
 """
 
 import json
