@@ -124,3 +124,17 @@ def test_the_labels_image_comes_and_goes_with_the_labels(api, scene):
     api.color_pass(scene, compare=0.5, split_labels=True)
     api.remove_color_pass(scene)
     assert images() == before and color_pass.LABELS_KEY not in scene
+
+
+def test_a_record_saved_before_split_labels_still_applies(api, scene):
+    """A 0.2.0 file's pass record has no split_labels; the batch re-applies records as they are."""
+    import json
+
+    helpers.known_colors_scene(scene, random_colors())
+    api.color_pass(scene, compare=0.5, deficiency="DEUTAN")
+    record = color_pass.state(scene)
+    del record["settings"]["split_labels"]
+    scene[color_pass.STATE_KEY] = json.dumps(record)
+    color_pass.apply(scene, record["settings"])
+    assert color_pass.state(scene)["settings"]["split_labels"] is False
+    assert color_pass.LABELS_KEY not in scene

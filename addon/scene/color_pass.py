@@ -33,9 +33,10 @@ STAMP_KEYS = ("use_stamp_note", "stamp_note_text")
 
 
 def check_settings(settings: dict) -> dict:
-    """Validate the pass's keywords; return them normalised (ValueError names the bad one)."""
+    """Validate the pass's keywords; return them normalised (ValueError names the bad one). A
+    keyword missing (the record of a file saved by an older release) takes its default."""
     checked = {key: pass_params.BY_KEYWORD[key].check(value) if key in pass_params.BY_KEYWORD else value
-               for key, value in settings.items()}
+               for key, value in dict(DEFAULTS, **settings).items()}
     if checked["deficiency"] is not None:
         cvd.resolve_method(checked["deficiency"], checked["severity"], checked["method"])
     return checked
