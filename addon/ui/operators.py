@@ -315,7 +315,7 @@ def poll_active_pass(cls, context):
 
 
 class SHADING_LAB_OT_color_pass_add(bpy.types.Operator):
-    """Add the Shading Lab color pass to the scene's compositor (with the add-on preferences' settings) and show it in the 3D views; Remove puts everything back exactly"""  # noqa: E501
+    """Add the Shading Lab color pass to the scene's compositor (with the add-on preferences' settings and Split Labels on) and show it in the 3D views; Remove puts everything back exactly"""  # noqa: E501
 
     bl_idname = "shading_lab.color_pass_add"
     bl_label = "Add Color Pass"
