@@ -6,14 +6,18 @@ import bpy
 from .scene import color_pass as color_pass_setup
 from .scene import chromaticity as chromaticity_setup
 from .scene import spectral as spectral_setup
+from .scene import reflectance as reflectance_setup
 from .scene import lights, materials, viewport
 from .maths import checks
+from .maths import metamers
+from .maths import reflectance as reflectance_maths
 from .params import color_pass as pass_params
 from .params import material as material_params
 
 __all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light", "convert_material",
            "restore_material", "color_pass", "remove_color_pass", "cvd_sheet", "light_color_from_spectrum",
-           "chromaticity_diagram", "batch"]
+           "chromaticity_diagram", "batch", "reflectance_color", "material_color_from_spectrum", "metamer",
+           "metamerism_index"]
 
 _MATERIAL = material_params.DEFAULTS  # the defaults, as addon/params declares them
 _PASS = pass_params.DEFAULTS
@@ -147,7 +151,8 @@ def light_color_from_spectrum(light_object, *, illuminant=None, temperature=None
     without chromatic adaptation (the colour a D65 sRGB display shows for that light);
     out-of-gamut (negative) components are clipped to 0; then scale "MAX" makes the largest
     component 1, "Y" the luminance 1. Blender's own light temperature (use_temperature) is
-    switched off. The colour is on the light's datablock, shared by its users."""
+    switched off. The colour is on the light's datablock, shared by its users, which also
+    remembers the source and its spectrum (custom property "shading_lab_spectrum", JSON)."""
     return spectral_setup.set_light_color(light_object, illuminant=illuminant, temperature=temperature,
                                           spd_csv=spd_csv, scale=scale)
 
@@ -161,3 +166,42 @@ def chromaticity_diagram(image, filepath, *, color_space="sRGB") -> str:
     are left out. Only color_space "sRGB" is supported. Nothing is added to bpy.data."""
     return chromaticity_setup.write_diagram(image, filepath, color_space=color_space)
 
+
+def reflectance_color(reflectance, *, illuminant="D65") -> tuple[float, float, float]:
+    """The linear Rec.709 kd that makes the Blinn-Phong product kd * I exact for that illuminant:
+    the colour of the reflected light R(l) S(l) divided, channel by channel, by the colour of
+    the light S(l) (CIE 1931 2-degree observer, no adaptation, as light_color_from_spectrum); a
+    channel where the light's colour is 0 gives 0. Not clipped: a reflectance whose reflected
+    light is outside the gamut gives components below 0 (or above 1). reflectance: a pair
+    (wavelengths, values) of sequences (nm strictly increasing, values 0..1), the path of a
+    two-column CSV file (wavelength nm, reflectance), or a dataset "<ColorChecker>/<patch>" of
+    colour.SDS_COLOURCHECKERS, e.g. "ColorChecker N Ohta/dark skin". illuminant: a key of
+    colour.SDS_ILLUMINANTS, a blackbody temperature in kelvin or a pair (wavelengths, values)."""
+    return reflectance_maths.reflectance_color(spectral_setup.absolute_path(reflectance), illuminant)
+
+
+def material_color_from_spectrum(material, *, reflectance, illuminant="D65", term="DIFFUSE") -> tuple:
+    """Set (and return) kd (term "DIFFUSE"), ks ("SPECULAR") or ka ("AMBIENT") of a Blinn-Phong
+    material to reflectance_color(reflectance, illuminant=illuminant), with negative
+    (out-of-gamut) components clipped to 0 (a colour socket cannot hold them; above 1 is kept).
+    The material remembers both spectra and their sources per term (custom property
+    "shading_lab_spectrum", JSON), as a light from light_color_from_spectrum does."""
+    return reflectance_setup.material_color(material, reflectance=reflectance, illuminant=illuminant, term=term)
+
+
+def metamer(reflectance, *, illuminant="D65", method="BLACK", test="A") -> tuple:
+    """A different reflectance with the same XYZ under illuminant: (wavelengths, values), numpy
+    arrays (nm at 1 nm steps where the spectra share, values in [0, 1]). method "BLACK": the
+    reflectance plus the metameric black that the test illuminant shows most (largest
+    CIEDE2000 under test); "OTSU2018": colour-science's Otsu et al. 2018 recovery from XYZ
+    (smooth; runs without SciPy), corrected to be exactly metameric. reflectance, illuminant
+    and test as in reflectance_color."""
+    return metamers.metamer(spectral_setup.absolute_path(reflectance), illuminant, method, test)
+
+
+def metamerism_index(standard, sample, *, reference="D65", test="A") -> float:
+    """The metamerism index of a pair of reflectances for a change of illuminant from reference
+    to test: colour-science's XYZ_to_metamerism_index (ISO 18314-4, multiplicative correction,
+    CIEDE2000) of their XYZ. standard, sample, reference and test as in reflectance_color."""
+    return metamers.metamerism_index(spectral_setup.absolute_path(standard), spectral_setup.absolute_path(sample),
+                                     reference, test)

@@ -239,9 +239,10 @@ def metamer(reflectance, illuminant="D65", method: str = "BLACK", test="A") -> t
     return setting.wavelengths, values
 
 
-def _xyz_pair(a, b, illuminant, parameter: str):
-    """XYZ of a and b and the white, under ``illuminant``, on the wavelengths all three share."""
-    spectra = reflectance_spectrum(a), reflectance_spectrum(b)
+def _xyz_pair(a, b, illuminant, parameter: str, names=("a", "b")):
+    """XYZ of a and b (their parameters called ``names``) and the white, under ``illuminant``, on the
+    wavelengths all three share."""
+    spectra = reflectance_spectrum(a, names[0]), reflectance_spectrum(b, names[1])
     light = illuminant_source(illuminant, parameter)
     summed = summation_wavelengths(spectra[0][0], spectra[1][0], light[0])
     weights = weighted_cmfs(light, summed, parameter)
@@ -269,12 +270,12 @@ def color_difference(a, b, illuminant="D65") -> float:
     return float(_delta_e_2000(_lab(xyz_a, white), _lab(xyz_b, white)))
 
 
-def metamerism_index(a, b, reference="D65", test="A") -> float:
+def metamerism_index(standard, sample, reference="D65", test="A") -> float:
     """
     Return the metamerism index of a pair of reflectances for a change from
     the ``reference`` to the ``test`` illuminant.
 
-    ``a`` is the standard, ``b`` the sample. This is
+    This is
     ``colour.difference.XYZ_to_metamerism_index`` (colour-science 0.4.7's
     defaults: multiplicative correction in *XYZ*, CIEDE2000) on the *XYZ*
     this module sums, with the test illuminant's perfect white as the
@@ -285,7 +286,8 @@ def metamerism_index(a, b, reference="D65", test="A") -> float:
     :cite:`ISO2024`, :cite:`Mansencal2024`
     """
 
-    std_r, spl_r, _ = _xyz_pair(a, b, reference, "reference")
-    std_t, spl_t, white_t = _xyz_pair(a, b, test, "test")
+    names = ("standard", "sample")
+    std_r, spl_r, _ = _xyz_pair(standard, sample, reference, "reference", names)
+    std_t, spl_t, white_t = _xyz_pair(standard, sample, test, "test", names)
     return float(import_colour().difference.XYZ_to_metamerism_index(
         spl_t, std_t, spl_r, std_r, correction="Multiplicative", method="CIE 2000", illuminant=xyz_to_xy(white_t)))

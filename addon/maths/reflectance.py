@@ -99,17 +99,17 @@ def _pair(value, parameter: str, maximum: float) -> tuple[np.ndarray, np.ndarray
     return check_spectrum(value[0], value[1], name, maximum)
 
 
-def _dataset(name: str) -> tuple[np.ndarray, np.ndarray]:
+def _dataset(name: str, parameter: str) -> tuple[np.ndarray, np.ndarray]:
     checker, _, patch = name.partition(DATASET_SEPARATOR)
     patches = import_colour().SDS_COLOURCHECKERS[checker]
     if patch not in patches:
-        raise ValueError(f"reflectance={name!r}: {checker!r} has no patch {patch!r}; expected one of "
+        raise ValueError(f"{parameter}={name!r}: {checker!r} has no patch {patch!r}; expected one of "
                          f"{', '.join(patches)}")
     sd = patches[patch]
-    return check_spectrum(sd.wavelengths, sd.values, f"reflectance={name!r}", 1.0)
+    return check_spectrum(sd.wavelengths, sd.values, f"{parameter}={name!r}", 1.0)
 
 
-def reflectance_spectrum(reflectance) -> tuple[np.ndarray, np.ndarray]:
+def reflectance_spectrum(reflectance, parameter: str = "reflectance") -> tuple[np.ndarray, np.ndarray]:
     """
     Return a spectral reflectance as ``(wavelengths, values)`` float64 arrays.
 
@@ -139,14 +139,14 @@ def reflectance_spectrum(reflectance) -> tuple[np.ndarray, np.ndarray]:
     """
 
     if isinstance(reflectance, os.PathLike) or (isinstance(reflectance, str) and os.path.isfile(reflectance)):
-        return read_spectrum_csv(reflectance, "reflectance", 1.0)
+        return read_spectrum_csv(reflectance, parameter, 1.0)
     if isinstance(reflectance, str):
         if reflectance.partition(DATASET_SEPARATOR)[0] not in colourchecker_names():
             raise ValueError(
-                f"reflectance={reflectance!r}: expected the path of an existing CSV file or a dataset "
+                f"{parameter}={reflectance!r}: expected the path of an existing CSV file or a dataset "
                 f"'<ColorChecker>/<patch>' with <ColorChecker> one of {', '.join(colourchecker_names())}")
-        return _dataset(reflectance)
-    return _pair(reflectance, "reflectance", 1.0)
+        return _dataset(reflectance, parameter)
+    return _pair(reflectance, parameter, 1.0)
 
 
 def illuminant_source(illuminant, parameter: str = "illuminant") -> tuple[np.ndarray, np.ndarray]:

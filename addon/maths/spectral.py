@@ -89,6 +89,7 @@ __all__ = [
     "SCALES",
     "emitter_xyz",
     "linear_rec709_from_xyz",
+    "light_source",
     "light_color",
 ]
 
@@ -175,6 +176,45 @@ def linear_rec709_from_xyz(xyz) -> np.ndarray:
     return xyz @ XYZ_TO_LINEAR_SRGB.T
 
 
+def light_source(*, illuminant=None, temperature=None, spd_csv=None,
+                 spectrum=None) -> tuple:
+    """
+    Return the spectrum of exactly one of :func:`light_color`'s sources as
+    ``(wavelengths, values, name)``, ``name`` what error messages call it
+    (``"illuminant='A'"``); a pair given as ``spectrum`` is returned as it
+    is (checked where it is summed).
+
+    Raises
+    ------
+    ValueError
+        Naming the parameter if not exactly one source is given or it is bad.
+    """
+
+    given = {key: value for key, value in (("illuminant", illuminant), ("temperature", temperature),
+                                            ("spd_csv", spd_csv), ("spectrum", spectrum))
+             if value is not None}
+    if len(given) != 1:
+        allowed = "expected exactly one of illuminant, temperature or spd_csv"
+        if not given:
+            raise ValueError(f"{allowed}; got none")
+        raise ValueError(", ".join(f"{key}={describe(value)}" for key, value in given.items()) + f": {allowed}")
+    name = "spectrum"
+    if illuminant is not None:
+        wavelengths, values = illuminant_spectrum(illuminant)
+        name = f"illuminant={illuminant!r}"
+    elif temperature is not None:
+        wavelengths, values = blackbody_spectrum(temperature)
+        name = f"temperature={temperature!r}"
+    elif spd_csv is not None:
+        wavelengths, values = read_spectrum_csv(spd_csv)
+        name = f"spd_csv={os.fspath(spd_csv)!r}"
+    else:
+        if not isinstance(spectrum, (tuple, list)) or len(spectrum) != 2:
+            raise ValueError(f"spectrum={describe(spectrum)}: expected a pair (wavelengths, values)")
+        wavelengths, values = spectrum
+    return wavelengths, values, name
+
+
 def light_color(*, illuminant=None, temperature=None, spd_csv=None, spectrum=None,
                 scale: str = "MAX") -> tuple[float, float, float]:
     """
@@ -217,28 +257,8 @@ def light_color(*, illuminant=None, temperature=None, spd_csv=None, spectrum=Non
     """
 
     scale = choice(scale, "scale", SCALES)
-    given = {key: value for key, value in (("illuminant", illuminant), ("temperature", temperature),
-                                            ("spd_csv", spd_csv), ("spectrum", spectrum))
-             if value is not None}
-    if len(given) != 1:
-        allowed = "expected exactly one of illuminant, temperature or spd_csv"
-        if not given:
-            raise ValueError(f"{allowed}; got none")
-        raise ValueError(", ".join(f"{key}={describe(value)}" for key, value in given.items()) + f": {allowed}")
-    name = "spectrum"
-    if illuminant is not None:
-        wavelengths, values = illuminant_spectrum(illuminant)
-        name = f"illuminant={illuminant!r}"
-    elif temperature is not None:
-        wavelengths, values = blackbody_spectrum(temperature)
-        name = f"temperature={temperature!r}"
-    elif spd_csv is not None:
-        wavelengths, values = read_spectrum_csv(spd_csv)
-        name = f"spd_csv={os.fspath(spd_csv)!r}"
-    else:
-        if not isinstance(spectrum, (tuple, list)) or len(spectrum) != 2:
-            raise ValueError(f"spectrum={describe(spectrum)}: expected a pair (wavelengths, values)")
-        wavelengths, values = spectrum
+    wavelengths, values, name = light_source(illuminant=illuminant, temperature=temperature, spd_csv=spd_csv,
+                                             spectrum=spectrum)
     rgb = np.maximum(linear_rec709_from_xyz(emitter_xyz(wavelengths, values, name)), 0.0)
     if scale == "MAX":
         rgb = rgb / rgb.max()

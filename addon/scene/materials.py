@@ -42,13 +42,19 @@ def apply_with_defaults(node, values: dict):
     apply(node, material_params.socket_values(**material_params.DEFAULTS) | values)
 
 
-def update(material, keywords: dict):
-    """Change blinn_phong_material's keywords (except name and scene) on a Blinn-Phong material."""
+def blinn_phong_node(material):
+    """The Blinn-Phong group node of an editable material; ValueError if it has none."""
     checks.editable(material, "material")
     node = group_node(material)
     if node is None:
         raise ValueError(f"material={material.name!r} has no Shading Lab Blinn-Phong node: "
                          "make it with blinn_phong_material or convert_material")
+    return node
+
+
+def update(material, keywords: dict):
+    """Change blinn_phong_material's keywords (except name and scene) on a Blinn-Phong material."""
+    node = blinn_phong_node(material)
     apply(node, material_params.socket_values(**keywords))
 
 
