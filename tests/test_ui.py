@@ -57,6 +57,10 @@ class CheckingLayout:
     def label(self, text="", **_keywords):
         self.log.append(("label", text))
 
+    def template_icon(self, icon_value, **_keywords):
+        assert isinstance(icon_value, int), icon_value  # 0 in background: no UI, so Blender makes no icons
+        self.log.append(("icon", icon_value))
+
     def separator(self, **_keywords):
         pass
 

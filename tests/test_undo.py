@@ -47,7 +47,7 @@ def snapshot():
     scene = bpy.data.scenes[0]
     view_layer = bpy.context.view_layer
     return {
-        "materials": {m.name: (helpers.dump_tree(m.node_tree), sorted(m.keys())) for m in bpy.data.materials},
+        "materials": {m.name: (helpers.dump_tree(m.node_tree), custom_properties(m)) for m in bpy.data.materials},
         "slots": {o.name: [s.material.name if s.material else None for s in o.material_slots]
                   for o in bpy.data.objects},
         "compositing": helpers.dump_compositing(scene),
@@ -128,6 +128,8 @@ CASES = [  # (operator path, properties, active object)
     ("light_color_from_spectrum", {"source": "TEMPERATURE", "temperature": 3000.0}, "Point"),
     ("light_color_from_spectrum", {"source": "ILLUMINANT", "illuminant": "FL2", "scale": "Y"}, "Point"),
     ("color_pass_add", {}, "Cube"),
+    ("material_color_from_spectrum", {"checker": "ColorChecker N Ohta", "patch": "orange", "illuminant": "A",
+                                      "term": "SPECULAR"}, "Sphere"),
 ]
 
 

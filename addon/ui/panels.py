@@ -3,17 +3,22 @@ sidebar. Panels only draw: material settings are the Blinn-Phong group node's ow
 sockets, light settings the light datablock's custom properties, colour pass settings the
 scene's pass record (through addon/properties.py); every change goes through a button."""
 
+import os
+
 import bpy
 
 from ..scene import color_pass, lights, materials
-from . import properties
+from ..scene import reflectance as reflectance_setup
+from ..scene import spectral as spectral_setup
+from . import properties, spectrum_previews
 from ..maths import checks
 from ..params import material as material_params
 from .operators import (SHADING_LAB_MT_material_presets, SHADING_LAB_OT_color_pass_add,
                         SHADING_LAB_OT_color_pass_remove, SHADING_LAB_OT_light_classic_settings,
                         SHADING_LAB_OT_light_select, SHADING_LAB_OT_material_convert, SHADING_LAB_OT_material_new,
                         SHADING_LAB_OT_material_preset_add, SHADING_LAB_OT_material_restore, active_material)
-from .spectral_operators import SHADING_LAB_OT_light_color_from_spectrum
+from .spectral_operators import (TERM_LABELS, SHADING_LAB_OT_light_color_from_spectrum,
+                                 SHADING_LAB_OT_material_color_from_spectrum)
 from ...node_groups import blinn_phong as bp_spec
 
 COEFFICIENTS = tuple(row for row in material_params.MATERIAL if row.draw in ("color", "slider"))
@@ -146,6 +151,33 @@ def draw_coefficients(layout, node):
     layout.use_property_split = True
     for row in COEFFICIENTS:
         _socket(layout, node, row.socket, row.label, slider=row.draw == "slider")
+
+
+class SHADING_LAB_PT_material_spectrum(_MaterialSubpanel, bpy.types.Panel):
+    """Colors from reflectance spectra: the button, and for each coefficient set from a spectrum
+    its color and the reflectance curve"""
+
+    bl_label = "Color from Spectrum"
+
+    def draw(self, context):
+        layout = self.layout
+        layout.operator(SHADING_LAB_OT_material_color_from_spectrum.bl_idname, icon="COLOR")
+        material = active_material(context)
+        node = blinn_phong_node(context)
+        records = spectral_setup.remembered(material) or {}
+        for term, record in records.items():
+            box = layout.box()
+            reflectance, illuminant = record["reflectance"], record["illuminant"]
+            source = reflectance["source"] if reflectance["source"] is not None else "a spectrum"
+            lit = illuminant["source"] if illuminant["source"] is not None else "a spectrum"
+            box.label(text=f"{TERM_LABELS[term]}: {os.path.basename(str(source))} under {lit}")
+            keyword = reflectance_setup.TERMS[term]
+            socket = material_params.BY_KEYWORD[keyword].socket
+            color = tuple(node.inputs[socket].default_value)[:3]
+            row = box.row()
+            row.template_icon(icon_value=spectrum_previews.icon_id(
+                f"{material.name_full}/{term}", reflectance["wavelengths"], reflectance["values"], color), scale=6.0)
+            _socket(row.column(), node, socket, "")
 
 
 class SHADING_LAB_PT_material_terms(_MaterialSubpanel, bpy.types.Panel):
@@ -311,6 +343,7 @@ class SHADING_LAB_PT_color_pass_compositor(bpy.types.Panel):
 CLASSES = (
     SHADING_LAB_PT_material,
     SHADING_LAB_PT_material_coefficients,
+    SHADING_LAB_PT_material_spectrum,
     SHADING_LAB_PT_material_terms,
     SHADING_LAB_PT_material_options,
     SHADING_LAB_PT_material_lights,

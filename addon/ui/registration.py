@@ -3,7 +3,7 @@
 import bpy
 
 from . import (chromaticity_operators, cli, handlers, menus, operators, panels, preferences, properties,
-               spectral_operators, viewport_ui)
+               spectral_operators, spectrum_previews, viewport_ui)
 
 CLASSES = (
     *preferences.CLASSES,
@@ -16,7 +16,7 @@ CLASSES = (
     *viewport_ui.CLASSES,
 )
 
-MODULES = (handlers, properties, operators, menus, cli, viewport_ui)
+MODULES = (handlers, properties, operators, menus, cli, viewport_ui, spectrum_previews)
 """Modules with register()/unregister() of their own, run after the classes are registered."""
 
 

@@ -1,9 +1,16 @@
-"""The operator for spectral light colours (Light properties). Registration and panels are
-wired elsewhere: register the classes in CLASSES."""
+"""The operators for spectral colours: a light's colour from a spectrum (Light properties) and
+a material's colour from a reflectance spectrum (Material properties). Registration and panels
+are wired elsewhere: register the classes in CLASSES."""
+
+import os
 
 import bpy
 
 from .. import api
+from ..maths import reflectance as reflectance_maths
+from ..maths.colour_science import import_colour
+from ..scene import reflectance as reflectance_setup
+from .operators import _poll_editable_material, active_material
 
 # colour-science 0.4.7's SDS_ILLUMINANTS keys, sorted (the enum cannot import colour-science
 # when the add-on registers; tests check this list against it).
@@ -100,4 +107,99 @@ class SHADING_LAB_OT_light_color_from_spectrum(bpy.types.Operator):
         return {"FINISHED"}
 
 
-CLASSES = (SHADING_LAB_OT_light_color_from_spectrum,)
+PREFERRED_CHECKER = "ColorChecker N Ohta"  # listed first, so the default (the lecture's data)
+TERM_ITEMS = [("DIFFUSE", "Diffuse (kd)", "Set the diffuse coefficient kd"),
+              ("SPECULAR", "Specular (ks)", "Set the specular coefficient ks"),
+              ("AMBIENT", "Ambient (ka)", "Set the ambient coefficient ka")]
+assert [item[0] for item in TERM_ITEMS] == list(reflectance_setup.TERMS)
+TERM_LABELS = {name: label for name, label, _description in TERM_ITEMS}
+REFLECTANCE_SOURCE_ITEMS = [
+    ("DATASET", "ColorChecker", "A patch of a ColorChecker whose reflectances colour-science ships"),
+    ("CSV", "CSV File", "A reflectance from a two-column CSV file: wavelength (nm), reflectance (0 to 1)"),
+]
+_ENUM_ITEMS = {}  # Blender keeps no copy of a dynamic enum's strings: they must outlive the call
+
+
+def _checker_items(_self, _context):
+    if "checkers" not in _ENUM_ITEMS:
+        names = sorted(reflectance_maths.colourchecker_names(), key=lambda name: name != PREFERRED_CHECKER)
+        _ENUM_ITEMS["checkers"] = [(name, name, f"The patches of colour-science's {name!r}") for name in names]
+    return _ENUM_ITEMS["checkers"]
+
+
+def _patch_items(self, _context):
+    key = ("patches", self.checker)
+    if key not in _ENUM_ITEMS:
+        patches = import_colour().SDS_COLOURCHECKERS[self.checker]
+        _ENUM_ITEMS[key] = [(name, name, f"The reflectance of {name!r} ({self.checker})") for name in patches]
+    return _ENUM_ITEMS[key]
+
+
+def _users_words(error: ValueError, label: str) -> str:
+    """An API error as the UI says it: the thing at fault by its label, then what is wrong."""
+    _parameter, _, problem = str(error).partition(": ")
+    return f"Cannot use {label}: {problem or error}"
+
+
+class SHADING_LAB_OT_material_color_from_spectrum(bpy.types.Operator):
+    """Set the material's kd, ks or ka from a reflectance spectrum (a ColorChecker patch or a CSV
+    file) lit by an illuminant, so that kd times the light's color is the reflected light's color"""
+
+    bl_idname = "shading_lab.material_color_from_spectrum"
+    bl_label = "Color from Spectrum"
+    bl_options = {"REGISTER", "UNDO"}
+
+    source: bpy.props.EnumProperty(name="Reflectance", items=REFLECTANCE_SOURCE_ITEMS, default="DATASET")
+    checker: bpy.props.EnumProperty(name="ColorChecker", items=_checker_items)
+    patch: bpy.props.EnumProperty(name="Patch", items=_patch_items)
+    filepath: bpy.props.StringProperty(name="CSV File", subtype="FILE_PATH",
+                                       description="Two columns: wavelength (nm), reflectance (0 to 1)")
+    illuminant: bpy.props.EnumProperty(name="Illuminant", items=ILLUMINANT_ITEMS, default="D65")
+    term: bpy.props.EnumProperty(name="Set", items=TERM_ITEMS, default="DIFFUSE")
+
+    @classmethod
+    def poll(cls, context):
+        return _poll_editable_material(cls, context, blinn_phong=True)
+
+    def invoke(self, context, _event):
+        return context.window_manager.invoke_props_dialog(self)
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        layout.prop(self, "source")
+        if self.source == "DATASET":
+            layout.prop(self, "checker")
+            layout.prop(self, "patch")
+        else:
+            layout.prop(self, "filepath")
+        layout.prop(self, "illuminant")
+        layout.prop(self, "term")
+
+    def execute(self, context):
+        if self.source == "DATASET":
+            reflectance = f"{self.checker}{reflectance_maths.DATASET_SEPARATOR}{self.patch}"
+            label = f"{self.patch!r}"
+        else:
+            if not self.filepath:
+                self.report({"ERROR"}, "Choose a CSV file")
+                return {"CANCELLED"}
+            reflectance = bpy.path.abspath(self.filepath)
+            label = f"{os.path.basename(reflectance)!r}"
+        try:
+            exact = api.reflectance_color(reflectance, illuminant=self.illuminant)
+            color = api.material_color_from_spectrum(active_material(context), reflectance=reflectance,
+                                                     illuminant=self.illuminant, term=self.term)
+        except ValueError as error:
+            self.report({"ERROR"}, _users_words(error, label))
+            return {"CANCELLED"}
+        message = "{} set to ({:.4f}, {:.4f}, {:.4f}) from {} under {}".format(
+            TERM_LABELS[self.term], *color, label, self.illuminant)
+        clipped = [channel for channel, value in zip(("red", "green", "blue"), exact) if value < 0]
+        if clipped:
+            message += f"; {' and '.join(clipped)} clipped to 0 (the reflected light is outside the Rec.709 gamut)"
+        self.report({"WARNING"} if clipped else {"INFO"}, message)
+        return {"FINISHED"}
+
+
+CLASSES = (SHADING_LAB_OT_light_color_from_spectrum, SHADING_LAB_OT_material_color_from_spectrum)
