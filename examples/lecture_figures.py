@@ -305,8 +305,12 @@ def fig_severity():
     return figure(panels, "Severity: anomalous trichromacy (Machado 2009) up to dichromacy (Vienot 1999)", columns=5)
 
 
+def maths_module(name):
+    return importlib.import_module(api.__name__.rsplit(".", 1)[0] + f".addon.maths.{name}")
+
+
 def spectral_module():
-    return importlib.import_module(api.__name__.rsplit(".", 1)[0] + ".addon.maths.spectral")
+    return maths_module("spectral")
 
 
 LIGHT_SOURCES = (("Illuminant A (incandescent)", dict(illuminant="A")), ("Blackbody 4000 K", dict(temperature=4000)),
@@ -369,13 +373,65 @@ def fig_chromaticity():
                   sizes=True)
 
 
+SHORTCUT_CHECKER = "ColorChecker N Ohta"
+SHORTCUT_ILLUMINANTS = ("D65", "A", "FL2")
+SHORTCUT_CELL = (72, 58)  # one patch: spectral | shortcut swatches over its CIEDE2000
+SHORTCUT_SWATCH_HEIGHT = 38
+SHORTCUT_COLUMNS = 6
+
+
+def shortcut_table(illuminant):
+    """For each patch of SHORTCUT_CHECKER under the illuminant (its light at Y = 1): the colour of
+    the reflected light R S (the spectral product), the RGB shortcut kd_D65 * I_rgb (kd the patch's
+    colour under D65, clipped at 0 as a material holds it; I the light's colour, summed where the
+    patches are) and their CIEDE2000 (colour-science's delta_E, CIELAB with the light's white)."""
+    reflectance, spectral, srgb_space = maths_module("reflectance"), spectral_module(), maths_module("srgb_colour_space")
+    colour = maths_module("colour_science").import_colour()
+    rgb_to_xyz = np.linalg.inv(srgb_space.XYZ_TO_LINEAR_SRGB)
+    rows = []
+    for patch in colour.SDS_COLOURCHECKERS[SHORTCUT_CHECKER]:
+        name = f"{SHORTCUT_CHECKER}/{patch}"
+        xyz, white = reflectance.reflectance_xyz(name, illuminant)
+        light = np.maximum(spectral.linear_rec709_from_xyz(white), 0.0)
+        shortcut = np.maximum(reflectance.reflectance_color(name, "D65"), 0.0) * light
+        lab = [colour.XYZ_to_Lab(value, colour.XYZ_to_xy(white)) for value in (xyz, rgb_to_xyz @ shortcut)]
+        rows.append((patch, spectral.linear_rec709_from_xyz(xyz), shortcut,
+                     float(colour.delta_E(*lab, method="CIE 2000"))))
+    return rows
+
+
+def shortcut_panel(rows):
+    width, height = SHORTCUT_CELL
+    image = Image.new("RGB", (SHORTCUT_COLUMNS * width, math.ceil(len(rows) / SHORTCUT_COLUMNS) * height),
+                      (32, 32, 32))
+    draw = ImageDraw.Draw(image)
+    half = (width - 8) // 2
+    for index, (_patch, product, shortcut, difference) in enumerate(rows):
+        x, y = (index % SHORTCUT_COLUMNS) * width + 4, (index // SHORTCUT_COLUMNS) * height + 2
+        draw.rectangle((x, y, x + half - 1, y + SHORTCUT_SWATCH_HEIGHT - 1), fill=srgb8(product))
+        draw.rectangle((x + half, y, x + 2 * half - 1, y + SHORTCUT_SWATCH_HEIGHT - 1), fill=srgb8(shortcut))
+        draw.text((x + 2, y + SHORTCUT_SWATCH_HEIGHT + 3), f"dE {difference:.2f}", fill=(220, 220, 220), font=FONT)
+    return np.asarray(image)
+
+
+def fig_rgb_shortcut():
+    panels = []
+    for illuminant in SHORTCUT_ILLUMINANTS:
+        rows = shortcut_table(illuminant)
+        differences = [row[3] for row in rows]
+        panels.append((f"Under {illuminant}: CIEDE2000 mean {np.mean(differences):.2f}, max {max(differences):.2f}"
+                       " (left: spectral R S, right: kd_rgb * I_rgb)", shortcut_panel(rows)))
+    return figure(panels, "The RGB shortcut's error: the 24 ColorChecker patches, kd from D65, lit by D65, A and FL2",
+                  columns=1)
+
+
 FIGURES = [
     ("ambient", fig_ambient), ("terms", fig_terms), ("exponent", fig_exponent),
     ("coloured_lights", fig_coloured_lights), ("phong_vs_blinn_phong", fig_phong),
     ("linear_vs_gamma_shading", fig_gamma_shading), ("local_model", fig_local_model),
     ("grey_ramp", fig_ramp), ("banding", fig_banding), ("srgb_vs_gamma", fig_difference),
     ("split_comparison", fig_split), ("colour_blindness", fig_cvd), ("severity", fig_severity),
-    ("light_spectra", fig_spectra), ("chromaticity", fig_chromaticity),
+    ("light_spectra", fig_spectra), ("chromaticity", fig_chromaticity), ("rgb_shortcut", fig_rgb_shortcut),
 ]
 
 

@@ -553,3 +553,69 @@ def test_chromaticity_figure_plots_the_render_pixels_at_their_xy(figures):
     clear_of_white_point = np.hypot(columns - (column0 + 0.3127 * scale), rows - (row0 - 0.3290 * scale)) > 6
     drawn = diagram[np.round(rows).astype(int), np.round(columns).astype(int)].min(axis=-1)[clear_of_white_point]
     assert np.mean(drawn >= POINT_MIN_CODE) >= SHARE_POINTS_ON_DIAGRAM
+
+
+# -- the RGB shortcut's error ------------------------------------------------------------------------
+# The figure's numbers against colour-science's own integration (1 nm, CIE 1931 2 degree): the same
+# sums in another order, measured 7.8e-15 in linear RGB and 6.6e-13 in CIEDE2000 (5.0.1).
+TOLERANCE_SHORTCUT_RGB = 1e-9
+TOLERANCE_SHORTCUT_DELTA_E = 1e-9
+SHORTCUT_OUT_OF_GAMUT = {"cyan"}  # its red under D65 is < 0: the material's kd clips it, so D65 differs there
+
+
+def colour_science_shortcut(illuminant):
+    """{patch: (R S as linear Rec.709, kd_D65 * I, CIEDE2000)} by colour-science alone: sd_to_XYZ of
+    each ColorChecker N Ohta patch interpolated linearly at 1 nm, XYZ_to_Lab with the light's
+    white, delta_E "CIE 2000"; Rec.709 by IEC 61966-2-1's matrix, kd clipped at 0."""
+    colour = colour_science.import_colour()
+    shape = colour.SpectralShape(380, 780, 1)
+    cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"].copy().trim(shape)
+
+    def xyz(sd, name):
+        light = colour.SDS_ILLUMINANTS[name].copy().interpolate(shape, interpolator=colour.LinearInterpolator)
+        return colour.sd_to_XYZ(sd, cmfs, light, method="Integration") / 100
+
+    result = {}
+    white, white_d65 = xyz(colour.sd_ones(shape), illuminant), xyz(colour.sd_ones(shape), "D65")
+    for patch, sd in colour.SDS_COLOURCHECKERS["ColorChecker N Ohta"].items():
+        sd = sd.copy().interpolate(shape, interpolator=colour.LinearInterpolator)
+        reflected = xyz(sd, illuminant)
+        kd = np.maximum((XYZ_TO_LINEAR_SRGB @ xyz(sd, "D65")) / (XYZ_TO_LINEAR_SRGB @ white_d65), 0.0)
+        shortcut = kd * np.maximum(XYZ_TO_LINEAR_SRGB @ white, 0.0)
+        lab = [colour.XYZ_to_Lab(value, colour.XYZ_to_xy(white))
+               for value in (reflected, np.linalg.solve(XYZ_TO_LINEAR_SRGB, shortcut))]
+        result[patch] = (XYZ_TO_LINEAR_SRGB @ reflected, shortcut, float(colour.delta_E(*lab, method="CIE 2000")))
+    return result
+
+
+@pytest.mark.parametrize("illuminant", ["D65", "A", "FL2"])
+def test_rgb_shortcut_figure_numbers_are_colour_sciences(figures, illuminant):
+    module, _out = figures
+    assert module.SHORTCUT_ILLUMINANTS == ("D65", "A", "FL2")
+    expected = colour_science_shortcut(illuminant)
+    rows = module.shortcut_table(illuminant)
+    assert [row[0] for row in rows] == list(expected) and len(rows) == 24
+    for patch, product, shortcut, difference in rows:
+        np.testing.assert_allclose(product, expected[patch][0], rtol=0, atol=TOLERANCE_SHORTCUT_RGB)
+        np.testing.assert_allclose(shortcut, expected[patch][1], rtol=0, atol=TOLERANCE_SHORTCUT_RGB)
+        assert difference == pytest.approx(expected[patch][2], abs=TOLERANCE_SHORTCUT_DELTA_E), patch
+        if illuminant == "D65" and patch not in SHORTCUT_OUT_OF_GAMUT:
+            assert difference < TOLERANCE_SHORTCUT_DELTA_E  # under the light kd was made for, it is exact
+    if illuminant != "D65":  # what the shortcut costs: a clearly visible error for some patches
+        assert max(row[3] for row in rows) > 10
+
+
+@pytest.mark.parametrize("index, illuminant", enumerate(["D65", "A", "FL2"]))
+def test_rgb_shortcut_figure_shows_both_colours_of_each_patch(figures, index, illuminant):
+    module, out = figures
+    width, height = module.SHORTCUT_CELL
+    columns = module.SHORTCUT_COLUMNS
+    expected = colour_science_shortcut(illuminant)
+    image = panel(module, load(out, "rgb_shortcut"), index, 1, size=(columns * width, 4 * height))
+    half = (width - 8) // 2
+    for number, (product, shortcut, _difference) in enumerate(expected.values()):
+        x, y = (number % columns) * width + 4, (number // columns) * height + 2
+        for left, value in ((x, product), (x + half, shortcut)):
+            swatch = image[y + 1:y + module.SHORTCUT_SWATCH_HEIGHT - 1, left + 1:left + half - 1].reshape(-1, 3)
+            assert np.all(swatch == swatch[0])
+            assert np.abs(swatch[0] - srgb_code(value)).max() <= TOLERANCE_CODES, (number, swatch[0])
