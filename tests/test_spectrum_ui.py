@@ -55,7 +55,7 @@ def test_a_patch_sets_the_api_s_colour(api, sphere):
     np.testing.assert_allclose(diffuse(material), expected, rtol=0, atol=TOLERANCE_FLOAT32)
 
 
-def test_a_csv_file_and_a_clipped_colour_are_reported_in_the_ui_s_words(api, sphere, tmp_path):
+def test_a_csv_file_sets_the_colour_clipped_at_zero(api, sphere, tmp_path):
     _obj, material = sphere
     path = tmp_path / "green.csv"
     path.write_text("wavelength,reflectance\n380,0\n519,0\n520,1\n540,1\n541,0\n780,0\n")
