@@ -425,6 +425,64 @@ def fig_rgb_shortcut():
                   columns=1)
 
 
+METAMER_PATCH = "ColorChecker N Ohta/neutral 8 (.23 D)"  # a grey whose metamer differs most under A
+METAMER_RENDER = (384, 192)
+METAMER_ORTHO_SCALE = 4.4
+METAMER_CENTRES = (-1.05, 1.05)  # the two spheres' x; radius 0.95, lit head-on (n.l = 1 at their centres)
+METAMER_LAMPS = ("D65", "A")
+METAMER_PLOT = (384, 192)
+
+
+def metamer_pair():
+    """The patch and its metamer under D65 that A shows most (api.metamer, method BLACK)."""
+    wavelengths, values = api.metamer(METAMER_PATCH, illuminant="D65", method="BLACK", test="A")
+    return [METAMER_PATCH, (wavelengths, values)]
+
+
+def metamer_scene(lamp, pair):
+    """Two spheres, kd from the pair's reflectances under the lamp, lit head-on by a sun of its colour."""
+    scene = new_scene(*METAMER_RENDER, samples=1)
+    camera(scene, ortho_scale=METAMER_ORTHO_SCALE)
+    api.light_color_from_spectrum(light(scene, "SUN"), illuminant=lamp)
+    for x, reflectance in zip(METAMER_CENTRES, pair):
+        material = api.blinn_phong_material(scene=scene, terms=("DIFFUSE",))
+        api.material_color_from_spectrum(material, reflectance=reflectance, illuminant=lamp)
+        sphere(scene, material, location=(x, 0.0, 0.0), radius=0.95)
+    return scene
+
+
+def metamer_plot(pair):
+    width, height = METAMER_PLOT
+    left, right, top, bottom = 40, 10, 10, 30
+    image = Image.new("RGB", (width, height), (24, 24, 24))
+    draw = ImageDraw.Draw(image)
+    draw.rectangle((left, top, width - right, height - bottom), outline=(120, 120, 120))
+    reflectance = maths_module("reflectance")
+
+    def point(wavelength, value):
+        return (left + (wavelength - 380.0) / 400.0 * (width - right - left),
+                height - bottom - value * (height - bottom - top))
+
+    for value in (0.0, 0.5, 1.0):
+        draw.text((6, point(380.0, value)[1] - 5), f"{value:.1f}", fill=(180, 180, 180), font=FONT)
+    for nm in range(400, 800, 100):
+        draw.text((point(nm, 0.0)[0] - 14, height - bottom + 4), f"{nm} nm", fill=(180, 180, 180), font=FONT)
+    for (label, colour), spectrum in zip((("the patch", (235, 235, 235)), ("its metamer", (255, 150, 60))), pair):
+        wavelengths, values = reflectance.reflectance_spectrum(spectrum)
+        inside = (wavelengths >= 380.0) & (wavelengths <= 780.0)
+        draw.line([point(w, v) for w, v in zip(wavelengths[inside], values[inside])], fill=colour, width=2)
+        draw.text(point(680.0, 0.32 - 0.1 * (label != "the patch")), label, fill=colour, font=FONT)  # an empty corner
+    return np.asarray(image)
+
+
+def fig_metamers():
+    pair = metamer_pair()
+    panels = [(f"Lit by {lamp}: left the patch, right its metamer", render(metamer_scene(lamp, pair)))
+              for lamp in METAMER_LAMPS]
+    panels.append(("Their reflectances (same XYZ under D65)", metamer_plot(pair)))
+    return figure(panels, "Metamers: one colour under D65, two under incandescent A", columns=1, sizes=True)
+
+
 FIGURES = [
     ("ambient", fig_ambient), ("terms", fig_terms), ("exponent", fig_exponent),
     ("coloured_lights", fig_coloured_lights), ("phong_vs_blinn_phong", fig_phong),
@@ -432,6 +490,7 @@ FIGURES = [
     ("grey_ramp", fig_ramp), ("banding", fig_banding), ("srgb_vs_gamma", fig_difference),
     ("split_comparison", fig_split), ("colour_blindness", fig_cvd), ("severity", fig_severity),
     ("light_spectra", fig_spectra), ("chromaticity", fig_chromaticity), ("rgb_shortcut", fig_rgb_shortcut),
+    ("metamers", fig_metamers),
 ]
 
 

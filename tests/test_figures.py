@@ -619,3 +619,39 @@ def test_rgb_shortcut_figure_shows_both_colours_of_each_patch(figures, index, il
             swatch = image[y + 1:y + module.SHORTCUT_SWATCH_HEIGHT - 1, left + 1:left + half - 1].reshape(-1, 3)
             assert np.all(swatch == swatch[0])
             assert np.abs(swatch[0] - srgb_code(value)).max() <= TOLERANCE_CODES, (number, swatch[0])
+
+
+# -- metamers ------------------------------------------------------------------------------------------
+# The issue's bounds on CIEDE2000 between the two spheres, measured on the render's 8-bit codes at
+# their centres (n.l = 1): measured 0 under D65 (the same kd * I, so the same codes, 201 201 201) and
+# 18.7 under A (201 140 77 against 176 152 66), on 5.0.1.
+METAMER_MATCH_DELTA_E = 0.5
+METAMER_DIFFER_DELTA_E = 5.0
+
+
+def light_white_xyz(name):
+    """The XYZ of a perfect white under a sun of this illuminant's colour (largest component 1),
+    by colour-science: its XYZ at 1 nm over the observer's range it covers, no adaptation."""
+    colour = colour_science.import_colour()
+    shape = colour.SpectralShape(360, 780, 1)
+    cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"].copy().trim(shape)
+    light = colour.SDS_ILLUMINANTS[name].copy().interpolate(shape, interpolator=colour.LinearInterpolator)
+    xyz = colour.sd_to_XYZ(colour.sd_ones(shape), cmfs, light, method="Integration") / 100
+    return xyz / np.maximum(XYZ_TO_LINEAR_SRGB @ xyz, 0.0).max()
+
+
+@pytest.mark.parametrize("index, lamp, bound", [(0, "D65", METAMER_MATCH_DELTA_E), (1, "A", METAMER_DIFFER_DELTA_E)])
+def test_metamer_figure_spheres_match_under_d65_and_differ_under_a(figures, index, lamp, bound):
+    module, out = figures
+    colour = colour_science.import_colour()
+    assert module.METAMER_LAMPS[index] == lamp
+    width, height = module.METAMER_RENDER
+    image = panel(module, load(out, "metamers"), index, 1, size=(width, height))
+    white = light_white_xyz(lamp)
+    labs = []
+    for x in module.METAMER_CENTRES:
+        column = int(width / 2 + x / module.METAMER_ORTHO_SCALE * width)
+        xyz = np.linalg.solve(XYZ_TO_LINEAR_SRGB, codes_to_linear(image[height // 2, column]))
+        labs.append(colour.XYZ_to_Lab(xyz / white[1], colour.XYZ_to_xy(white)))
+    difference = float(colour.delta_E(*labs, method="CIE 2000"))
+    assert difference < bound if lamp == "D65" else difference > bound, difference
