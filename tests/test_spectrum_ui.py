@@ -4,6 +4,8 @@ the panel shows each coefficient set from a spectrum with its color and the refl
 picture (addon/maths/spectrum_plot.py's, as an icon, not a datablock). Undo and the greyed-out
 reasons are in tests/test_undo.py and tests/test_operators.py with every other button."""
 
+import types
+
 import bpy
 import numpy as np
 import pytest
@@ -105,3 +107,19 @@ def test_the_panel_is_not_shown_for_a_material_without_blinn_phong(scene):
     user = bpy.data.materials.new("User")
     obj = helpers.add_plane(scene, user, name="Cube")
     assert draw(panels.SHADING_LAB_PT_material_spectrum, context_for(scene, obj=obj, material=user)) is None
+
+
+@pytest.mark.parametrize("cls", spectral_operators.CLASSES, ids=lambda cls: cls.bl_idname)
+def test_each_dialog_draws_the_fields_of_its_source(cls):
+    """The dialog shows the source, that source's own fields, then the rest, each a property
+    of the operator; every source of the Source menu has its fields."""
+    properties = getattr(bpy.ops.shading_lab, cls.bl_idname.split(".")[1]).get_rna_type().properties
+    sources = [item.identifier for item in properties["source"].enum_items]
+    assert sorted(cls.FIELDS) == sorted(sources)
+    for source in sources:
+        drawn = []
+        layout = types.SimpleNamespace(prop=lambda _data, name: drawn.append(name), use_property_split=False)
+        cls.draw(types.SimpleNamespace(layout=layout, source=source, FIELDS=cls.FIELDS, AFTER=cls.AFTER), None)
+        assert drawn[0] == "source" and all(name in properties for name in drawn)
+        assert set(cls.FIELDS[source]) <= set(drawn) and not set(drawn) & (
+            {field for other in sources if other != source for field in cls.FIELDS[other]} - set(cls.FIELDS[source]))

@@ -48,18 +48,36 @@ SCALE_ITEMS = [
 ]
 
 
+class _SpectrumDialog:
+    """An operator run from a dialog: its source, that source's fields (FIELDS), then AFTER."""
+
+    FIELDS = {}
+    AFTER = ()
+
+    def invoke(self, context, _event):
+        return context.window_manager.invoke_props_dialog(self)
+
+    def draw(self, context):
+        layout = self.layout
+        layout.use_property_split = True
+        for name in ("source", *self.FIELDS[self.source], *self.AFTER):
+            layout.prop(self, name)
+
+
 def _editable_light(obj) -> bool:
     return (obj is not None and obj.type == "LIGHT" and obj.library is None and obj.data is not None
             and obj.data.library is None)
 
 
-class SHADING_LAB_OT_light_color_from_spectrum(bpy.types.Operator):
+class SHADING_LAB_OT_light_color_from_spectrum(_SpectrumDialog, bpy.types.Operator):
     """Set the active light's color from a spectrum: a standard illuminant, a blackbody
     temperature or a CSV file, as a D65 sRGB display shows that light"""
 
     bl_idname = "shading_lab.light_color_from_spectrum"
     bl_label = "Light Color from Spectrum"
     bl_options = {"REGISTER", "UNDO"}
+    FIELDS = {"ILLUMINANT": ("illuminant",), "TEMPERATURE": ("temperature",), "CSV": ("filepath",)}
+    AFTER = ("scale",)
 
     source: bpy.props.EnumProperty(name="Source", items=SOURCE_ITEMS, default="ILLUMINANT")
     illuminant: bpy.props.EnumProperty(name="Illuminant", items=ILLUMINANT_ITEMS, default="A")
@@ -77,20 +95,6 @@ class SHADING_LAB_OT_light_color_from_spectrum(bpy.types.Operator):
             return False
         return True
 
-    def invoke(self, context, _event):
-        return context.window_manager.invoke_props_dialog(self)
-
-    def draw(self, context):
-        layout = self.layout
-        layout.use_property_split = True
-        layout.prop(self, "source")
-        if self.source == "ILLUMINANT":
-            layout.prop(self, "illuminant")
-        elif self.source == "TEMPERATURE":
-            layout.prop(self, "temperature")
-        else:
-            layout.prop(self, "filepath")
-        layout.prop(self, "scale")
 
     def execute(self, context):
         source = {
@@ -141,13 +145,15 @@ def _users_words(error: ValueError, label: str) -> str:
     return f"Cannot use {label}: {problem or error}"
 
 
-class SHADING_LAB_OT_material_color_from_spectrum(bpy.types.Operator):
+class SHADING_LAB_OT_material_color_from_spectrum(_SpectrumDialog, bpy.types.Operator):
     """Set the material's kd, ks or ka from a reflectance spectrum (a ColorChecker patch or a CSV
     file) lit by an illuminant, so that kd times the light's color is the reflected light's color"""
 
     bl_idname = "shading_lab.material_color_from_spectrum"
     bl_label = "Color from Spectrum"
     bl_options = {"REGISTER", "UNDO"}
+    FIELDS = {"DATASET": ("checker", "patch"), "CSV": ("filepath",)}
+    AFTER = ("illuminant", "term")
 
     source: bpy.props.EnumProperty(name="Reflectance", items=REFLECTANCE_SOURCE_ITEMS, default="DATASET")
     checker: bpy.props.EnumProperty(name="ColorChecker", items=_checker_items)
@@ -161,20 +167,6 @@ class SHADING_LAB_OT_material_color_from_spectrum(bpy.types.Operator):
     def poll(cls, context):
         return _poll_editable_material(cls, context, blinn_phong=True)
 
-    def invoke(self, context, _event):
-        return context.window_manager.invoke_props_dialog(self)
-
-    def draw(self, context):
-        layout = self.layout
-        layout.use_property_split = True
-        layout.prop(self, "source")
-        if self.source == "DATASET":
-            layout.prop(self, "checker")
-            layout.prop(self, "patch")
-        else:
-            layout.prop(self, "filepath")
-        layout.prop(self, "illuminant")
-        layout.prop(self, "term")
 
     def execute(self, context):
         if self.source == "DATASET":
