@@ -103,6 +103,8 @@ def test_cli_command_is_registered_and_runs(sl, capsys):
     (("--vary", "deficiency=TRITAN", "--vary", "method=VIENOT1999"), "TRITAN"),
     (("--vary", "shininess"), "expected KEY=V1,V2"),
     (("--vary", "shininess=8,8"), "given twice"),
+    (("--vary", "illuminant=D65,D99"), "illuminant=D99: illuminant='D99': expected one of A, B, C"),
+    (("--vary", "illuminant=-300"), "> 0"),
     (("--vary", "frame=1", "--frames", "2"), "already an axis"),
     (("--part", "3/2"), "--part"),
     (("--part", "1of2"), "--part"),

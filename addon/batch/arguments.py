@@ -2,7 +2,7 @@
 
 import argparse
 
-from .grid import FRAME_AXES, MATERIAL_AXES, PASS_AXES, parse_frames, parse_part, parse_positive, parse_resolution
+from .grid import FRAME_AXES, ILLUMINANT_AXES, MATERIAL_AXES, PASS_AXES, parse_frames, parse_part, parse_positive, parse_resolution
 
 PROG = "blender -c shading_lab"
 
@@ -10,7 +10,9 @@ PROG = "blender -c shading_lab"
 def _axes_help():
     lines = ["--vary keys (values separated by commas):"]
     for title, axes in (("material parameters (every Shading Lab Blinn-Phong material, or --materials)",
-                         MATERIAL_AXES), ("colour pass (api.color_pass)", PASS_AXES), ("frames", FRAME_AXES)):
+                         MATERIAL_AXES), ("colour pass (api.color_pass)", PASS_AXES),
+                        ("lamps (every light, and every coefficient set from a reflectance spectrum)", ILLUMINANT_AXES),
+                        ("frames", FRAME_AXES)):
         lines.append(f"  {title}:")
         lines.extend(f"    {key:<17} {text}" for key, (_, text) in axes.items())
     return "\n".join(lines)

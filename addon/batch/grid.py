@@ -69,6 +69,14 @@ class Parse:
     def optional_real(token):
         return None if token.lower() == "none" else Parse.real(token)
 
+    @staticmethod
+    def illuminant(token):
+        """A temperature in kelvin if it is a number, else a name as colour-science spells it."""
+        try:
+            return float(token)
+        except ValueError:
+            return token
+
 
 PARSERS = {  # how a --vary token becomes a value of each kind of parameter (addon/params/parameter.py)
     parameter.COLOR: Parse.color, parameter.REAL: Parse.real, parameter.INTEGER: Parse.integer,
@@ -83,8 +91,12 @@ def _axes(rows):
 
 MATERIAL_AXES = _axes(material_params.MATERIAL)
 PASS_AXES = _axes(pass_params.COLOR_PASS)
+ILLUMINANT_AXES = {"illuminant": (Parse.illuminant, "the lamps' spectrum: a key of colour.SDS_ILLUMINANTS as "
+                                                    "spelled there (D65, A, FL2...) or a blackbody temperature in K; "
+                                                    "every light gets its colour and every coefficient set from a "
+                                                    "reflectance spectrum is re-evaluated under it")}
 FRAME_AXES = {"frame": (Parse.integer, "a frame number (or use --frames)")}
-AXES = {**MATERIAL_AXES, **PASS_AXES, **FRAME_AXES}
+AXES = {**MATERIAL_AXES, **PASS_AXES, **ILLUMINANT_AXES, **FRAME_AXES}
 
 
 class UsageError(Exception):

@@ -39,8 +39,10 @@ import bpy
 
 from .. import compat
 from ..scene import color_pass, demo, materials
+from ..scene import reflectance as scene_reflectance
+from ..maths import reflectance as reflectance_maths
 from .arguments import PROG, build_parser
-from .grid import (MATERIAL_AXES, PASS_AXES, BatchError, UsageError, is_done, make_grid, manifest, parse_axes,
+from .grid import (ILLUMINANT_AXES, MATERIAL_AXES, PASS_AXES, BatchError, UsageError, is_done, make_grid, manifest, parse_axes,
                    share, variant_files)
 from .outputs import write_json, write_sheet
 from ..params import material as material_params
@@ -53,16 +55,22 @@ class Interrupted(Exception):
 
 
 
+def _check_value(key, value):
+    if key in MATERIAL_AXES:
+        material_params.socket_values(**{key: value})
+    elif key in ILLUMINANT_AXES:
+        reflectance_maths.illuminant_source(value)
+
+
 def validate(axes):
     """Check every value (and every combination of colour pass values) with the API's own
     checks, before anything renders."""
     for key, values in axes:
-        if key in MATERIAL_AXES:
-            for token, value in values:
-                try:
-                    material_params.socket_values(**{key: value})
-                except ValueError as error:
-                    raise UsageError(f"--vary {key}={token}: {error}") from None
+        for token, value in values:
+            try:
+                _check_value(key, value)
+            except ValueError as error:
+                raise UsageError(f"--vary {key}={token}: {error}") from None
     pass_axes = [(key, values) for key, values in axes if key in PASS_AXES]
     for combination in itertools.product(*(values for _, values in pass_axes)):
         settings = dict(color_pass.DEFAULTS)
@@ -136,6 +144,8 @@ def apply_variant(scene, variant, targets, base_pass):
     material_values = {k: tuple(v) if isinstance(v, list) else v for k, v in parameters.items() if k in MATERIAL_AXES}
     for material in targets if material_values else ():
         materials.update(material, material_values)
+    if "illuminant" in parameters:
+        scene_reflectance.relight(scene, parameters["illuminant"])
     pass_values = {k: v for k, v in parameters.items() if k in PASS_AXES}
     if pass_values:
         color_pass.apply(scene, base_pass | pass_values)

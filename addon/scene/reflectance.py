@@ -11,8 +11,8 @@ rgb_c(S) can exceed 1 where the light's channel is small, and kd * I is then sti
 
 import os
 
-from . import materials
-from .spectral import absolute_path, remember, remembered, spectrum_record
+from . import lights, materials
+from .spectral import absolute_path, remember, remembered, set_light_color, spectrum_record
 from ..maths import checks
 from ..maths import reflectance as reflectance_maths
 
@@ -35,11 +35,33 @@ def material_color(material, *, reflectance, illuminant, term) -> tuple:
     term = checks.choice(term, "term", tuple(TERMS))
     reflectance = absolute_path(reflectance)
     surface = reflectance_maths.reflectance_spectrum(reflectance)
+    return _set_color(material, term, {"source": source_label(reflectance)} | spectrum_record(*surface), illuminant)
+
+
+def _set_color(material, term, reflectance_record, illuminant) -> tuple:
+    surface = reflectance_record["wavelengths"], reflectance_record["values"]
     light = reflectance_maths.illuminant_source(illuminant)
     color = tuple(max(c, 0.0) for c in reflectance_maths.reflectance_color(surface, light))
     materials.update(material, {TERMS[term]: color})
     records = remembered(material) or {}
-    records[term] = {"reflectance": {"source": source_label(reflectance)} | spectrum_record(*surface),
+    records[term] = {"reflectance": reflectance_record,
                      "illuminant": {"source": source_label(illuminant)} | spectrum_record(*light)}
     remember(material, records)
     return color
+
+
+def relight(scene, illuminant) -> None:
+    """Light the scene with one illuminant (a key of colour.SDS_ILLUMINANTS or a temperature in
+    kelvin): every light the scene renders gets that spectrum's colour (its remembered scale, else
+    MAX), and every coefficient of the scene's materials set from a reflectance spectrum is
+    re-evaluated under it (the reflectance and its source kept). Linked data is left as it is."""
+    reflectance_maths.illuminant_source(illuminant)  # every check before anything changes
+    source = {"illuminant": illuminant} if isinstance(illuminant, str) else {"temperature": illuminant}
+    for obj in lights.rendered_lights(scene):
+        if obj.data.library is None:
+            set_light_color(obj, **source, scale=(remembered(obj.data) or {}).get("scale", "MAX"))
+    used = {slot.material for obj in scene.objects for slot in obj.material_slots if slot.material is not None}
+    for material in sorted(used, key=lambda m: m.name_full):
+        if material.library is None and materials.group_node(material) is not None:
+            for term, record in (remembered(material) or {}).items():
+                _set_color(material, term, record["reflectance"], illuminant)

@@ -131,10 +131,10 @@ def test_the_batch_knows_every_row_as_an_axis_with_its_help(row):
         assert row.check(value) == row.check(expected)
 
 
-def test_the_batch_axes_are_the_table_and_the_frame():
+def test_the_batch_axes_are_the_table_the_illuminant_and_the_frame():
     assert list(grid.MATERIAL_AXES) == ids(MATERIAL_ROWS)
     assert list(grid.PASS_AXES) == ids(PASS_ROWS)
-    assert set(grid.AXES) == set(ids(ALL_ROWS)) | {"frame"}
+    assert set(grid.AXES) == set(ids(ALL_ROWS)) | {"illuminant", "frame"}
 
 
 def _preset_sockets(path):
