@@ -12,6 +12,7 @@ import pytest
 import helpers
 from conftest import extension_module
 from test_batch import codes, run_ok
+from test_figures import light_white_xyz
 
 colour_science = extension_module("addon.maths.colour_science")
 srgb = extension_module("addon.maths.srgb")
@@ -46,14 +47,10 @@ def metamer_scene(api, scene):
 
 def sphere_difference(image, lamp):
     """CIEDE2000 between the two spheres' centre pixels, in CIELAB with the lamp's white (the sun's
-    colour at its largest component 1, computed here by colour-science)."""
+    colour at its largest component 1, by colour-science: test_figures.light_white_xyz)."""
     colour = colour_science.import_colour()
-    shape = colour.SpectralShape(360, 780, 1)
-    cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"].copy().trim(shape)
-    light = colour.SDS_ILLUMINANTS[lamp].copy().interpolate(shape, interpolator=colour.LinearInterpolator)
     matrix = srgb_colour_space.XYZ_TO_LINEAR_SRGB
-    white = colour.sd_to_XYZ(colour.sd_ones(shape), cmfs, light, method="Integration") / 100
-    white = white / np.maximum(matrix @ white, 0.0).max()
+    white = light_white_xyz(lamp)
     height, width = image.shape[:2]
     labs = []
     for x in CENTRES:
