@@ -467,6 +467,7 @@ def metamer_plot(pair):
         draw.text((6, point(380.0, value)[1] - 5), f"{value:.1f}", fill=(180, 180, 180), font=FONT)
     for nm in range(400, 800, 100):
         draw.text((point(nm, 0.0)[0] - 14, height - bottom + 4), f"{nm} nm", fill=(180, 180, 180), font=FONT)
+    draw.text(point(650.0, 0.95), "reflectance", fill=(180, 180, 180), font=FONT)  # the y axis, in an empty corner
     for (label, colour), spectrum in zip((("the patch", (235, 235, 235)), ("its metamer", (255, 150, 60))), pair):
         wavelengths, values = reflectance.reflectance_spectrum(spectrum)
         inside = (wavelengths >= 380.0) & (wavelengths <= 780.0)
