@@ -3,7 +3,7 @@
 import bpy
 
 from . import (chromaticity_operators, cli, handlers, lecture_ui, legibility_ui, menus, operators, panels,
-               preferences, properties, spectral_operators, viewport_ui)
+               preferences, properties, spectral_operators, spectrum_previews, viewport_ui)
 
 CLASSES = (
     *preferences.CLASSES,
@@ -19,7 +19,7 @@ CLASSES = (
     *lecture_ui.CLASSES,
 )
 
-MODULES = (handlers, properties, operators, menus, cli, viewport_ui, lecture_ui)
+MODULES = (handlers, properties, operators, menus, cli, viewport_ui, lecture_ui, spectrum_previews)
 """Modules with register()/unregister() of their own, run after the classes are registered."""
 
 
