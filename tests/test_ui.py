@@ -145,6 +145,13 @@ def test_color_pass_panels_draw_every_setting_and_the_compositor_sidebar(api, sc
     assert not panels.SHADING_LAB_PT_color_pass_compositor.poll(context_for(scene, space=shader_space))
 
 
+def refusal_text(log):
+    """The refusal box's lines (the labels from "Not applied" to the Remove button), joined."""
+    labels = [entry[1] for entry in log if entry[0] == "label"]
+    start = next(index for index, text in enumerate(labels) if text.startswith("Not applied"))
+    return " ".join(labels[start:])
+
+
 def test_color_pass_properties_read_and_write_the_pass_record(api, scene):
     helpers.standard_view(scene)
     settings = scene.shading_lab_pass_settings
@@ -165,7 +172,8 @@ def test_color_pass_properties_read_and_write_the_pass_record(api, scene):
     assert settings.method == "AUTO"
     assert "VIENOT1999" in properties.LAST_ERROR[scene.name_full]
     log = draw(panels.SHADING_LAB_PT_color_pass, context_for(scene))
-    assert ("label", "Not applied:") in log
+    assert refusal_text(log) == ("Not applied: Method Viénot 1999 does not model Deficiency Tritanopia (it models Protanopia, "
+                       "Deuteranopia); use Method Brettel 1997, Machado 2009 or Automatic")
     settings.method = "BRETTEL1997"
     assert scene.name_full not in properties.LAST_ERROR
 

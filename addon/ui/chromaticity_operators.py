@@ -5,6 +5,7 @@ import bpy
 
 from .. import api
 from ..scene import chromaticity as chromaticity_setup
+from .words import report_error
 
 
 class SHADING_LAB_OT_chromaticity_diagram(bpy.types.Operator):
@@ -36,8 +37,7 @@ class SHADING_LAB_OT_chromaticity_diagram(bpy.types.Operator):
         try:
             written = api.chromaticity_diagram(image, path, color_space=self.color_space)
         except ValueError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
+            return report_error(self, error)
         result = bpy.data.images.load(written, check_existing=True)
         result.reload()
         space.image = result

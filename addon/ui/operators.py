@@ -11,6 +11,7 @@ from bpy.props import EnumProperty, FloatProperty, StringProperty
 
 from ..scene import color_pass, lights, materials, viewport
 from . import preferences
+from .words import report_error
 from ..maths import checks
 from ..params import material as material_params
 from ...node_groups import blinn_phong as bp_spec
@@ -63,11 +64,6 @@ def _poll_editable_material(cls, context, *, converted=None, blinn_phong=None):
     return True
 
 
-def _report_error(operator, error):
-    operator.report({"ERROR"}, str(error))
-    return {"CANCELLED"}
-
-
 # -- materials ----------------------------------------------------------------------------------
 class SHADING_LAB_OT_material_new(bpy.types.Operator):
     """Add a new Blinn-Phong material to the active object (in its active slot, or a new slot)"""
@@ -95,7 +91,7 @@ class SHADING_LAB_OT_material_new(bpy.types.Operator):
         try:
             values = material_params.socket_values(**preferences.material_keywords(context))
         except ValueError as error:
-            return _report_error(self, f"The add-on preferences are not valid: {error}")
+            return report_error(self, f"The add-on preferences are not valid: {error}")
         material = materials.new_material("Blinn-Phong", context.scene, values)
         if obj.material_slots and obj.active_material_index < len(obj.material_slots):
             obj.material_slots[obj.active_material_index].material = material
@@ -124,7 +120,7 @@ class SHADING_LAB_OT_material_convert(bpy.types.Operator):
             not_carried = []
             materials.convert(material, context.scene, {}, fallback=values, report=not_carried)
         except ValueError as error:
-            return _report_error(self, error)
+            return report_error(self, error)
         carried = f"; not carried: {', '.join(not_carried)}" if not_carried else ""
         self.report({"WARNING"} if not_carried else {"INFO"},
                     f"Converted {material.name!r}; its original nodes are in the frame "
@@ -148,7 +144,7 @@ class SHADING_LAB_OT_material_restore(bpy.types.Operator):
         try:
             materials.restore(material)
         except ValueError as error:
-            return _report_error(self, error)
+            return report_error(self, error)
         self.report({"INFO"}, f"Restored the original surface of {material.name!r}")
         return {"FINISHED"}
 
@@ -170,7 +166,7 @@ class SHADING_LAB_OT_material_preset_apply(bpy.types.Operator):
     def execute(self, context):
         name = bpy.path.display_name(os.path.basename(self.filepath), title_case=False)
         if not self.filepath.endswith(".py") or not os.path.isfile(self.filepath):
-            return _report_error(self, f"Preset file {self.filepath!r} does not exist or is not a .py preset")
+            return report_error(self, f"Preset file {self.filepath!r} does not exist or is not a .py preset")
         node = materials.group_node(active_material(context))
         before = {socket.name: _socket_value(socket) for socket in node.inputs if hasattr(socket, "default_value")}
         try:
@@ -178,7 +174,7 @@ class SHADING_LAB_OT_material_preset_apply(bpy.types.Operator):
         except Exception as error:  # a user's preset file may hold anything: report it, change nothing
             for socket_name, value in before.items():
                 node.inputs[socket_name].default_value = value
-            return _report_error(self, f"Preset {name!r} could not be applied: {type(error).__name__}: {error}")
+            return report_error(self, f"Preset {name!r} could not be applied: {type(error).__name__}: {error}")
         menu = getattr(bpy.types, self.menu_idname or SHADING_LAB_MT_material_presets.__name__, None)
         if menu is not None:
             menu.bl_label = name
@@ -258,7 +254,7 @@ class SHADING_LAB_OT_light_classic_settings(bpy.types.Operator):
         try:
             checks.attenuation(constant=self.constant, linear=self.linear, quadratic=self.quadratic)
         except ValueError as error:
-            return _report_error(self, error)
+            return report_error(self, error)
         for key in bp_spec.CLASSIC_KEYS:
             lights.set_classic_property(obj.data, key, getattr(self, key))
         return {"FINISHED"}
@@ -283,9 +279,9 @@ class SHADING_LAB_OT_light_select(bpy.types.Operator):
     def execute(self, context):
         obj = context.scene.objects.get(self.name)
         if obj is None or obj.type != "LIGHT":
-            return _report_error(self, f"No light object {self.name!r} in scene {context.scene.name!r}")
+            return report_error(self, f"No light object {self.name!r} in scene {context.scene.name!r}")
         if obj.name not in context.view_layer.objects:
-            return _report_error(self, f"Light {obj.name!r} is not in the view layer {context.view_layer.name!r}")
+            return report_error(self, f"Light {obj.name!r} is not in the view layer {context.view_layer.name!r}")
         for other in context.view_layer.objects.selected:
             other.select_set(False)
         obj.select_set(True)
@@ -334,7 +330,7 @@ class SHADING_LAB_OT_color_pass_add(bpy.types.Operator):
         try:
             color_pass.apply(context.scene, preferences.pass_settings(context))
         except ValueError as error:
-            return _report_error(self, error)
+            return report_error(self, error)
         viewport.show(context.scene)
         return {"FINISHED"}
 
@@ -354,7 +350,7 @@ class SHADING_LAB_OT_color_pass_remove(bpy.types.Operator):
         try:
             viewport.remove_pass(context.scene)
         except ValueError as error:
-            return _report_error(self, error)
+            return report_error(self, error)
         return {"FINISHED"}
 
 
@@ -421,12 +417,12 @@ class SHADING_LAB_OT_node_group_add(bpy.types.Operator):
         tree = space.edit_tree
         label, tree_type, _description = NODE_GROUPS[self.group]
         if tree.bl_idname != tree_type:
-            return _report_error(self, f"{label} belongs in a {tree_type.removesuffix('NodeTree').lower()} "
+            return report_error(self, f"{label} belongs in a {tree_type.removesuffix('NodeTree').lower()} "
                                        f"node tree, not in {tree.name!r}")
         try:
             group = node_group_tree(self.group, context.scene)
         except ValueError as error:
-            return _report_error(self, error)
+            return report_error(self, error)
         for node in tree.nodes:
             node.select = False
         node = tree.nodes.new(GROUP_NODE_TYPES[tree_type])

@@ -3,10 +3,13 @@ sidebar. Panels only draw: material settings are the Blinn-Phong group node's ow
 sockets, light settings the light datablock's custom properties, colour pass settings the
 scene's pass record (through addon/properties.py); every change goes through a button."""
 
+import textwrap
+
+import blf
 import bpy
 
 from ..scene import color_pass, lights, materials
-from . import properties
+from . import properties, words
 from ..maths import checks
 from ..params import material as material_params
 from .operators import (SHADING_LAB_MT_material_presets, SHADING_LAB_OT_color_pass_add,
@@ -33,6 +36,46 @@ panel with the tab's other header-less ones (the slot list, the render engine), 
 panel with a header (bl_order cannot: it is >= 0 and Blender's own panels are 0). Such a panel
 draws its own title; its subpanels keep their headers."""
 LIGHT_ICONS = {"POINT": "LIGHT_POINT", "SUN": "LIGHT_SUN", "SPOT": "LIGHT_SPOT", "AREA": "LIGHT_AREA"}
+SPLIT_LABEL_SHARE = 0.4
+"""The share of a row a property split gives its label (Blender's UI_ITEM_PROP_SEP_DIVIDE)."""
+PANEL_PADDING = 40
+"""Pixels of a region's width (at UI scale 1) a panel's row does not get: the panel's margins,
+its box and the region's scroll bar (measured on 5.2's sidebar: a 220 px region, 180 px rows)."""
+WIDGET_POINTS = 11
+"""The size of Blender's widget font at UI scale 1 (its default style's widget.points)."""
+
+
+def _ui_scale(context) -> float:
+    return context.preferences.system.ui_scale or 1.0  # 0 in background mode (no window)
+
+
+def text_width(context, text) -> float:
+    """The pixels text takes in the region's widget font."""
+    blf.size(0, WIDGET_POINTS * _ui_scale(context))
+    return blf.dimensions(0, text)[0]
+
+
+def row_width(context) -> float | None:
+    """The pixels a panel's row has in the context's region (None: no region, e.g. a script)."""
+    region = getattr(context, "region", None)
+    return None if region is None else region.width - PANEL_PADDING * _ui_scale(context)
+
+
+def is_narrow(context, labels) -> bool:
+    """Whether a property split would cut one of these labels in the context's region."""
+    width = row_width(context)
+    return width is not None and max(text_width(context, label) for label in labels) > SPLIT_LABEL_SHARE * width
+
+
+def field(layout, data, name, *, narrow, text=None, **keywords):
+    """A property with its label: in a property split, or (narrow) with the label inside its
+    button, or above it for a menu or a color, whose own label would take a third of the row."""
+    if narrow and text != "":
+        prop = data.bl_rna.properties[name]
+        if prop.type == "ENUM" or getattr(prop, "is_array", False):
+            layout.label(text=prop.name if text is None else text)
+            text = ""
+    layout.prop(data, name, **({} if text is None else {"text": text}), **keywords)
 
 
 def blinn_phong_node(context):
@@ -40,8 +83,8 @@ def blinn_phong_node(context):
     return materials.group_node(material) if material is not None else None
 
 
-def _socket(layout, node, name, text, **keywords):
-    layout.prop(node.inputs[name], "default_value", text=text, **keywords)
+def _socket(layout, node, name, text, *, narrow=False, **keywords):
+    field(layout, node.inputs[name], "default_value", narrow=narrow, text=text, **keywords)
 
 
 def _either_or(layout, socket, heading, off_text, on_text):
@@ -138,14 +181,16 @@ class SHADING_LAB_PT_material_coefficients(_MaterialSubpanel, bpy.types.Panel):
     bl_label = "Coefficients"
 
     def draw(self, context):
-        draw_coefficients(self.layout, blinn_phong_node(context))
+        draw_coefficients(self.layout, blinn_phong_node(context), context)
 
 
-def draw_coefficients(layout, node):
+def draw_coefficients(layout, node, context):
     """The Blinn-Phong node's coefficients (the Material tab and the 3D view's sidebar)."""
-    layout.use_property_split = True
+    narrow = is_narrow(context, [row.label for row in COEFFICIENTS])
+    layout.use_property_split = not narrow
+    column = layout.column(align=narrow)
     for row in COEFFICIENTS:
-        _socket(layout, node, row.socket, row.label, slider=row.draw == "slider")
+        _socket(column, node, row.socket, row.label, narrow=narrow, slider=row.draw == "slider")
 
 
 class SHADING_LAB_PT_material_terms(_MaterialSubpanel, bpy.types.Panel):
@@ -194,8 +239,13 @@ class SHADING_LAB_PT_material_lights(_MaterialSubpanel, bpy.types.Panel):
         for obj in found:
             column = layout.column(align=True)
             row = column.row(align=True)
-            row.operator(SHADING_LAB_OT_light_select.bl_idname, text=obj.name,
-                         icon=LIGHT_ICONS.get(obj.data.type, "LIGHT"), emboss=False).name = obj.name
+            swatch = row.row()
+            swatch.ui_units_x = 1.2
+            swatch.prop(obj.data, "color", text="", emboss=False)
+            name = row.row()
+            name.alignment = "LEFT"
+            name.operator(SHADING_LAB_OT_light_select.bl_idname, text=obj.name,
+                          icon=LIGHT_ICONS.get(obj.data.type, "LIGHT"), emboss=False).name = obj.name
             if physical:
                 row.prop(obj.data, "energy", text="Power")
             else:
@@ -224,52 +274,89 @@ class SHADING_LAB_PT_light(bpy.types.Panel):
 
 
 # -- Render tab and the compositor's sidebar ------------------------------------------------------
-def draw_color_pass(layout, scene):
+STORAGE_BITS_TEXT = "Storage Bits (0: Off)"
+PASS_FIELDS = ("show_in_viewport", "encoding", "gamma", "difference_gain", "storage_bits", "storage_encoding",
+               "deficiency", "severity", "method", "use_compare", "compare")
+"""The settings the pass's panels draw (their labels decide whether a split fits)."""
+
+
+def _pass_labels(settings):
+    names = {name: settings.bl_rna.properties[name].name for name in PASS_FIELDS}
+    return [STORAGE_BITS_TEXT if name == "storage_bits" else label for name, label in names.items()]
+
+
+def draw_color_pass(layout, scene, context):
     record = color_pass.state(scene)
     if record is None:
         layout.operator(SHADING_LAB_OT_color_pass_add.bl_idname, icon="ADD")
         layout.label(text="Settings from the add-on preferences", icon="INFO")
         return
     settings = scene.shading_lab_pass_settings
-    layout.use_property_split = True
+    narrow = is_narrow(context, _pass_labels(settings))
+    layout.use_property_split = not narrow
     layout.use_property_decorate = False
     column = layout.column()
-    column.prop(settings, "show_in_viewport")
-    column.prop(settings, "encoding")
+
+    def prop(where, name, **keywords):
+        field(where, settings, name, narrow=narrow, **keywords)
+
+    prop(column, "show_in_viewport")
+    prop(column, "encoding")
     sub = column.column()
     sub.active = settings.encoding in ("GAMMA", "DIFFERENCE")
-    sub.prop(settings, "gamma")
+    prop(sub, "gamma")
     if settings.encoding == "DIFFERENCE":
-        column.prop(settings, "difference_gain")
+        prop(column, "difference_gain")
     column.separator()
-    column.prop(settings, "storage_bits", text="Storage Bits (0: Off)")
+    prop(column, "storage_bits", text=STORAGE_BITS_TEXT)
     sub = column.column()
     sub.active = settings.storage_bits > 0
-    sub.prop(settings, "storage_encoding")
+    prop(sub, "storage_encoding")
     column.separator()
-    column.prop(settings, "deficiency")
+    prop(column, "deficiency")
     sub = column.column()
     sub.active = settings.deficiency != "NONE"
-    sub.prop(settings, "severity", slider=True)
-    sub.prop(settings, "method")
+    prop(sub, "severity", slider=True)
+    prop(sub, "method")
     column.separator()
-    column.prop(settings, "use_compare")
+    prop(column, "use_compare")
     sub = column.column()
     sub.active = settings.use_compare
-    sub.prop(settings, "compare", slider=True)
+    prop(sub, "compare", slider=True)
     error = properties.LAST_ERROR.get(scene.name_full)
     if error:
-        box = layout.box()
-        box.label(text="Not applied:", icon="ERROR")
-        for line in _wrap(error):
-            box.label(text=line)
+        draw_refusal(layout.box(), context, f"Not applied: {words.users_words(error)}")
     layout.operator(SHADING_LAB_OT_color_pass_remove.bl_idname, icon="X")
 
 
-def _wrap(text, width=48):
-    import textwrap
+REFUSAL_ROW_SCALE = 0.7
+"""The refusal box's row height (of a normal row): the lines of one message, read together."""
+ICON_WIDTH = 20
+"""Pixels of a row (at UI scale 1) the refusal's first line gives its icon."""
+WRAP_WIDTH = 48
+"""Characters a line of the refusal has where no region says how wide it is (a script's draw)."""
 
-    return textwrap.wrap(text, width) or [text]
+
+def draw_refusal(box, context, text):
+    """Why the last change was not applied: the message wrapped to the region's width, as tight rows."""
+    column = box.column(align=True)
+    column.scale_y = REFUSAL_ROW_SCALE
+    for index, line in enumerate(wrap(context, text, indent=ICON_WIDTH)):
+        column.label(text=line, icon="ERROR" if index == 0 else "BLANK1")
+
+
+def wrap(context, text, *, indent=0):
+    """text in lines that fit a row of the context's region (after indent pixels)."""
+    width = row_width(context)
+    if width is None:
+        return textwrap.wrap(text, WRAP_WIDTH) or [text]
+    width -= indent * _ui_scale(context)
+    characters = max(1, int(len(text) * width / max(text_width(context, text), 1.0)))
+    lines = textwrap.wrap(text, characters) or [text]
+    while characters > 1 and any(text_width(context, line) > width for line in lines):
+        characters -= 1
+        lines = textwrap.wrap(text, characters)
+    return lines
 
 
 class SHADING_LAB_PT_color_pass(bpy.types.Panel):
@@ -287,7 +374,7 @@ class SHADING_LAB_PT_color_pass(bpy.types.Panel):
 
     def draw(self, context):
         self.layout.label(text="Shading Lab Color Pass", icon="SHADING_RENDERED")
-        draw_color_pass(self.layout, context.scene)
+        draw_color_pass(self.layout, context.scene, context)
 
 
 class SHADING_LAB_PT_color_pass_compositor(bpy.types.Panel):
@@ -305,7 +392,7 @@ class SHADING_LAB_PT_color_pass_compositor(bpy.types.Panel):
             and context.scene is not None
 
     def draw(self, context):
-        draw_color_pass(self.layout, context.scene)
+        draw_color_pass(self.layout, context.scene, context)
 
 
 CLASSES = (

@@ -4,6 +4,7 @@ wired elsewhere: register the classes in CLASSES."""
 import bpy
 
 from .. import api
+from .words import report_error
 
 # colour-science 0.4.7's SDS_ILLUMINANTS keys, sorted (the enum cannot import colour-science
 # when the add-on registers; tests check this list against it).
@@ -94,8 +95,7 @@ class SHADING_LAB_OT_light_color_from_spectrum(bpy.types.Operator):
         try:
             rgb = api.light_color_from_spectrum(context.active_object, scale=self.scale, **source)
         except ValueError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
+            return report_error(self, error, aliases={"spd_csv": "filepath"})
         self.report({"INFO"}, "Light color set to ({:.4f}, {:.4f}, {:.4f})".format(*rgb))
         return {"FINISHED"}
 

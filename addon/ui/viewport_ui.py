@@ -64,7 +64,7 @@ class SHADING_LAB_PT_view3d_color_pass(_SidebarPanel, bpy.types.Panel):
         return context.scene is not None
 
     def draw(self, context):
-        panels.draw_color_pass(self.layout, context.scene)
+        panels.draw_color_pass(self.layout, context.scene, context)
 
 
 class SHADING_LAB_PT_view3d_material(_SidebarPanel, bpy.types.Panel):
@@ -80,7 +80,7 @@ class SHADING_LAB_PT_view3d_material(_SidebarPanel, bpy.types.Panel):
         self.layout.label(text=panels.active_material(context).name)
 
     def draw(self, context):
-        panels.draw_coefficients(self.layout, panels.blinn_phong_node(context))
+        panels.draw_coefficients(self.layout, panels.blinn_phong_node(context), context)
 
 
 CLASSES = (SHADING_LAB_OT_viewport_show, SHADING_LAB_PT_view3d_color_pass, SHADING_LAB_PT_view3d_material)
