@@ -228,3 +228,76 @@ def test_every_reason_in_the_source_is_checked_and_every_operator_has_one():
     assert unchecked == [], "poll messages no test case produces"
     with_reasons = {name for name, _situation, _reason in REFUSALS}
     assert with_reasons == {cls.bl_idname.split(".")[1] for cls in extension_operators()}
+
+
+# -- reports in the user's words ---------------------------------------------------------------------
+def reported_error(operator, **keywords):
+    """The text of the error an operator reports (Blender raises it to a script as RuntimeError
+    "Error: <report>")."""
+    with pytest.raises(RuntimeError) as raised:
+        operator(**keywords)
+    message = str(raised.value).strip()
+    assert message.startswith("Error: "), message
+    return message.removeprefix("Error: ")
+
+
+@pytest.fixture
+def preferences():
+    prefs = extension_module("addon.ui.preferences").get(bpy.context)
+    before = {key: getattr(prefs, key) for key in ("deficiency", "method")}
+    yield prefs
+    for key, value in before.items():
+        setattr(prefs, key, value)
+
+
+def test_add_color_pass_reports_refused_preferences_with_the_labels(scene, preferences):
+    helpers.standard_view(scene)
+    preferences.deficiency, preferences.method = "TRITAN", "VIENOT1999"
+    said = reported_error(bpy.ops.shading_lab.color_pass_add)
+    assert said == ("Method Viénot 1999 does not model Deficiency Tritanopia (it models Protanopia, Deuteranopia); "
+                    "use Method Brettel 1997, Machado 2009 or Automatic")
+    assert scene.get("shading_lab_color_pass") is None
+
+
+def test_add_color_pass_names_the_scene_as_the_ui_does(scene):
+    helpers.standard_view(scene)
+    scene.display_settings.display_device = "Display P3"
+    said = reported_error(bpy.ops.shading_lab.color_pass_add)
+    assert said == (f"Scene {scene.name!r}: display device 'Display P3': the colour pass models an sRGB display")
+
+
+def test_classic_light_settings_report_the_fields_labels(scene):
+    light = helpers.add_light(scene, "POINT", name="Point")
+    with bpy.context.temp_override(object=light, active_object=light):
+        said = reported_error(bpy.ops.shading_lab.light_classic_settings, constant=0.0, linear=0.0, quadratic=0.0)
+    assert said == ("Constant (k0) 0.0, Linear (k1, 1/m) 0.0, Quadratic (k2, 1/m²) 0.0: "
+                    "expected at least one attenuation constant > 0")
+
+
+def test_light_color_from_spectrum_reports_the_csv_field_by_its_label(scene, tmp_path):
+    light = helpers.add_light(scene, "POINT", name="Point")
+    bad = tmp_path / "three columns.csv"
+    bad.write_text("400,1,2\n500,1,2\n")
+    with bpy.context.temp_override(object=light, active_object=light):
+        said = reported_error(bpy.ops.shading_lab.light_color_from_spectrum, source="CSV", filepath=str(bad))
+        missing = reported_error(bpy.ops.shading_lab.light_color_from_spectrum, source="CSV", filepath="")
+    assert said == (f"CSV File {str(bad)!r}: line 1 has 3 column(s), expected 2 (wavelength in nm, value): "
+                    "'400,1,2'")
+    assert missing == "CSV File '': expected the path of a CSV file"
+    assert "spd_csv" not in said + missing
+
+
+def test_chromaticity_diagram_reports_the_file_path_by_its_label(scene, tmp_path):
+    image = bpy.data.images.new("Pixels", 4, 4)
+    image.filepath_raw = str(tmp_path / "pixels.png")
+    image.file_format = "PNG"
+    image.save()
+    window = bpy.context.window_manager.windows[0]
+    area = max(window.screen.areas, key=lambda a: a.width * a.height)
+    area_type = area.type
+    try:
+        with bpy.context.temp_override(**editor("IMAGE_EDITOR", image=image)):
+            said = reported_error(bpy.ops.shading_lab.chromaticity_diagram, filepath=str(tmp_path / "diagram.txt"))
+    finally:
+        area.type = area_type
+    assert said == f"File Path {str(tmp_path / 'diagram.txt')!r}: expected a path ending in .png"
