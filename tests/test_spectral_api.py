@@ -2,6 +2,7 @@
 (addon/scene/spectral.py, addon/scene/chromaticity.py, addon/ui/spectral_operators.py, addon/ui/chromaticity_operators.py)."""
 
 import os
+import types
 
 import bpy
 import numpy as np
@@ -292,9 +293,9 @@ def test_light_operator_reports_errors_and_changes_nothing(registered, light, tm
     path = tmp_path / "bad.csv"
     path.write_text("400,1\n500,-1\n")
     before = light_state(light)
-    with pytest.raises(RuntimeError, match="spd_csv=.*must be >= 0"):
+    with pytest.raises(RuntimeError, match="CSV File .*must be >= 0"):  # the API says spd_csv=: the UI its label
         bpy.ops.shading_lab.light_color_from_spectrum(source="CSV", filepath=str(path))
-    with pytest.raises(RuntimeError, match=bad_input.named("spd_csv", "", "expected the path of a CSV file")):
+    with pytest.raises(RuntimeError, match="CSV File '': expected the path of a CSV file"):
         bpy.ops.shading_lab.light_color_from_spectrum(source="CSV", filepath="")
     assert light_state(light) == before
 
@@ -342,3 +343,63 @@ def test_chromaticity_operator_in_the_image_editor(registered, scene, tmp_path):
 
 def test_chromaticity_operator_polls_for_an_image_editor(registered, scene):
     assert not bpy.ops.shading_lab.chromaticity_diagram.poll()
+
+
+# -- the dialog's preview and Blender's own Temperature -------------------------------------------
+DOCUMENTED_COLORS = {("TEMPERATURE", 4000.0): (1.0, 0.6536, 0.3773), ("ILLUMINANT", "A"): (1.0, 0.4478, 0.1265)}
+"""light_color's documented values (its docstring's examples, 4 decimals)."""
+DOCUMENTED_ROUNDING = 5e-5
+"""Half the last decimal of the documented values."""
+
+
+def test_the_dialog_previews_the_color_its_fields_give(registered, light):
+    bpy.ops.shading_lab.light_color_from_spectrum(source="TEMPERATURE", temperature=4000.0)
+    fields = bpy.context.window_manager.operator_properties_last(operators.SHADING_LAB_OT_light_color_from_spectrum
+                                                                 .bl_idname)
+    fields.source, fields.temperature = "TEMPERATURE", 4000.0  # a script's call does not set the last fields
+    np.testing.assert_allclose(tuple(fields.preview), tuple(light.data.color), atol=TOLERANCE_FLOAT32)
+    for (source, value), documented in DOCUMENTED_COLORS.items():
+        fields.source = source
+        setattr(fields, source.lower(), value)
+        np.testing.assert_allclose(tuple(fields.preview), documented, atol=DOCUMENTED_ROUNDING)
+    fields.source, fields.filepath = "CSV", ""
+    assert tuple(fields.preview) == (0.0, 0.0, 0.0)
+    log = dialog_lines(fields)
+    assert log[0] == ("CSV File '': expected the path of a CSV file", "ERROR")
+    assert " ".join(text for text, _icon in log[1:]) == operators.TEMPERATURE_NOTE
+
+
+def dialog_lines(fields):
+    """The labels the dialog draws for these fields (text, icon)."""
+    lines = []
+    layout = types.SimpleNamespace(prop=lambda *_args, **_keywords: None, box=lambda: layout,
+                                   column=lambda **_keywords: layout,
+                                   label=lambda text, icon="NONE": lines.append((text, icon)))
+    operators.SHADING_LAB_OT_light_color_from_spectrum.draw(types.SimpleNamespace(
+        layout=layout, properties=fields, **{name: getattr(fields, name) for name in ("source", "illuminant", "temperature", "filepath",
+                                                                     "scale")}), bpy.context)
+    return [(text, icon) for text, icon in lines]
+
+
+TEMPERATURE_TINT = (1.0, 0.5, 0.25)
+RENDER_TOLERANCE = 1e-5
+"""Relative: Cycles renders in float32 (the measured ratios differ from the product by < 1e-6)."""
+
+
+def test_blenders_temperature_multiplies_the_light_color(scene):
+    """What the dialog's note says: with Temperature on, a Cycles render of a Diffuse surface lit
+    by a light is Color x temperature_color, channel by channel (4.5, 5.0, 5.2)."""
+    helpers.exact_cycles(scene, 8, 8)
+    helpers.add_camera(scene)
+    material, tree = helpers.new_material("White Diffuse", empty=False)
+    tree.nodes["Principled BSDF"].inputs["Base Color"].default_value = (1.0, 1.0, 1.0, 1.0)
+    helpers.add_plane(scene, material)
+    sun = helpers.add_light(scene, "SUN", color=(1.0, 1.0, 1.0))
+    untinted, _ = helpers.render(scene, "temperature-off")
+    sun.data.color = TEMPERATURE_TINT
+    sun.data.use_temperature = True
+    sun.data.temperature = 3000.0
+    tinted, _ = helpers.render(scene, "temperature-on")
+    expected = np.array(TEMPERATURE_TINT) * np.array(sun.data.temperature_color)
+    ratio = tinted[..., :3].reshape(-1, 3) / untinted[..., :3].reshape(-1, 3)
+    np.testing.assert_allclose(ratio, np.broadcast_to(expected, ratio.shape), rtol=RENDER_TOLERANCE)

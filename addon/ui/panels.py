@@ -3,13 +3,11 @@ sidebar. Panels only draw: material settings are the Blinn-Phong group node's ow
 sockets, light settings the light datablock's custom properties, colour pass settings the
 scene's pass record (through addon/properties.py); every change goes through a button."""
 
-import textwrap
-
-import blf
 import bpy
 
 from ..scene import color_pass, lights, materials
 from . import properties, words
+from .fitting import draw_refusal, field, is_narrow
 from ..maths import checks
 from ..params import material as material_params
 from .operators import (SHADING_LAB_MT_material_presets, SHADING_LAB_OT_color_pass_add,
@@ -36,48 +34,6 @@ panel with the tab's other header-less ones (the slot list, the render engine), 
 panel with a header (bl_order cannot: it is >= 0 and Blender's own panels are 0). Such a panel
 draws its own title; its subpanels keep their headers."""
 LIGHT_ICONS = {"POINT": "LIGHT_POINT", "SUN": "LIGHT_SUN", "SPOT": "LIGHT_SPOT", "AREA": "LIGHT_AREA"}
-SPLIT_LABEL_SHARE = 0.4
-"""The share of a row a property split gives its label (Blender's UI_ITEM_PROP_SEP_DIVIDE)."""
-PANEL_PADDING = 40
-"""Pixels of a region's width (at UI scale 1) a panel's row does not get: the panel's margins,
-its box and the region's scroll bar (measured on 5.2's sidebar: a 220 px region, 180 px rows)."""
-WIDGET_POINTS = 11
-"""The size of Blender's widget font at UI scale 1 (its default style's widget.points)."""
-
-
-def _ui_scale(context) -> float:
-    return context.preferences.system.ui_scale or 1.0  # 0 in background mode (no window)
-
-
-def text_width(context, text) -> float:
-    """The pixels text takes in the region's widget font."""
-    blf.size(0, WIDGET_POINTS * _ui_scale(context))
-    return blf.dimensions(0, text)[0]
-
-
-def row_width(context) -> float | None:
-    """The pixels a panel's row has in the context's region (None: no region, e.g. a script)."""
-    region = getattr(context, "region", None)
-    return None if region is None else region.width - PANEL_PADDING * _ui_scale(context)
-
-
-def is_narrow(context, labels) -> bool:
-    """Whether a property split would cut one of these labels in the context's region."""
-    width = row_width(context)
-    return width is not None and max(text_width(context, label) for label in labels) > SPLIT_LABEL_SHARE * width
-
-
-def field(layout, data, name, *, narrow, text=None, **keywords):
-    """A property with its label: in a property split, or (narrow) with the label inside its
-    button, or above it for a menu or a color, whose own label would take a third of the row."""
-    if narrow and text != "":
-        prop = data.bl_rna.properties[name]
-        if prop.type == "ENUM" or getattr(prop, "is_array", False):
-            layout.label(text=prop.name if text is None else text)
-            text = ""
-    layout.prop(data, name, **({} if text is None else {"text": text}), **keywords)
-
-
 def blinn_phong_node(context):
     material = active_material(context)
     return materials.group_node(material) if material is not None else None
@@ -327,36 +283,6 @@ def draw_color_pass(layout, scene, context):
     if error:
         draw_refusal(layout.box(), context, f"Not applied: {words.users_words(error)}")
     layout.operator(SHADING_LAB_OT_color_pass_remove.bl_idname, icon="X")
-
-
-REFUSAL_ROW_SCALE = 0.7
-"""The refusal box's row height (of a normal row): the lines of one message, read together."""
-ICON_WIDTH = 20
-"""Pixels of a row (at UI scale 1) the refusal's first line gives its icon."""
-WRAP_WIDTH = 48
-"""Characters a line of the refusal has where no region says how wide it is (a script's draw)."""
-
-
-def draw_refusal(box, context, text):
-    """Why the last change was not applied: the message wrapped to the region's width, as tight rows."""
-    column = box.column(align=True)
-    column.scale_y = REFUSAL_ROW_SCALE
-    for index, line in enumerate(wrap(context, text, indent=ICON_WIDTH)):
-        column.label(text=line, icon="ERROR" if index == 0 else "BLANK1")
-
-
-def wrap(context, text, *, indent=0):
-    """text in lines that fit a row of the context's region (after indent pixels)."""
-    width = row_width(context)
-    if width is None:
-        return textwrap.wrap(text, WRAP_WIDTH) or [text]
-    width -= indent * _ui_scale(context)
-    characters = max(1, int(len(text) * width / max(text_width(context, text), 1.0)))
-    lines = textwrap.wrap(text, characters) or [text]
-    while characters > 1 and any(text_width(context, line) > width for line in lines):
-        characters -= 1
-        lines = textwrap.wrap(text, characters)
-    return lines
 
 
 class SHADING_LAB_PT_color_pass(bpy.types.Panel):

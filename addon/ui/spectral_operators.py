@@ -4,7 +4,9 @@ wired elsewhere: register the classes in CLASSES."""
 import bpy
 
 from .. import api
-from .words import report_error
+from ..maths import spectral
+from . import fitting
+from .words import operator_fields, report_error, users_words
 
 # colour-science 0.4.7's SDS_ILLUMINANTS keys, sorted (the enum cannot import colour-science
 # when the add-on registers; tests check this list against it).
@@ -42,6 +44,43 @@ SCALE_ITEMS = [
 ]
 
 
+TEMPERATURE_NOTE = ("Sets the light's Color from the spectrum. Blender's own Temperature toggle (Light "
+                    "properties) multiplies Color, then called Tint, by a blackbody's color, so OK turns "
+                    "Temperature off: the light renders this color.")
+"""How the dialog relates to Blender's Temperature (4.5, 5.0, 5.2: a Cycles render of a light with
+both is Color x temperature_color, channel by channel; Shading Lab's materials do the same)."""
+DIALOG_WIDTH = 360
+"""The dialog's width in pixels at UI scale 1 (Blender's default is 300)."""
+CSV_ALIASES = {"spd_csv": "filepath"}
+"""The API keyword the dialog's CSV File field sets."""
+
+
+def _spectrum(properties) -> dict:
+    """The API keywords of the spectrum the dialog's fields choose."""
+    return {
+        "ILLUMINANT": {"illuminant": properties.illuminant},
+        "TEMPERATURE": {"temperature": properties.temperature},
+        "CSV": {"spd_csv": bpy.path.abspath(properties.filepath) if properties.filepath else ""},
+    }[properties.source]
+
+
+def preview(properties):
+    """(the color the dialog's fields give, None) or (None, why not): the function the operator
+    sets the light with, on the fields' current values."""
+    try:
+        return spectral.light_color(scale=properties.scale, **_spectrum(properties)), None
+    except ValueError as error:
+        return None, error
+
+
+def _get_preview(properties):
+    return preview(properties)[0] or (0.0, 0.0, 0.0)
+
+
+def _dialog_row_width(context):
+    return (DIALOG_WIDTH - fitting.PANEL_PADDING) * fitting.ui_scale(context)
+
+
 def _editable_light(obj) -> bool:
     return (obj is not None and obj.type == "LIGHT" and obj.library is None and obj.data is not None
             and obj.data.library is None)
@@ -63,6 +102,8 @@ class SHADING_LAB_OT_light_color_from_spectrum(bpy.types.Operator):
     filepath: bpy.props.StringProperty(name="CSV File", description="Two columns: wavelength (nm), value",
                                        subtype="FILE_PATH")
     scale: bpy.props.EnumProperty(name="Scale", items=SCALE_ITEMS, default="MAX")
+    preview: bpy.props.FloatVectorProperty(name="Preview", description="The light color these settings give",
+                                           subtype="COLOR", size=3, get=_get_preview, options={"SKIP_SAVE"})
 
     @classmethod
     def poll(cls, context):
@@ -72,7 +113,7 @@ class SHADING_LAB_OT_light_color_from_spectrum(bpy.types.Operator):
         return True
 
     def invoke(self, context, _event):
-        return context.window_manager.invoke_props_dialog(self)
+        return context.window_manager.invoke_props_dialog(self, width=DIALOG_WIDTH)
 
     def draw(self, context):
         layout = self.layout
@@ -85,17 +126,19 @@ class SHADING_LAB_OT_light_color_from_spectrum(bpy.types.Operator):
         else:
             layout.prop(self, "filepath")
         layout.prop(self, "scale")
+        _rgb, error = preview(self)
+        if error is None:
+            layout.prop(self, "preview")
+        else:
+            fitting.draw_refusal(layout.box(), context, users_words(error, operator_fields(self, CSV_ALIASES)),
+                                 width=_dialog_row_width(context))
+        fitting.draw_wrapped(layout, context, TEMPERATURE_NOTE, width=_dialog_row_width(context))
 
     def execute(self, context):
-        source = {
-            "ILLUMINANT": {"illuminant": self.illuminant},
-            "TEMPERATURE": {"temperature": self.temperature},
-            "CSV": {"spd_csv": bpy.path.abspath(self.filepath) if self.filepath else ""},
-        }[self.source]
         try:
-            rgb = api.light_color_from_spectrum(context.active_object, scale=self.scale, **source)
+            rgb = api.light_color_from_spectrum(context.active_object, scale=self.scale, **_spectrum(self))
         except ValueError as error:
-            return report_error(self, error, aliases={"spd_csv": "filepath"})
+            return report_error(self, error, aliases=CSV_ALIASES)
         self.report({"INFO"}, "Light color set to ({:.4f}, {:.4f}, {:.4f})".format(*rgb))
         return {"FINISHED"}
 
