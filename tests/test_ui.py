@@ -201,6 +201,25 @@ def test_material_operators_poll_and_execute(api, scene):
     assert not materials.is_converted(user) and materials.group_node(user) is None
 
 
+def test_new_from_a_material_puts_a_converted_copy_in_the_slot_and_leaves_the_original(api, scene):
+    material, sphere, user, cube, point, sun = demo(api, scene)
+    tree = compat.material_node_tree(user)
+    tree.nodes["Principled BSDF"].inputs["Base Color"].default_value = (0.8, 0.1, 0.05, 1.0)
+    before = helpers.dump_tree(tree)
+    ops = bpy.ops.shading_lab
+    assert run(ops.material_new_from, object=cube, active_object=cube)[1] == {"FINISHED"}
+    copy = cube.active_material
+    assert copy is not user and copy.name == "User Blinn-Phong"
+    node = materials.group_node(copy)
+    assert tuple(node.inputs["Diffuse"].default_value) == pytest.approx((0.8, 0.1, 0.05, 1.0))
+    assert helpers.dump_tree(user.node_tree) == before and materials.group_node(user) is None
+    assert run(ops.material_new_from, object=cube, active_object=cube)[0] is False  # now Blinn-Phong
+    assert run(ops.material_new, object=cube, active_object=cube)[1] == {"FINISHED"}  # New still makes a fresh one
+    assert cube.active_material not in (copy, user)
+    log = draw(panels.SHADING_LAB_PT_material, context_for(scene, obj=sphere, material=user))
+    assert ("operator", "shading_lab.material_new_from", "New from User") in log
+
+
 def test_presets_apply_add_and_remove(api, scene, tmp_path):
     material, sphere, *_ = demo(api, scene)
     node = materials.group_node(material)

@@ -122,6 +122,7 @@ PLASTIC = os.path.join(operators.PRESETS_ROOT, "presets", operators.PRESET_SUBDI
 CASES = [  # (operator path, properties, active object)
     ("material_convert", {}, "Cube"),
     ("material_new", {}, "Cube"),
+    ("material_new_from", {}, "Cube"),
     ("material_preset_apply", {"filepath": PLASTIC}, "Sphere"),
     ("light_classic_settings", {"intensity": 3.0, "linear": 0.5}, "Point"),
     ("light_select", {"name": "Point"}, "Cube"),

@@ -46,6 +46,37 @@ def _linked(datablock) -> bool:
     return datablock is not None and datablock.library is not None
 
 
+def _poll_object_with_materials(cls, context):
+    obj = context.object
+    if obj is None:
+        cls.poll_message_set("No active object")
+        return False
+    if _linked(obj) or _linked(getattr(obj, "data", None)):
+        cls.poll_message_set(f"Object {obj.name!r} or its data is linked from a library")
+        return False
+    if not hasattr(obj.data, "materials"):
+        cls.poll_message_set(f"Object {obj.name!r} ({obj.type.title()}) cannot have materials")
+        return False
+    return True
+
+
+def _preference_values(context) -> dict:
+    """{group input: value} of the preferences' material defaults (ValueError if one is not valid)."""
+    try:
+        return material_params.socket_values(**preferences.material_keywords(context))
+    except ValueError as error:
+        raise ValueError(f"The add-on preferences are not valid: {error}") from None
+
+
+def _convert(operator, material, context, done):
+    """Convert material (the preferences fill what it does not have); report done and what was
+    not carried (a warning then)."""
+    not_carried = []
+    materials.convert(material, context.scene, {}, fallback=_preference_values(context), report=not_carried)
+    carried = f"; not carried: {', '.join(not_carried)}" if not_carried else ""
+    operator.report({"WARNING"} if not_carried else {"INFO"}, done + carried)
+
+
 def _poll_editable_material(cls, context, *, converted=None, blinn_phong=None):
     material = active_material(context)
     if material is None:
@@ -74,24 +105,14 @@ class SHADING_LAB_OT_material_new(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        obj = context.object
-        if obj is None:
-            cls.poll_message_set("No active object")
-            return False
-        if _linked(obj) or _linked(getattr(obj, "data", None)):
-            cls.poll_message_set(f"Object {obj.name!r} or its data is linked from a library")
-            return False
-        if not hasattr(obj.data, "materials"):
-            cls.poll_message_set(f"Object {obj.name!r} ({obj.type.title()}) cannot have materials")
-            return False
-        return True
+        return _poll_object_with_materials(cls, context)
 
     def execute(self, context):
         obj = context.object
         try:
-            values = material_params.socket_values(**preferences.material_keywords(context))
+            values = _preference_values(context)
         except ValueError as error:
-            return report_error(self, f"The add-on preferences are not valid: {error}")
+            return report_error(self, error)
         material = materials.new_material("Blinn-Phong", context.scene, values)
         if obj.material_slots and obj.active_material_index < len(obj.material_slots):
             obj.material_slots[obj.active_material_index].material = material
@@ -114,17 +135,48 @@ class SHADING_LAB_OT_material_convert(bpy.types.Operator):
         return _poll_editable_material(cls, context, blinn_phong=False)
 
     def execute(self, context):
-        material = active_material(context)
         try:
-            values = material_params.socket_values(**preferences.material_keywords(context))
-            not_carried = []
-            materials.convert(material, context.scene, {}, fallback=values, report=not_carried)
+            material = active_material(context)
+            _convert(self, material, context, f"Converted {material.name!r}; its original nodes are in the frame "
+                                              f"{materials.FRAME_LABEL!r}")
         except ValueError as error:
             return report_error(self, error)
-        carried = f"; not carried: {', '.join(not_carried)}" if not_carried else ""
-        self.report({"WARNING"} if not_carried else {"INFO"},
-                    f"Converted {material.name!r}; its original nodes are in the frame "
-                    f"{materials.FRAME_LABEL!r}{carried}")
+        return {"FINISHED"}
+
+
+class SHADING_LAB_OT_material_new_from(bpy.types.Operator):
+    """Make a Blinn-Phong copy of the material in the active slot, carrying its colors, textures, normal map, roughness and emission over as Convert does, and put the copy in the slot; the original material is not changed"""  # noqa: E501
+
+    bl_idname = "shading_lab.material_new_from"
+    bl_label = "New Blinn-Phong from Material"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        if not _poll_object_with_materials(cls, context):
+            return False
+        obj = context.object
+        material = obj.active_material
+        if material is None:
+            cls.poll_message_set(f"Object {obj.name!r} has no material in its active slot")
+            return False
+        if materials.group_node(material) is not None:
+            cls.poll_message_set(f"Material {material.name!r} is already Blinn-Phong")
+            return False
+        return True
+
+    def execute(self, context):
+        obj = context.object
+        original = obj.active_material
+        copy = original.copy()
+        copy.name = f"{original.name} Blinn-Phong"
+        try:
+            _convert(self, copy, context, f"Added material {copy.name!r}, a Blinn-Phong copy of {original.name!r} "
+                                          "(which is not changed)")
+        except ValueError as error:
+            bpy.data.materials.remove(copy)
+            return report_error(self, error)
+        obj.active_material = copy
         return {"FINISHED"}
 
 
@@ -438,6 +490,7 @@ class SHADING_LAB_OT_node_group_add(bpy.types.Operator):
 CLASSES = (
     SHADING_LAB_OT_material_new,
     SHADING_LAB_OT_material_convert,
+    SHADING_LAB_OT_material_new_from,
     SHADING_LAB_OT_material_restore,
     SHADING_LAB_OT_material_preset_apply,
     SHADING_LAB_MT_material_presets,

@@ -13,6 +13,7 @@ from ..params import material as material_params
 from .operators import (SHADING_LAB_MT_material_presets, SHADING_LAB_OT_color_pass_add,
                         SHADING_LAB_OT_color_pass_remove, SHADING_LAB_OT_light_classic_settings,
                         SHADING_LAB_OT_light_select, SHADING_LAB_OT_material_convert, SHADING_LAB_OT_material_new,
+                        SHADING_LAB_OT_material_new_from,
                         SHADING_LAB_OT_material_preset_add, SHADING_LAB_OT_material_restore, active_material)
 from .spectral_operators import SHADING_LAB_OT_light_color_from_spectrum
 from ...node_groups import blinn_phong as bp_spec
@@ -107,6 +108,8 @@ class SHADING_LAB_PT_material(bpy.types.Panel):
             column = layout.column()
             column.operator(SHADING_LAB_OT_material_new.bl_idname, icon="ADD")
             if material is not None:
+                column.operator(SHADING_LAB_OT_material_new_from.bl_idname, text=f"New from {material.name}",
+                                icon="DUPLICATE")
                 column.operator(SHADING_LAB_OT_material_convert.bl_idname, icon="SHADING_RENDERED")
                 column.label(text="Convert keeps the material's nodes: Switch Back restores them", icon="INFO")
             return
