@@ -21,18 +21,20 @@ compat = extension_module("addon.compat")
 properties = extension_module("addon.ui.properties")
 preferences = extension_module("addon.ui.preferences")
 viewport_ui = extension_module("addon.ui.viewport_ui")
+fitting = extension_module("addon.ui.fitting")
 
 
 class CheckingLayout:
     """Stands in for UILayout: records what is drawn and fails on anything that does not exist."""
 
-    def __init__(self, log=None):
+    def __init__(self, log=None, props=None):
         self.log = [] if log is None else log
+        self.props = [] if props is None else props  # (data, path, text) of each prop drawn
         self.use_property_split = self.use_property_decorate = self.active = self.enabled = True
         self.operator_context = "INVOKE_DEFAULT"
 
     def _child(self, *_args, **_keywords):
-        return CheckingLayout(self.log)
+        return CheckingLayout(self.log, self.props)
 
     row = column = split = box = column_flow = grid_flow = _child
 
@@ -43,6 +45,7 @@ class CheckingLayout:
             assert path in data.bl_rna.properties, f"{data!r} has no property {path!r}"
             getattr(data, path)
         self.log.append(("prop", path, keywords.get("text")))
+        self.props.append((data, path, keywords.get("text")))
 
     def operator(self, idname, **keywords):
         module, name = idname.split(".")
@@ -69,9 +72,10 @@ class _Properties:
         assert name in self._names, f"the operator has no property {name!r}"
 
 
-def context_for(scene, *, obj=None, material=None, light=None, space=None):
+def context_for(scene, *, obj=None, material=None, light=None, space=None, region=None):
     return types.SimpleNamespace(scene=scene, object=obj, material=material, light=light, space_data=space,
-                                 preferences=bpy.context.preferences, view_layer=bpy.context.view_layer)
+                                 region=region, preferences=bpy.context.preferences,
+                                 view_layer=bpy.context.view_layer)
 
 
 def draw(panel_class, context):
@@ -143,6 +147,60 @@ def test_color_pass_panels_draw_every_setting_and_the_compositor_sidebar(api, sc
                          "severity", "method", "use_compare", "compare"}
     shader_space = types.SimpleNamespace(type="NODE_EDITOR", tree_type="ShaderNodeTree")
     assert not panels.SHADING_LAB_PT_color_pass_compositor.poll(context_for(scene, space=shader_space))
+
+
+SIDEBAR_WIDTH = 220
+"""A sidebar's default width in pixels at UI scale 1 (Blender's UI_SIDEBAR_PANEL_WIDTH)."""
+PROPERTIES_WIDTH = 600
+"""A Properties editor as wide as the default layout's, enlarged (pixels)."""
+VALUE_WIDTH = 40
+"""Pixels a number button keeps for its value beside its label ("0.50", "10")."""
+SIDEBAR_PANELS = (panels.SHADING_LAB_PT_color_pass_compositor, viewport_ui.SHADING_LAB_PT_view3d_color_pass,
+                  viewport_ui.SHADING_LAB_PT_view3d_material)
+
+
+def drawn_texts(layout):
+    """(text, kind) of each label row ("label") and each property's own label ("number",
+    "checkbox", or "menu" for a menu or color, whose label is beside it) drawn."""
+    texts = [(entry[1], "label") for entry in layout.log if entry[0] == "label" and entry[1]]
+    for data, path, text in layout.props:
+        rna = data.bl_rna.properties[path]
+        if text != "":
+            kind = "menu" if rna.type == "ENUM" or getattr(rna, "is_array", False) else \
+                "checkbox" if rna.type == "BOOLEAN" else "number"
+            texts.append((rna.name if text is None else text, kind))
+    return texts
+
+
+@pytest.mark.parametrize("panel_class", SIDEBAR_PANELS, ids=lambda cls: cls.__name__)
+def test_a_sidebar_at_its_default_width_cuts_no_label(api, scene, panel_class):
+    """At a sidebar's default width no property split (its label column would cut labels): a
+    label fits its row, a number's label fits beside its value, a checkbox's beside the box,
+    and no menu or color has its label beside it; in a wide Properties editor the split, each
+    label in its column."""
+    material, sphere, *_ = demo(api, scene)
+    helpers.standard_view(scene)
+    api.color_pass(scene, encoding="DIFFERENCE", deficiency="TRITAN", method="BRETTEL1997", compare=0.3)
+    settings = scene.shading_lab_pass_settings
+    settings.method = "VIENOT1999"  # refused: the box says why
+    space = types.SimpleNamespace(type="NODE_EDITOR", tree_type="CompositorNodeTree")
+    for width, split in ((SIDEBAR_WIDTH, False), (PROPERTIES_WIDTH, True)):
+        context = context_for(scene, obj=sphere, material=material, space=space,
+                              region=types.SimpleNamespace(width=width))
+        panel = types.SimpleNamespace(layout=CheckingLayout())
+        panel_class.draw(panel, context)
+        assert panel.layout.use_property_split == split
+        row = fitting.row_width(context)
+        room = {"label": row, "number": row - VALUE_WIDTH, "checkbox": row - fitting.ICON_WIDTH,
+                "menu": fitting.SPLIT_LABEL_SHARE * row if split else 0}
+        if split:
+            room["number"] = room["checkbox"] = room["menu"]
+        texts = drawn_texts(panel.layout)
+        for text, kind in texts:
+            icon = fitting.ICON_WIDTH if text.startswith("Not applied") else 0
+            assert fitting.text_width(context, text) + icon <= room[kind], (width, kind, text)
+        if panel_class is not viewport_ui.SHADING_LAB_PT_view3d_material:
+            assert refusal_text(panel.layout.log).startswith("Not applied: Method Viénot 1999 does not model")
 
 
 def refusal_text(log):
