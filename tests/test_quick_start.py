@@ -88,14 +88,43 @@ def test_the_lights_list_names_every_light_that_shades_the_material_and_a_click_
     buttons = [entry for entry in log if entry[:2] == ("operator", "shading_lab.light_select")]
     assert [text for _kind, _idname, text, _values in buttons] == ["Hidden Spot", "Point", "Sun"]
     point_row = [(entry[2], entry[1]) for entry in log if entry[0] == "prop" and entry[3] == bpy.data.lights["Point"]]
-    assert point_row == [("I", '["shading_lab_intensity"]'), ("k0", '["shading_lab_constant"]'),
+    assert point_row == [("", "color"), ("I", '["shading_lab_intensity"]'), ("k0", '["shading_lab_constant"]'),
                          ("k1", '["shading_lab_linear"]'), ("k2", '["shading_lab_quadratic"]')]
     sun_row = [entry[2] for entry in log if entry[0] == "prop" and entry[3] == bpy.data.lights["Sun"]]
-    assert sun_row == ["I"], "a sun has no attenuation"
+    assert sun_row == ["", "I"], "a sun has no attenuation"
     for _kind, _idname, text, values in buttons:  # click each name, as the button would run
         assert bpy.ops.shading_lab.light_select(**values) == {"FINISHED"}
         assert bpy.context.view_layer.objects.active == bpy.data.objects[text]
         assert [obj.name for obj in bpy.context.view_layer.objects.selected] == [text]
+
+
+class AligningLayout(RecordingLayout):
+    """A RecordingLayout whose entries also say how their row aligns and whether they are embossed."""
+
+    def _child(self, *_args, **_keywords):
+        return AligningLayout(self.log)
+
+    row = column = split = box = column_flow = grid_flow = _child
+
+    def prop(self, data, path, **keywords):
+        super().prop(data, path, **keywords)
+        self.log[-1] = (*self.log[-1], getattr(self, "alignment", "EXPAND"), keywords.get("emboss", True))
+
+    def operator(self, idname, **keywords):
+        button = super().operator(idname, **keywords)
+        self.log[-1] = (*self.log[-1], getattr(self, "alignment", "EXPAND"), keywords.get("emboss", True))
+        return button
+
+
+def test_the_lights_list_shows_each_lights_color_and_its_name_left_aligned(lit):
+    material, sphere = lit
+    panel = type("Panel", (), {"layout": AligningLayout()})()
+    panels.SHADING_LAB_PT_material_lights.draw(panel, context_for(bpy.context.scene, obj=sphere, material=material))
+    log = panel.layout.log
+    swatches = [(entry[3].name, entry[2], entry[5]) for entry in log if entry[:2] == ("prop", "color")]
+    assert swatches == [("Hidden Spot", "", False), ("Point", "", False), ("Sun", "", False)]
+    names = [(entry[2], entry[4], entry[5]) for entry in log if entry[:2] == ("operator", "shading_lab.light_select")]
+    assert names == [(name, "LEFT", False) for name in ("Hidden Spot", "Point", "Sun")]
 
 
 def test_presets_menu_with_plus_and_minus(lit):
