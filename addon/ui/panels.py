@@ -35,6 +35,8 @@ panel with the tab's other header-less ones (the slot list, the render engine), 
 panel with a header (bl_order cannot: it is >= 0 and Blender's own panels are 0). Such a panel
 draws its own title; its subpanels keep their headers."""
 LIGHT_ICONS = {"POINT": "LIGHT_POINT", "SUN": "LIGHT_SUN", "SPOT": "LIGHT_SPOT", "AREA": "LIGHT_AREA"}
+
+
 def blinn_phong_node(context):
     material = active_material(context)
     return materials.group_node(material) if material is not None else None
