@@ -382,8 +382,9 @@ def dialog_lines(fields):
 
 
 TEMPERATURE_TINT = (1.0, 0.5, 0.25)
-RENDER_TOLERANCE = 1e-5
-"""Relative: Cycles renders in float32 (the measured ratios differ from the product by < 1e-6)."""
+RENDER_TOLERANCE = 1e-6
+"""Relative: Cycles renders in float32 (measured on 4.5.17 and 5.0.1: the ratios differ from the
+product by 1.1e-7, a float32 rounding)."""
 
 
 def test_blenders_temperature_multiplies_the_light_color(scene):
