@@ -149,8 +149,9 @@ def test_color_pass_panels_draw_every_setting_and_the_compositor_sidebar(api, sc
     assert not panels.SHADING_LAB_PT_color_pass_compositor.poll(context_for(scene, space=shader_space))
 
 
-SIDEBAR_WIDTH = 220
-"""A sidebar's default width in pixels at UI scale 1 (Blender's UI_SIDEBAR_PANEL_WIDTH)."""
+SIDEBAR_WIDTHS = (220, 291)
+"""A sidebar's width in pixels at UI scale 1: Blender's UI_SIDEBAR_PANEL_WIDTH, and the 3D view
+sidebar's region as measured in 5.2.2's GUI (its tabs included)."""
 PROPERTIES_WIDTH = 600
 """A Properties editor as wide as the default layout's, enlarged (pixels)."""
 VALUE_WIDTH = 40
@@ -184,7 +185,7 @@ def test_a_sidebar_at_its_default_width_cuts_no_label(api, scene, panel_class):
     settings = scene.shading_lab_pass_settings
     settings.method = "VIENOT1999"  # refused: the box says why
     space = types.SimpleNamespace(type="NODE_EDITOR", tree_type="CompositorNodeTree")
-    for width, split in ((SIDEBAR_WIDTH, False), (PROPERTIES_WIDTH, True)):
+    for width, split in [(width, False) for width in SIDEBAR_WIDTHS] + [(PROPERTIES_WIDTH, True)]:
         context = context_for(scene, obj=sphere, material=material, space=space,
                               region=types.SimpleNamespace(width=width))
         panel = types.SimpleNamespace(layout=CheckingLayout())
@@ -192,7 +193,7 @@ def test_a_sidebar_at_its_default_width_cuts_no_label(api, scene, panel_class):
         assert panel.layout.use_property_split == split
         row = fitting.row_width(context)
         room = {"label": row, "number": row - VALUE_WIDTH, "checkbox": row - fitting.ICON_WIDTH,
-                "menu": fitting.SPLIT_LABEL_SHARE * row if split else 0}
+                "menu": fitting.split_label_width(context, row) if split else 0}
         if split:
             room["number"] = room["checkbox"] = room["menu"]
         texts = drawn_texts(panel.layout)

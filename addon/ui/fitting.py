@@ -7,10 +7,15 @@ import textwrap
 import blf
 
 SPLIT_LABEL_SHARE = 0.4
-"""The share of a row a property split gives its label (Blender's UI_ITEM_PROP_SEP_DIVIDE)."""
-PANEL_PADDING = 40
-"""Pixels of a region's width (at UI scale 1) a panel's row does not get: the panel's margins,
-its box and the region's scroll bar (Blender's default sidebar is 220 px wide)."""
+"""The share of a row a property split gives its label (Blender's UI_ITEM_PROP_SEP_DIVIDE), after
+the decorator column."""
+DECORATOR_WIDTH = 20
+LABEL_PADDING = 6
+"""Pixels (at UI scale 1) of a split row's decorator column and of its label's own margin."""
+PANEL_PADDING = 55
+"""Pixels of a region's width (at UI scale 1) a panel's row does not get: the sidebar's tabs,
+the panel's margins and the scroll bar (measured on 5.2.2's 3D view sidebar: a 291 px region
+has 236 px rows, whose split labels show 80 px of text)."""
 WIDGET_POINTS = 11
 """The size of Blender's widget font at UI scale 1 (its default style's widget.points)."""
 
@@ -31,10 +36,17 @@ def row_width(context) -> float | None:
     return None if region is None else region.width - PANEL_PADDING * ui_scale(context)
 
 
+def split_label_width(context, row) -> float:
+    """The pixels of text a property split's label shows in a row of row pixels."""
+    scale = ui_scale(context)
+    return SPLIT_LABEL_SHARE * (row - DECORATOR_WIDTH * scale) - LABEL_PADDING * scale
+
+
 def is_narrow(context, labels) -> bool:
     """Whether a property split would cut one of these labels in the context's region."""
     width = row_width(context)
-    return width is not None and max(text_width(context, label) for label in labels) > SPLIT_LABEL_SHARE * width
+    return width is not None and max(text_width(context, label) for label in labels) > split_label_width(context,
+                                                                                                         width)
 
 
 def field(layout, data, name, *, narrow, text=None, **keywords):
