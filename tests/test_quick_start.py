@@ -122,7 +122,7 @@ def test_the_lights_list_shows_each_lights_color_and_its_name_left_aligned(lit):
     panels.SHADING_LAB_PT_material_lights.draw(panel, context_for(bpy.context.scene, obj=sphere, material=material))
     log = panel.layout.log
     swatches = [(entry[3].name, entry[2], entry[5]) for entry in log if entry[:2] == ("prop", "color")]
-    assert swatches == [("Hidden Spot", "", False), ("Point", "", False), ("Sun", "", False)]
+    assert swatches == [("Hidden Spot", "", True), ("Point", "", True), ("Sun", "", True)]
     names = [(entry[2], entry[4], entry[5]) for entry in log if entry[:2] == ("operator", "shading_lab.light_select")]
     assert names == [(name, "LEFT", False) for name in ("Hidden Spot", "Point", "Sun")]
 

@@ -34,6 +34,8 @@ TOP_OF_TAB = {"HIDE_HEADER"}
 panel with the tab's other header-less ones (the slot list, the render engine), before every
 panel with a header (bl_order cannot: it is >= 0 and Blender's own panels are 0). Such a panel
 draws its own title; its subpanels keep their headers."""
+LIGHT_SWATCH_UNITS = 1.5
+"""The width of a light's color swatch in the Lights list (in UI units)."""
 LIGHT_ICONS = {"POINT": "LIGHT_POINT", "SUN": "LIGHT_SUN", "SPOT": "LIGHT_SPOT", "AREA": "LIGHT_AREA"}
 
 
@@ -199,16 +201,15 @@ class SHADING_LAB_PT_material_lights(_MaterialSubpanel, bpy.types.Panel):
             layout.label(text="Physical units: the lights' Power (W) is used", icon="INFO")
         for obj in found:
             column = layout.column(align=True)
-            row = column.row(align=True)
+            row = column.row()
+            row.alignment = "LEFT"  # the swatch and the name at their own width, from the left
             swatch = row.row()
-            swatch.ui_units_x = 1.2
-            swatch.prop(obj.data, "color", text="", emboss=False)
-            name = row.row()
-            name.alignment = "LEFT"
-            name.operator(SHADING_LAB_OT_light_select.bl_idname, text=obj.name,
-                          icon=LIGHT_ICONS.get(obj.data.type, "LIGHT"), emboss=False).name = obj.name
+            swatch.ui_units_x = LIGHT_SWATCH_UNITS
+            swatch.prop(obj.data, "color", text="")
+            row.operator(SHADING_LAB_OT_light_select.bl_idname, text=obj.name,
+                         icon=LIGHT_ICONS.get(obj.data.type, "LIGHT"), emboss=False).name = obj.name
             if physical:
-                row.prop(obj.data, "energy", text="Power")
+                column.prop(obj.data, "energy", text="Power")
             else:
                 draw_classic_light(column, obj.data, compact=True)
 
