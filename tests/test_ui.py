@@ -23,18 +23,20 @@ preferences = extension_module("addon.ui.preferences")
 viewport_ui = extension_module("addon.ui.viewport_ui")
 lecture_ui = extension_module("addon.ui.lecture_ui")
 lecture = extension_module("addon.scene.lecture")
+fitting = extension_module("addon.ui.fitting")
 
 
 class CheckingLayout:
     """Stands in for UILayout: records what is drawn and fails on anything that does not exist."""
 
-    def __init__(self, log=None):
+    def __init__(self, log=None, props=None):
         self.log = [] if log is None else log
+        self.props = [] if props is None else props  # (data, path, text) of each prop drawn
         self.use_property_split = self.use_property_decorate = self.active = self.enabled = True
         self.operator_context = "INVOKE_DEFAULT"
 
     def _child(self, *_args, **_keywords):
-        return CheckingLayout(self.log)
+        return CheckingLayout(self.log, self.props)
 
     row = column = split = box = column_flow = grid_flow = _child
 
@@ -45,6 +47,7 @@ class CheckingLayout:
             assert path in data.bl_rna.properties, f"{data!r} has no property {path!r}"
             getattr(data, path)
         self.log.append(("prop", path, keywords.get("text")))
+        self.props.append((data, path, keywords.get("text")))
 
     def operator(self, idname, **keywords):
         module, name = idname.split(".")
@@ -78,10 +81,10 @@ class _Properties:
 SIDEBAR_WIDTH = 300  # pixels, about the 3D view sidebar's default width at UI scale 1
 
 
-def context_for(scene, *, obj=None, material=None, light=None, space=None):
+def context_for(scene, *, obj=None, material=None, light=None, space=None, region=None):
     return types.SimpleNamespace(scene=scene, object=obj, material=material, light=light, space_data=space,
-                                 preferences=bpy.context.preferences, view_layer=bpy.context.view_layer,
-                                 region=types.SimpleNamespace(width=SIDEBAR_WIDTH))
+                                 region=region, preferences=bpy.context.preferences,
+                                 view_layer=bpy.context.view_layer)
 
 
 def draw(panel_class, context):
@@ -146,11 +149,13 @@ def test_the_lecture_panel_offers_the_command_and_shows_a_lecture_scenes_note(ap
     log = draw(lecture_ui.SHADING_LAB_PT_view3d_lecture, context_for(scene))
     assert log == [("operator", "shading_lab.lecture_scenes", None)]  # a user's scene: no note
     (made,) = api.lecture_scenes(["phong"])
-    log = draw(lecture_ui.SHADING_LAB_PT_view3d_lecture, context_for(made))
+    sidebar = context_for(made, region=types.SimpleNamespace(width=SIDEBAR_WIDTH))
+    log = draw(lecture_ui.SHADING_LAB_PT_view3d_lecture, sidebar)
     lines = [entry[1] for entry in log[1:]]
     assert log[0] == ("operator", "shading_lab.lecture_scenes", None) and len(lines) > 1
     assert " ".join(lines) == made[lecture.NOTE]  # the whole note, wrapped to the sidebar
-    assert all(len(line) * lecture_ui.LABEL_CHARACTER_PIXELS <= SIDEBAR_WIDTH for line in lines)
+    room = fitting.row_width(sidebar) - lecture_ui.NOTE_INDENT * fitting.ui_scale(sidebar)
+    assert all(fitting.text_width(sidebar, line) <= room for line in lines)
 
 
 def test_color_pass_panels_draw_every_setting_and_the_compositor_sidebar(api, scene):
@@ -165,6 +170,68 @@ def test_color_pass_panels_draw_every_setting_and_the_compositor_sidebar(api, sc
                          "severity", "method", "use_compare", "compare", "split_labels"}
     shader_space = types.SimpleNamespace(type="NODE_EDITOR", tree_type="ShaderNodeTree")
     assert not panels.SHADING_LAB_PT_color_pass_compositor.poll(context_for(scene, space=shader_space))
+
+
+SIDEBAR_WIDTHS = (220, 291)
+"""A sidebar's width in pixels at UI scale 1: Blender's UI_SIDEBAR_PANEL_WIDTH, and the 3D view
+sidebar's region as measured in 5.2.2's GUI (its tabs included)."""
+PROPERTIES_WIDTH = 600
+"""A Properties editor as wide as the default layout's, enlarged (pixels)."""
+VALUE_WIDTH = 40
+"""Pixels a number button keeps for its value beside its label ("0.50", "10")."""
+SIDEBAR_PANELS = (panels.SHADING_LAB_PT_color_pass_compositor, viewport_ui.SHADING_LAB_PT_view3d_color_pass,
+                  viewport_ui.SHADING_LAB_PT_view3d_material)
+
+
+def drawn_texts(layout):
+    """(text, kind) of each label row ("label") and each property's own label ("number",
+    "checkbox", or "menu" for a menu or color, whose label is beside it) drawn."""
+    texts = [(entry[1], "label") for entry in layout.log if entry[0] == "label" and entry[1]]
+    for data, path, text in layout.props:
+        rna = data.bl_rna.properties[path]
+        if text != "":
+            kind = "menu" if rna.type == "ENUM" or getattr(rna, "is_array", False) else \
+                "checkbox" if rna.type == "BOOLEAN" else "number"
+            texts.append((rna.name if text is None else text, kind))
+    return texts
+
+
+@pytest.mark.parametrize("panel_class", SIDEBAR_PANELS, ids=lambda cls: cls.__name__)
+def test_a_sidebar_at_its_default_width_cuts_no_label(api, scene, panel_class):
+    """At a sidebar's default width no property split (its label column would cut labels): a
+    label fits its row, a number's label fits beside its value, a checkbox's beside the box,
+    and no menu or color has its label beside it; in a wide Properties editor the split, each
+    label in its column."""
+    material, sphere, *_ = demo(api, scene)
+    helpers.standard_view(scene)
+    api.color_pass(scene, encoding="DIFFERENCE", deficiency="TRITAN", method="BRETTEL1997", compare=0.3)
+    settings = scene.shading_lab_pass_settings
+    settings.method = "VIENOT1999"  # refused: the box says why
+    space = types.SimpleNamespace(type="NODE_EDITOR", tree_type="CompositorNodeTree")
+    for width, split in [(width, False) for width in SIDEBAR_WIDTHS] + [(PROPERTIES_WIDTH, True)]:
+        context = context_for(scene, obj=sphere, material=material, space=space,
+                              region=types.SimpleNamespace(width=width))
+        panel = types.SimpleNamespace(layout=CheckingLayout())
+        panel_class.draw(panel, context)
+        assert panel.layout.use_property_split == split
+        row = fitting.row_width(context)
+        room = {"label": row, "number": row - VALUE_WIDTH, "checkbox": row - fitting.ICON_WIDTH,
+                "menu": fitting.split_label_width(context, row) if split else 0}
+        if split:
+            room["number"] = room["checkbox"] = room["menu"]
+        texts = drawn_texts(panel.layout)
+        for text, kind in texts:
+            icon = fitting.ICON_WIDTH if text.startswith("Not applied") else 0
+            assert fitting.text_width(context, text) + icon <= room[kind], (width, kind, text)
+        if panel_class is not viewport_ui.SHADING_LAB_PT_view3d_material:
+            assert refusal_text(panel.layout.log).startswith("Not applied: Method Viénot 1999 does not model")
+
+
+def refusal_text(log):
+    """The refusal box's lines (the labels from "Not applied" to the Remove button), joined."""
+    labels = [entry[1] for entry in log if entry[0] == "label"]
+    start = next(index for index, text in enumerate(labels) if text.startswith("Not applied"))
+    return " ".join(labels[start:])
 
 
 def test_color_pass_properties_read_and_write_the_pass_record(api, scene):
@@ -187,7 +254,8 @@ def test_color_pass_properties_read_and_write_the_pass_record(api, scene):
     assert settings.method == "AUTO"
     assert "VIENOT1999" in properties.LAST_ERROR[scene.name_full]
     log = draw(panels.SHADING_LAB_PT_color_pass, context_for(scene))
-    assert ("label", "Not applied:") in log
+    assert refusal_text(log) == ("Not applied: Method Viénot 1999 does not model Deficiency Tritanopia (it models Protanopia, "
+                       "Deuteranopia); use Method Brettel 1997, Machado 2009 or Automatic")
     settings.method = "BRETTEL1997"
     assert scene.name_full not in properties.LAST_ERROR
 
@@ -213,6 +281,25 @@ def test_material_operators_poll_and_execute(api, scene):
     assert materials.is_converted(user)
     assert run(ops.material_restore, object=cube, active_object=cube)[1] == {"FINISHED"}
     assert not materials.is_converted(user) and materials.group_node(user) is None
+
+
+def test_new_from_a_material_puts_a_converted_copy_in_the_slot_and_leaves_the_original(api, scene):
+    material, sphere, user, cube, point, sun = demo(api, scene)
+    tree = compat.material_node_tree(user)
+    tree.nodes["Principled BSDF"].inputs["Base Color"].default_value = (0.8, 0.1, 0.05, 1.0)
+    before = helpers.dump_tree(tree)
+    ops = bpy.ops.shading_lab
+    assert run(ops.material_new_from, object=cube, active_object=cube)[1] == {"FINISHED"}
+    copy = cube.active_material
+    assert copy is not user and copy.name == "User Blinn-Phong"
+    node = materials.group_node(copy)
+    assert tuple(node.inputs["Diffuse"].default_value) == pytest.approx((0.8, 0.1, 0.05, 1.0))
+    assert helpers.dump_tree(user.node_tree) == before and materials.group_node(user) is None
+    assert run(ops.material_new_from, object=cube, active_object=cube)[0] is False  # now Blinn-Phong
+    assert run(ops.material_new, object=cube, active_object=cube)[1] == {"FINISHED"}  # New still makes a fresh one
+    assert cube.active_material not in (copy, user)
+    log = draw(panels.SHADING_LAB_PT_material, context_for(scene, obj=sphere, material=user))
+    assert ("operator", "shading_lab.material_new_from", "New from User") in log
 
 
 def test_presets_apply_add_and_remove(api, scene, tmp_path):

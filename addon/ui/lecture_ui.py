@@ -6,15 +6,14 @@ Why the Add menu and not File > New: every entry of File > New replaces the open
 template, while this command adds scenes to the open file and keeps everything in it, as the
 Add menu's entries add to the open scene."""
 
-import textwrap
-
 import bpy
 
 from ..scene import lecture
+from . import fitting
 from .viewport_ui import _SidebarPanel
 
-LABEL_CHARACTER_PIXELS = 7
-"""About one character of the sidebar's label font at UI scale 1, for wrapping the note."""
+NOTE_INDENT = 24
+"""Pixels (at UI scale 1) of a note line's icon, the room wrapping leaves before the text."""
 
 
 class SHADING_LAB_OT_lecture_scenes(bpy.types.Operator):
@@ -68,8 +67,7 @@ class SHADING_LAB_PT_view3d_lecture(_SidebarPanel, bpy.types.Panel):
         note = context.scene.get(lecture.NOTE)
         if isinstance(note, str):
             box = layout.box()
-            width = max(20, int(context.region.width / (LABEL_CHARACTER_PIXELS * context.preferences.view.ui_scale)))
-            for index, line in enumerate(textwrap.wrap(note, width)):
+            for index, line in enumerate(fitting.wrap(context, note, indent=NOTE_INDENT)):
                 box.label(text=line, icon="INFO" if index == 0 else "BLANK1")
 
 

@@ -11,6 +11,7 @@ from bpy.props import EnumProperty, FloatProperty, StringProperty
 
 from ..scene import color_pass, lights, materials, viewport
 from . import preferences
+from .words import report_error
 from ..maths import checks
 from ..params import material as material_params
 from ...node_groups import blinn_phong as bp_spec
@@ -45,6 +46,37 @@ def _linked(datablock) -> bool:
     return datablock is not None and datablock.library is not None
 
 
+def _poll_object_with_materials(cls, context):
+    obj = context.object
+    if obj is None:
+        cls.poll_message_set("No active object")
+        return False
+    if _linked(obj) or _linked(getattr(obj, "data", None)):
+        cls.poll_message_set(f"Object {obj.name!r} or its data is linked from a library")
+        return False
+    if not hasattr(obj.data, "materials"):
+        cls.poll_message_set(f"Object {obj.name!r} ({obj.type.title()}) cannot have materials")
+        return False
+    return True
+
+
+def _preference_values(context) -> dict:
+    """{group input: value} of the preferences' material defaults (ValueError if one is not valid)."""
+    try:
+        return material_params.socket_values(**preferences.material_keywords(context))
+    except ValueError as error:
+        raise ValueError(f"The add-on preferences are not valid: {error}") from None
+
+
+def _convert(operator, material, context, done):
+    """Convert material (the preferences fill what it does not have); report done and what was
+    not carried (a warning then)."""
+    not_carried = []
+    materials.convert(material, context.scene, {}, fallback=_preference_values(context), report=not_carried)
+    carried = f"; not carried: {', '.join(not_carried)}" if not_carried else ""
+    operator.report({"WARNING"} if not_carried else {"INFO"}, done + carried)
+
+
 def _poll_editable_material(cls, context, *, converted=None, blinn_phong=None):
     material = active_material(context)
     if material is None:
@@ -63,11 +95,6 @@ def _poll_editable_material(cls, context, *, converted=None, blinn_phong=None):
     return True
 
 
-def _report_error(operator, error):
-    operator.report({"ERROR"}, str(error))
-    return {"CANCELLED"}
-
-
 # -- materials ----------------------------------------------------------------------------------
 class SHADING_LAB_OT_material_new(bpy.types.Operator):
     """Add a new Blinn-Phong material to the active object (in its active slot, or a new slot)"""
@@ -78,24 +105,14 @@ class SHADING_LAB_OT_material_new(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        obj = context.object
-        if obj is None:
-            cls.poll_message_set("No active object")
-            return False
-        if _linked(obj) or _linked(getattr(obj, "data", None)):
-            cls.poll_message_set(f"Object {obj.name!r} or its data is linked from a library")
-            return False
-        if not hasattr(obj.data, "materials"):
-            cls.poll_message_set(f"Object {obj.name!r} ({obj.type.title()}) cannot have materials")
-            return False
-        return True
+        return _poll_object_with_materials(cls, context)
 
     def execute(self, context):
         obj = context.object
         try:
-            values = material_params.socket_values(**preferences.material_keywords(context))
+            values = _preference_values(context)
         except ValueError as error:
-            return _report_error(self, f"The add-on preferences are not valid: {error}")
+            return report_error(self, error)
         material = materials.new_material("Blinn-Phong", context.scene, values)
         if obj.material_slots and obj.active_material_index < len(obj.material_slots):
             obj.material_slots[obj.active_material_index].material = material
@@ -118,17 +135,48 @@ class SHADING_LAB_OT_material_convert(bpy.types.Operator):
         return _poll_editable_material(cls, context, blinn_phong=False)
 
     def execute(self, context):
-        material = active_material(context)
         try:
-            values = material_params.socket_values(**preferences.material_keywords(context))
-            not_carried = []
-            materials.convert(material, context.scene, {}, fallback=values, report=not_carried)
+            material = active_material(context)
+            _convert(self, material, context, f"Converted {material.name!r}; its original nodes are in the frame "
+                                              f"{materials.FRAME_LABEL!r}")
         except ValueError as error:
-            return _report_error(self, error)
-        carried = f"; not carried: {', '.join(not_carried)}" if not_carried else ""
-        self.report({"WARNING"} if not_carried else {"INFO"},
-                    f"Converted {material.name!r}; its original nodes are in the frame "
-                    f"{materials.FRAME_LABEL!r}{carried}")
+            return report_error(self, error)
+        return {"FINISHED"}
+
+
+class SHADING_LAB_OT_material_new_from(bpy.types.Operator):
+    """Make a Blinn-Phong copy of the material in the active slot, carrying its colors, textures, normal map, roughness and emission over as Convert does, and put the copy in the slot; the original material is not changed"""  # noqa: E501
+
+    bl_idname = "shading_lab.material_new_from"
+    bl_label = "New Blinn-Phong from Material"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        if not _poll_object_with_materials(cls, context):
+            return False
+        obj = context.object
+        material = obj.active_material
+        if material is None:
+            cls.poll_message_set(f"Object {obj.name!r} has no material in its active slot")
+            return False
+        if materials.group_node(material) is not None:
+            cls.poll_message_set(f"Material {material.name!r} is already Blinn-Phong")
+            return False
+        return True
+
+    def execute(self, context):
+        obj = context.object
+        original = obj.active_material
+        copy = original.copy()
+        copy.name = f"{original.name} Blinn-Phong"
+        try:
+            _convert(self, copy, context, f"Added material {copy.name!r}, a Blinn-Phong copy of {original.name!r} "
+                                          "(which is not changed)")
+        except ValueError as error:
+            bpy.data.materials.remove(copy)
+            return report_error(self, error)
+        obj.active_material = copy
         return {"FINISHED"}
 
 
@@ -148,7 +196,7 @@ class SHADING_LAB_OT_material_restore(bpy.types.Operator):
         try:
             materials.restore(material)
         except ValueError as error:
-            return _report_error(self, error)
+            return report_error(self, error)
         self.report({"INFO"}, f"Restored the original surface of {material.name!r}")
         return {"FINISHED"}
 
@@ -170,7 +218,7 @@ class SHADING_LAB_OT_material_preset_apply(bpy.types.Operator):
     def execute(self, context):
         name = bpy.path.display_name(os.path.basename(self.filepath), title_case=False)
         if not self.filepath.endswith(".py") or not os.path.isfile(self.filepath):
-            return _report_error(self, f"Preset file {self.filepath!r} does not exist or is not a .py preset")
+            return report_error(self, f"Preset file {self.filepath!r} does not exist or is not a .py preset")
         node = materials.group_node(active_material(context))
         before = {socket.name: _socket_value(socket) for socket in node.inputs if hasattr(socket, "default_value")}
         try:
@@ -178,7 +226,7 @@ class SHADING_LAB_OT_material_preset_apply(bpy.types.Operator):
         except Exception as error:  # a user's preset file may hold anything: report it, change nothing
             for socket_name, value in before.items():
                 node.inputs[socket_name].default_value = value
-            return _report_error(self, f"Preset {name!r} could not be applied: {type(error).__name__}: {error}")
+            return report_error(self, f"Preset {name!r} could not be applied: {type(error).__name__}: {error}")
         menu = getattr(bpy.types, self.menu_idname or SHADING_LAB_MT_material_presets.__name__, None)
         if menu is not None:
             menu.bl_label = name
@@ -258,7 +306,7 @@ class SHADING_LAB_OT_light_classic_settings(bpy.types.Operator):
         try:
             checks.attenuation(constant=self.constant, linear=self.linear, quadratic=self.quadratic)
         except ValueError as error:
-            return _report_error(self, error)
+            return report_error(self, error)
         for key in bp_spec.CLASSIC_KEYS:
             lights.set_classic_property(obj.data, key, getattr(self, key))
         return {"FINISHED"}
@@ -280,9 +328,9 @@ class SHADING_LAB_OT_light_select(bpy.types.Operator):
     def execute(self, context):
         obj = context.scene.objects.get(self.name)
         if obj is None or obj.type != "LIGHT":
-            return _report_error(self, f"No light object {self.name!r} in scene {context.scene.name!r}")
+            return report_error(self, f"No light object {self.name!r} in scene {context.scene.name!r}")
         if obj.name not in context.view_layer.objects:
-            return _report_error(self, f"Light {obj.name!r} is not in the view layer {context.view_layer.name!r}")
+            return report_error(self, f"Light {obj.name!r} is not in the view layer {context.view_layer.name!r}")
         select_only(context.view_layer, [obj])
         return {"FINISHED"}
 
@@ -344,7 +392,7 @@ class SHADING_LAB_OT_color_pass_add(bpy.types.Operator):
         try:
             color_pass.apply(context.scene, dict(preferences.pass_settings(context), split_labels=True))
         except ValueError as error:
-            return _report_error(self, error)
+            return report_error(self, error)
         viewport.show(context.scene)
         return {"FINISHED"}
 
@@ -364,7 +412,7 @@ class SHADING_LAB_OT_color_pass_remove(bpy.types.Operator):
         try:
             viewport.remove_pass(context.scene)
         except ValueError as error:
-            return _report_error(self, error)
+            return report_error(self, error)
         return {"FINISHED"}
 
 
@@ -431,12 +479,12 @@ class SHADING_LAB_OT_node_group_add(bpy.types.Operator):
         tree = space.edit_tree
         label, tree_type, _description = NODE_GROUPS[self.group]
         if tree.bl_idname != tree_type:
-            return _report_error(self, f"{label} belongs in a {tree_type.removesuffix('NodeTree').lower()} "
+            return report_error(self, f"{label} belongs in a {tree_type.removesuffix('NodeTree').lower()} "
                                        f"node tree, not in {tree.name!r}")
         try:
             group = node_group_tree(self.group, context.scene)
         except ValueError as error:
-            return _report_error(self, error)
+            return report_error(self, error)
         for node in tree.nodes:
             node.select = False
         node = tree.nodes.new(GROUP_NODE_TYPES[tree_type])
@@ -452,6 +500,7 @@ class SHADING_LAB_OT_node_group_add(bpy.types.Operator):
 CLASSES = (
     SHADING_LAB_OT_material_new,
     SHADING_LAB_OT_material_convert,
+    SHADING_LAB_OT_material_new_from,
     SHADING_LAB_OT_material_restore,
     SHADING_LAB_OT_material_preset_apply,
     SHADING_LAB_MT_material_presets,

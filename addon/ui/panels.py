@@ -10,12 +10,14 @@ import bpy
 from ..scene import color_pass, lights, materials
 from ..scene import reflectance as reflectance_setup
 from ..scene import spectral as spectral_setup
-from . import properties, spectrum_previews
+from . import properties, spectrum_previews, words
+from .fitting import draw_refusal, field, is_narrow
 from ..maths import checks
 from ..params import material as material_params
 from .operators import (SHADING_LAB_MT_material_presets, SHADING_LAB_OT_color_pass_add,
                         SHADING_LAB_OT_color_pass_remove, SHADING_LAB_OT_light_classic_settings,
                         SHADING_LAB_OT_light_select, SHADING_LAB_OT_material_convert, SHADING_LAB_OT_material_new,
+                        SHADING_LAB_OT_material_new_from,
                         SHADING_LAB_OT_material_preset_add, SHADING_LAB_OT_material_restore, active_material)
 from .spectral_operators import (TERM_LABELS, SHADING_LAB_OT_light_color_from_spectrum,
                                  SHADING_LAB_OT_material_color_from_spectrum)
@@ -37,6 +39,8 @@ TOP_OF_TAB = {"HIDE_HEADER"}
 panel with the tab's other header-less ones (the slot list, the render engine), before every
 panel with a header (bl_order cannot: it is >= 0 and Blender's own panels are 0). Such a panel
 draws its own title; its subpanels keep their headers."""
+LIGHT_SWATCH_UNITS = 1.5
+"""The width of a light's color swatch in the Lights list (in UI units)."""
 LIGHT_ICONS = {"POINT": "LIGHT_POINT", "SUN": "LIGHT_SUN", "SPOT": "LIGHT_SPOT", "AREA": "LIGHT_AREA"}
 
 
@@ -45,8 +49,8 @@ def blinn_phong_node(context):
     return materials.group_node(material) if material is not None else None
 
 
-def _socket(layout, node, name, text, **keywords):
-    layout.prop(node.inputs[name], "default_value", text=text, **keywords)
+def _socket(layout, node, name, text, *, narrow=False, **keywords):
+    field(layout, node.inputs[name], "default_value", narrow=narrow, text=text, **keywords)
 
 
 def _either_or(layout, socket, heading, off_text, on_text):
@@ -113,6 +117,8 @@ class SHADING_LAB_PT_material(bpy.types.Panel):
             column = layout.column()
             column.operator(SHADING_LAB_OT_material_new.bl_idname, icon="ADD")
             if material is not None:
+                column.operator(SHADING_LAB_OT_material_new_from.bl_idname, text=f"New from {material.name}",
+                                icon="DUPLICATE")
                 column.operator(SHADING_LAB_OT_material_convert.bl_idname, icon="SHADING_RENDERED")
                 column.label(text="Convert keeps the material's nodes: Switch Back restores them", icon="INFO")
             return
@@ -143,14 +149,16 @@ class SHADING_LAB_PT_material_coefficients(_MaterialSubpanel, bpy.types.Panel):
     bl_label = "Coefficients"
 
     def draw(self, context):
-        draw_coefficients(self.layout, blinn_phong_node(context))
+        draw_coefficients(self.layout, blinn_phong_node(context), context)
 
 
-def draw_coefficients(layout, node):
+def draw_coefficients(layout, node, context):
     """The Blinn-Phong node's coefficients (the Material tab and the 3D view's sidebar)."""
-    layout.use_property_split = True
+    narrow = is_narrow(context, [row.label for row in COEFFICIENTS])
+    layout.use_property_split = not narrow
+    column = layout.column(align=narrow)
     for row in COEFFICIENTS:
-        _socket(layout, node, row.socket, row.label, slider=row.draw == "slider")
+        _socket(column, node, row.socket, row.label, narrow=narrow, slider=row.draw == "slider")
 
 
 class SHADING_LAB_PT_material_spectrum(_MaterialSubpanel, bpy.types.Panel):
@@ -225,11 +233,15 @@ class SHADING_LAB_PT_material_lights(_MaterialSubpanel, bpy.types.Panel):
             layout.label(text="Physical units: the lights' Power (W) is used", icon="INFO")
         for obj in found:
             column = layout.column(align=True)
-            row = column.row(align=True)
+            row = column.row()
+            row.alignment = "LEFT"  # the swatch and the name at their own width, from the left
+            swatch = row.row()
+            swatch.ui_units_x = LIGHT_SWATCH_UNITS
+            swatch.prop(obj.data, "color", text="")
             row.operator(SHADING_LAB_OT_light_select.bl_idname, text=obj.name,
                          icon=LIGHT_ICONS.get(obj.data.type, "LIGHT"), emboss=False).name = obj.name
             if physical:
-                row.prop(obj.data, "energy", text="Power")
+                column.prop(obj.data, "energy", text="Power")
             else:
                 draw_classic_light(column, obj.data, compact=True)
 
@@ -256,53 +268,60 @@ class SHADING_LAB_PT_light(bpy.types.Panel):
 
 
 # -- Render tab and the compositor's sidebar ------------------------------------------------------
-def draw_color_pass(layout, scene):
+STORAGE_BITS_TEXT = "Storage Bits (0: Off)"
+PASS_FIELDS = ("show_in_viewport", "encoding", "gamma", "difference_gain", "storage_bits", "storage_encoding",
+               "deficiency", "severity", "method", "use_compare", "compare", "split_labels")
+"""The settings the pass's panels draw (their labels decide whether a split fits)."""
+
+
+def _pass_labels(settings):
+    names = {name: settings.bl_rna.properties[name].name for name in PASS_FIELDS}
+    return [STORAGE_BITS_TEXT if name == "storage_bits" else label for name, label in names.items()]
+
+
+def draw_color_pass(layout, scene, context):
     record = color_pass.state(scene)
     if record is None:
         layout.operator(SHADING_LAB_OT_color_pass_add.bl_idname, icon="ADD")
         layout.label(text="Settings from the add-on preferences", icon="INFO")
         return
     settings = scene.shading_lab_pass_settings
-    layout.use_property_split = True
+    narrow = is_narrow(context, _pass_labels(settings))
+    layout.use_property_split = not narrow
     layout.use_property_decorate = False
     column = layout.column()
-    column.prop(settings, "show_in_viewport")
-    column.prop(settings, "encoding")
+
+    def prop(where, name, **keywords):
+        field(where, settings, name, narrow=narrow, **keywords)
+
+    prop(column, "show_in_viewport")
+    prop(column, "encoding")
     sub = column.column()
     sub.active = settings.encoding in ("GAMMA", "DIFFERENCE")
-    sub.prop(settings, "gamma")
+    prop(sub, "gamma")
     if settings.encoding == "DIFFERENCE":
-        column.prop(settings, "difference_gain")
+        prop(column, "difference_gain")
     column.separator()
-    column.prop(settings, "storage_bits", text="Storage Bits (0: Off)")
+    prop(column, "storage_bits", text=STORAGE_BITS_TEXT)
     sub = column.column()
     sub.active = settings.storage_bits > 0
-    sub.prop(settings, "storage_encoding")
+    prop(sub, "storage_encoding")
     column.separator()
-    column.prop(settings, "deficiency")
+    prop(column, "deficiency")
     sub = column.column()
     sub.active = settings.deficiency != "NONE"
-    sub.prop(settings, "severity", slider=True)
-    sub.prop(settings, "method")
+    prop(sub, "severity", slider=True)
+    prop(sub, "method")
     column.separator()
-    column.prop(settings, "use_compare")
+    prop(column, "use_compare")
     sub = column.column()
     sub.active = settings.use_compare
-    sub.prop(settings, "compare", slider=True)
-    sub.prop(settings, "split_labels")
+    prop(sub, "compare", slider=True)
+    prop(sub, "split_labels")
     error = properties.LAST_ERROR.get(scene.name_full)
     if error:
-        box = layout.box()
-        box.label(text="Not applied:", icon="ERROR")
-        for line in _wrap(error):
-            box.label(text=line)
+        draw_refusal(layout.box(), context, f"Not applied: {words.users_words(error)}")
     layout.operator(SHADING_LAB_OT_color_pass_remove.bl_idname, icon="X")
-
-
-def _wrap(text, width=48):
-    import textwrap
-
-    return textwrap.wrap(text, width) or [text]
 
 
 class SHADING_LAB_PT_color_pass(bpy.types.Panel):
@@ -320,7 +339,7 @@ class SHADING_LAB_PT_color_pass(bpy.types.Panel):
 
     def draw(self, context):
         self.layout.label(text="Shading Lab Color Pass", icon="SHADING_RENDERED")
-        draw_color_pass(self.layout, context.scene)
+        draw_color_pass(self.layout, context.scene, context)
 
 
 class SHADING_LAB_PT_color_pass_compositor(bpy.types.Panel):
@@ -338,7 +357,7 @@ class SHADING_LAB_PT_color_pass_compositor(bpy.types.Panel):
             and context.scene is not None
 
     def draw(self, context):
-        draw_color_pass(self.layout, context.scene)
+        draw_color_pass(self.layout, context.scene, context)
 
 
 CLASSES = (

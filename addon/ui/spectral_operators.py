@@ -8,9 +8,12 @@ import bpy
 
 from .. import api
 from ..maths import reflectance as reflectance_maths
+from ..maths import spectral
 from ..maths.colour_science import import_colour
 from ..scene import reflectance as reflectance_setup
+from . import fitting
 from .operators import _poll_editable_material, active_material
+from .words import operator_fields, report_error, users_words
 
 # colour-science 0.4.7's SDS_ILLUMINANTS keys, sorted (the enum cannot import colour-science
 # when the add-on registers; tests check this list against it).
@@ -48,6 +51,43 @@ SCALE_ITEMS = [
 ]
 
 
+TEMPERATURE_NOTE = ("Sets the light's Color from the spectrum. Blender's own Temperature toggle (Light "
+                    "properties) multiplies Color, then called Tint, by a blackbody's color, so OK turns "
+                    "Temperature off: the light renders this color.")
+"""How the dialog relates to Blender's Temperature (4.5, 5.0, 5.2: a Cycles render of a light with
+both is Color x temperature_color, channel by channel; Shading Lab's materials do the same)."""
+DIALOG_WIDTH = 360
+"""The dialog's width in pixels at UI scale 1 (Blender's default is 300)."""
+CSV_ALIASES = {"spd_csv": "filepath"}
+"""The API keyword the dialog's CSV File field sets."""
+
+
+def _spectrum(properties) -> dict:
+    """The API keywords of the spectrum the dialog's fields choose."""
+    return {
+        "ILLUMINANT": {"illuminant": properties.illuminant},
+        "TEMPERATURE": {"temperature": properties.temperature},
+        "CSV": {"spd_csv": bpy.path.abspath(properties.filepath) if properties.filepath else ""},
+    }[properties.source]
+
+
+def preview(properties):
+    """(the color the dialog's fields give, None) or (None, why not): the function the operator
+    sets the light with, on the fields' current values."""
+    try:
+        return spectral.light_color(scale=properties.scale, **_spectrum(properties)), None
+    except ValueError as error:
+        return None, error
+
+
+def _get_preview(properties):
+    return preview(properties)[0] or (0.0, 0.0, 0.0)
+
+
+def _dialog_row_width(context):
+    return (DIALOG_WIDTH - fitting.PANEL_PADDING) * fitting.ui_scale(context)
+
+
 class _SpectrumDialog:
     """An operator run from a dialog: its source, that source's fields (FIELDS), then AFTER."""
 
@@ -55,7 +95,7 @@ class _SpectrumDialog:
     AFTER = ()
 
     def invoke(self, context, _event):
-        return context.window_manager.invoke_props_dialog(self)
+        return context.window_manager.invoke_props_dialog(self, width=DIALOG_WIDTH)
 
     def draw(self, context):
         layout = self.layout
@@ -87,6 +127,8 @@ class SHADING_LAB_OT_light_color_from_spectrum(_SpectrumDialog, bpy.types.Operat
     filepath: bpy.props.StringProperty(name="CSV File", description="Two columns: wavelength (nm), value",
                                        subtype="FILE_PATH")
     scale: bpy.props.EnumProperty(name="Scale", items=SCALE_ITEMS, default="MAX")
+    preview: bpy.props.FloatVectorProperty(name="Preview", description="The light color these settings give",
+                                           subtype="COLOR", size=3, get=_get_preview, options={"SKIP_SAVE"})
 
     @classmethod
     def poll(cls, context):
@@ -96,17 +138,22 @@ class SHADING_LAB_OT_light_color_from_spectrum(_SpectrumDialog, bpy.types.Operat
         return True
 
 
+    def draw(self, context):
+        super().draw(context)
+        layout = self.layout
+        _rgb, error = preview(self)
+        if error is None:
+            layout.prop(self, "preview")
+        else:
+            fitting.draw_refusal(layout.box(), context, users_words(error, operator_fields(self, CSV_ALIASES)),
+                                 width=_dialog_row_width(context))
+        fitting.draw_wrapped(layout, context, TEMPERATURE_NOTE, width=_dialog_row_width(context))
+
     def execute(self, context):
-        source = {
-            "ILLUMINANT": {"illuminant": self.illuminant},
-            "TEMPERATURE": {"temperature": self.temperature},
-            "CSV": {"spd_csv": bpy.path.abspath(self.filepath) if self.filepath else ""},
-        }[self.source]
         try:
-            rgb = api.light_color_from_spectrum(context.active_object, scale=self.scale, **source)
+            rgb = api.light_color_from_spectrum(context.active_object, scale=self.scale, **_spectrum(self))
         except ValueError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
+            return report_error(self, error, aliases=CSV_ALIASES)
         self.report({"INFO"}, "Light color set to ({:.4f}, {:.4f}, {:.4f})".format(*rgb))
         return {"FINISHED"}
 
@@ -139,7 +186,7 @@ def _patch_items(self, _context):
     return _ENUM_ITEMS[key]
 
 
-def _users_words(error: ValueError, label: str) -> str:
+def _cannot_use(error: ValueError, label: str) -> str:
     """An API error as the UI says it: the thing at fault by its label, then what is wrong."""
     _parameter, _, problem = str(error).partition(": ")
     return f"Cannot use {label}: {problem or error}"
@@ -183,7 +230,7 @@ class SHADING_LAB_OT_material_color_from_spectrum(_SpectrumDialog, bpy.types.Ope
             color = api.material_color_from_spectrum(active_material(context), reflectance=reflectance,
                                                      illuminant=self.illuminant, term=self.term)
         except ValueError as error:
-            self.report({"ERROR"}, _users_words(error, label))
+            self.report({"ERROR"}, _cannot_use(error, label))
             return {"CANCELLED"}
         message = "{} set to ({:.4f}, {:.4f}, {:.4f}) from {} under {}".format(
             TERM_LABELS[self.term], *color, label, self.illuminant)
