@@ -25,6 +25,7 @@ MODULE_PATHS = sorted(path for path in ADDON.rglob("*.py") if "presets" not in p
 
 NOT_UNDOABLE = {
     "shading_lab.material_preset_add": "writes or deletes a preset file in the user's scripts folder, not the .blend",
+    "shading_lab.legibility_check": "renders and puts every setting back; its result lives in the session, not the .blend",
 }
 """Operators that change no data in the .blend, and why (all others must be REGISTER + UNDO)."""
 
