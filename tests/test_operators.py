@@ -18,6 +18,7 @@ from conftest import extension_module
 
 registration = extension_module("addon.ui.registration")
 operators = extension_module("addon.ui.operators")
+node_group_operators = extension_module("addon.ui.node_group_operators")
 
 ADDON = pathlib.Path(operators.__file__).parents[1]
 MODULE_PATHS = sorted(path for path in ADDON.rglob("*.py") if "presets" not in path.relative_to(ADDON).parts)
@@ -52,8 +53,8 @@ def test_every_operator_has_a_tooltip_and_undo_where_it_changes_data(cls):
     assert module == "shading_lab"
     tooltip = getattr(bpy.ops.shading_lab, name).get_rna_type().description
     assert len(tooltip.split()) >= 5, f"{cls.bl_idname}: tooltip {tooltip!r}"
-    if cls is operators.SHADING_LAB_OT_node_group_add:  # one tooltip per Add menu entry
-        for group, (_label, _tree, description) in operators.NODE_GROUPS.items():
+    if cls is node_group_operators.SHADING_LAB_OT_node_group_add:  # one tooltip per Add menu entry
+        for group, (_label, _tree, description) in node_group_operators.NODE_GROUPS.items():
             properties = type("Properties", (), {"group": group})
             assert cls.description(bpy.context, properties) == description and len(description.split()) >= 5
     if cls.bl_idname in NOT_UNDOABLE:

@@ -15,6 +15,7 @@ from conftest import extension_module
 
 panels = extension_module("addon.ui.panels")
 operators = extension_module("addon.ui.operators")
+node_group_operators = extension_module("addon.ui.node_group_operators")
 menus = extension_module("addon.ui.menus")
 materials = extension_module("addon.scene.materials")
 compat = extension_module("addon.compat")
@@ -382,15 +383,15 @@ def test_node_group_add_operator_in_shader_and_compositor_trees(api, scene):
     op = types.SimpleNamespace(report=lambda *_: None)
     for group in ("BLINN_PHONG", "SRGB_ENCODE", "SRGB_DECODE"):
         op.group = group
-        result = operators.SHADING_LAB_OT_node_group_add.execute(op, context_for(scene, space=space))
+        result = node_group_operators.SHADING_LAB_OT_node_group_add.execute(op, context_for(scene, space=space))
         assert result == {"FINISHED"}
     assert len(tree.nodes) == count + 3 and tuple(tree.nodes.active.location) == (10.0, 20.0)
     op.group = "COLOR_PASS"
-    assert operators.SHADING_LAB_OT_node_group_add.execute(op, context_for(scene, space=space)) == {"CANCELLED"}
+    assert node_group_operators.SHADING_LAB_OT_node_group_add.execute(op, context_for(scene, space=space)) == {"CANCELLED"}
     compositor = bpy.data.node_groups.new("Comp", "CompositorNodeTree")
     space = types.SimpleNamespace(type="NODE_EDITOR", edit_tree=compositor, tree_type="CompositorNodeTree",
                                   cursor_location=(0.0, 0.0))
-    assert operators.SHADING_LAB_OT_node_group_add.execute(op, context_for(scene, space=space)) == {"FINISHED"}
+    assert node_group_operators.SHADING_LAB_OT_node_group_add.execute(op, context_for(scene, space=space)) == {"FINISHED"}
     assert compositor.nodes.active.node_tree.get("shading_lab_group") == "color_pass"
     menu = types.SimpleNamespace(layout=CheckingLayout())
     menus.SHADING_LAB_MT_node_add.draw(menu, context_for(scene, space=space))
@@ -410,7 +411,7 @@ def test_a_blinn_phong_node_from_the_add_menu_starts_at_the_documented_defaults(
     space = types.SimpleNamespace(type="NODE_EDITOR", edit_tree=compat.material_node_tree(material),
                                   tree_type="ShaderNodeTree", cursor_location=(0.0, 0.0))
     op = types.SimpleNamespace(report=lambda *_: None, group="BLINN_PHONG")
-    assert operators.SHADING_LAB_OT_node_group_add.execute(op, context_for(scene, space=space)) == {"FINISHED"}
+    assert node_group_operators.SHADING_LAB_OT_node_group_add.execute(op, context_for(scene, space=space)) == {"FINISHED"}
     node = space.edit_tree.nodes.active
     documented = inspect.signature(api.blinn_phong_material).parameters
     for keyword, socket in BLINN_PHONG_API_INPUTS.items():

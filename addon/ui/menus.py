@@ -4,7 +4,7 @@ Pass); the Image editor's Image menu gets the chromaticity diagram."""
 
 import bpy
 
-from .operators import NODE_GROUPS, SHADING_LAB_OT_node_group_add
+from .node_group_operators import NODE_GROUPS, SHADING_LAB_OT_node_group_add
 from .chromaticity_operators import SHADING_LAB_OT_chromaticity_diagram
 
 

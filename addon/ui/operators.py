@@ -7,7 +7,7 @@ import os
 
 import bpy
 from bl_operators.presets import AddPresetBase
-from bpy.props import EnumProperty, FloatProperty, StringProperty
+from bpy.props import FloatProperty, StringProperty
 
 from ..scene import color_pass, lights, materials, viewport
 from . import preferences
@@ -15,9 +15,6 @@ from .words import report_error
 from ..maths import checks
 from ..params import material as material_params
 from ...node_groups import blinn_phong as bp_spec
-from ...node_groups import builder
-from ...node_groups import color_pass as pass_spec
-from ...node_groups import srgb as srgb_spec
 
 PRESET_SUBDIR = os.path.join("shading_lab", "material")
 PRESETS_ROOT = os.path.dirname(os.path.abspath(__file__))
@@ -42,7 +39,7 @@ def active_material(context):
     return material
 
 
-def _linked(datablock) -> bool:
+def is_linked(datablock) -> bool:
     return datablock is not None and datablock.library is not None
 
 
@@ -51,7 +48,7 @@ def _poll_object_with_materials(cls, context):
     if obj is None:
         cls.poll_message_set("No active object")
         return False
-    if _linked(obj) or _linked(getattr(obj, "data", None)):
+    if is_linked(obj) or is_linked(getattr(obj, "data", None)):
         cls.poll_message_set(f"Object {obj.name!r} or its data is linked from a library")
         return False
     if not hasattr(obj.data, "materials"):
@@ -77,12 +74,12 @@ def _convert(operator, material, context, done):
     operator.report({"WARNING"} if not_carried else {"INFO"}, done + carried)
 
 
-def _poll_editable_material(cls, context, *, converted=None, blinn_phong=None):
+def poll_editable_material(cls, context, *, converted=None, blinn_phong=None):
     material = active_material(context)
     if material is None:
         cls.poll_message_set("No active material")
         return False
-    if _linked(material):
+    if is_linked(material):
         cls.poll_message_set(f"Material {material.name!r} is linked from a library: make it local first")
         return False
     if blinn_phong is not None and (materials.group_node(material) is not None) != blinn_phong:
@@ -132,7 +129,7 @@ class SHADING_LAB_OT_material_convert(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        return _poll_editable_material(cls, context, blinn_phong=False)
+        return poll_editable_material(cls, context, blinn_phong=False)
 
     def execute(self, context):
         try:
@@ -189,7 +186,7 @@ class SHADING_LAB_OT_material_restore(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        return _poll_editable_material(cls, context, converted=True)
+        return poll_editable_material(cls, context, converted=True)
 
     def execute(self, context):
         material = active_material(context)
@@ -213,7 +210,7 @@ class SHADING_LAB_OT_material_preset_apply(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        return _poll_editable_material(cls, context, blinn_phong=True)
+        return poll_editable_material(cls, context, blinn_phong=True)
 
     def execute(self, context):
         name = bpy.path.display_name(os.path.basename(self.filepath), title_case=False)
@@ -260,7 +257,7 @@ class SHADING_LAB_OT_material_preset_add(AddPresetBase, bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        return _poll_editable_material(cls, context, blinn_phong=True)
+        return poll_editable_material(cls, context, blinn_phong=True)
 
 
 # -- lights -------------------------------------------------------------------------------------
@@ -290,7 +287,7 @@ class SHADING_LAB_OT_light_classic_settings(bpy.types.Operator):
         if obj is None:
             cls.poll_message_set("The active object is not a light")
             return False
-        if _linked(obj.data):
+        if is_linked(obj.data):
             cls.poll_message_set(f"Light {obj.data.name!r} is linked from a library: make it local first")
             return False
         return True
@@ -356,7 +353,7 @@ def _poll_scene(cls, context):
     if context.scene is None:
         cls.poll_message_set("No scene")
         return False
-    if _linked(context.scene):
+    if is_linked(context.scene):
         cls.poll_message_set(f"Scene {context.scene.name!r} is linked from a library")
         return False
     return True
@@ -416,87 +413,6 @@ class SHADING_LAB_OT_color_pass_remove(bpy.types.Operator):
         return {"FINISHED"}
 
 
-# -- the node editors' Add menu -------------------------------------------------------------------
-GROUP_NODE_TYPES = {"ShaderNodeTree": "ShaderNodeGroup", "CompositorNodeTree": "CompositorNodeGroup"}
-"""The group node's bl_idname for each node tree type."""
-
-NODE_GROUPS = {
-    # id: (label, tree type, description)
-    "BLINN_PHONG": ("Blinn-Phong", "ShaderNodeTree", bp_spec.BLINN_PHONG.description),
-    "SRGB_ENCODE": ("sRGB Encode", "ShaderNodeTree", srgb_spec.ENCODE.description),
-    "SRGB_DECODE": ("sRGB Decode", "ShaderNodeTree", srgb_spec.DECODE.description),
-    "COLOR_PASS": ("Color Pass", "CompositorNodeTree", pass_spec.COLOR_PASS.description),
-}
-
-
-def node_group_tree(group_id, scene):
-    """The node group to add for group_id, built (for scene) if it is not there yet."""
-    if group_id == "BLINN_PHONG":
-        return lights.ensure_scene_groups(scene)
-    if group_id in ("SRGB_ENCODE", "SRGB_DECODE"):
-        lights.ensure_static_groups()
-        spec = srgb_spec.ENCODE if group_id == "SRGB_ENCODE" else srgb_spec.DECODE
-        return builder.find(spec.id, spec.tree_type)
-    return color_pass.pass_group(scene)
-
-
-class SHADING_LAB_OT_node_group_add(bpy.types.Operator):
-    """Add a Shading Lab node group to the edited node tree"""
-
-    bl_idname = "shading_lab.node_group_add"
-    bl_label = "Add Shading Lab Node Group"
-    bl_options = {"REGISTER", "UNDO"}
-
-    group: EnumProperty(name="Group", items=[(key, label, description)
-                                             for key, (label, _tree, description) in NODE_GROUPS.items()])
-
-    @classmethod
-    def description(cls, _context, properties):
-        return NODE_GROUPS[properties.group][2]
-
-    @classmethod
-    def poll(cls, context):
-        space = context.space_data
-        if space is None or space.type != "NODE_EDITOR" or space.edit_tree is None:
-            cls.poll_message_set("Needs a node editor with a node tree")
-            return False
-        if not space.edit_tree.is_editable or _linked(space.edit_tree):
-            cls.poll_message_set(f"Node tree {space.edit_tree.name!r} cannot be edited")
-            return False
-        return True
-
-    def invoke(self, context, event):
-        space = context.space_data
-        if context.region is not None and context.region.type == "WINDOW":
-            space.cursor_location_from_region(event.mouse_region_x, event.mouse_region_y)
-        result = self.execute(context)
-        if "FINISHED" in result:
-            bpy.ops.node.translate_attach_remove_on_cancel("INVOKE_DEFAULT")
-        return result
-
-    def execute(self, context):
-        space = context.space_data
-        tree = space.edit_tree
-        label, tree_type, _description = NODE_GROUPS[self.group]
-        if tree.bl_idname != tree_type:
-            return report_error(self, f"{label} belongs in a {tree_type.removesuffix('NodeTree').lower()} "
-                                       f"node tree, not in {tree.name!r}")
-        try:
-            group = node_group_tree(self.group, context.scene)
-        except ValueError as error:
-            return report_error(self, error)
-        for node in tree.nodes:
-            node.select = False
-        node = tree.nodes.new(GROUP_NODE_TYPES[tree_type])
-        node.node_tree = group
-        node.location = space.cursor_location
-        node.select = True
-        if self.group == "BLINN_PHONG":
-            node.width = 240.0
-        tree.nodes.active = node
-        return {"FINISHED"}
-
-
 CLASSES = (
     SHADING_LAB_OT_material_new,
     SHADING_LAB_OT_material_convert,
@@ -509,7 +425,6 @@ CLASSES = (
     SHADING_LAB_OT_light_select,
     SHADING_LAB_OT_color_pass_add,
     SHADING_LAB_OT_color_pass_remove,
-    SHADING_LAB_OT_node_group_add,
 )
 
 

@@ -2,13 +2,14 @@
 
 import bpy
 
-from . import (chromaticity_operators, cli, handlers, lecture_ui, legibility_ui, menus, operators, panels,
-               preferences, properties, spectral_operators, spectrum_previews, viewport_ui)
+from . import (chromaticity_operators, cli, handlers, lecture_ui, legibility_ui, menus, node_group_operators, operators,
+               panels, preferences, properties, spectral_operators, spectrum_previews, viewport_ui)
 
 CLASSES = (
     *preferences.CLASSES,
     *properties.CLASSES,
     *operators.CLASSES,
+    *node_group_operators.CLASSES,
     *spectral_operators.CLASSES,
     *chromaticity_operators.CLASSES,
     *legibility_ui.CLASSES,

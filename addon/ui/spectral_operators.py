@@ -12,7 +12,7 @@ from ..maths import spectral
 from ..maths.colour_science import import_colour
 from ..scene import reflectance as reflectance_setup
 from . import fitting
-from .operators import _poll_editable_material, active_material
+from .operators import poll_editable_material, active_material
 from .words import operator_fields, report_error, users_words
 
 # colour-science 0.4.7's SDS_ILLUMINANTS keys, sorted (the enum cannot import colour-science
@@ -212,7 +212,7 @@ class SHADING_LAB_OT_material_color_from_spectrum(_SpectrumDialog, bpy.types.Ope
 
     @classmethod
     def poll(cls, context):
-        return _poll_editable_material(cls, context, blinn_phong=True)
+        return poll_editable_material(cls, context, blinn_phong=True)
 
 
     def execute(self, context):
