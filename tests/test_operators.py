@@ -121,6 +121,12 @@ def edit_mode(name):
     return {}
 
 
+def camera_in_eevee():
+    helpers.add_camera(bpy.context.scene)
+    bpy.context.scene.render.engine = helpers.EEVEE_ENGINE
+    return {}
+
+
 def with_pass():
     helpers.standard_view(bpy.context.scene)
     bpy.ops.shading_lab.color_pass_add()
@@ -175,6 +181,9 @@ REFUSALS = [  # (operator, how to get there, the reason the user reads)
      "This 3D view already shows the color pass"),
     ("chromaticity_diagram", lambda: {}, "Needs an Image editor showing an image"),
     ("chromaticity_diagram", lambda: editor("IMAGE_EDITOR", image=None), "Needs an Image editor showing an image"),
+    ("legibility_check", lambda: {}, "The scene has no camera"),
+    ("legibility_check", camera_in_eevee, "The check renders with Cycles (EEVEE has no index passes)"),
+    ("legibility_select", lambda: dict(view_layer=None), "No view layer"),
     ("lecture_scenes", lambda: edit_mode("Cube"),
      "Switch to Object Mode first: in other modes undo could not remove the scenes"),
 ]

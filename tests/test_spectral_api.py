@@ -375,9 +375,11 @@ def dialog_lines(fields):
     layout = types.SimpleNamespace(prop=lambda *_args, **_keywords: None, box=lambda: layout,
                                    column=lambda **_keywords: layout,
                                    label=lambda text, icon="NONE": lines.append((text, icon)))
-    operators.SHADING_LAB_OT_light_color_from_spectrum.draw(types.SimpleNamespace(
-        layout=layout, properties=fields, **{name: getattr(fields, name) for name in ("source", "illuminant", "temperature", "filepath",
-                                                                     "scale")}), bpy.context)
+    dialog = operators.SHADING_LAB_OT_light_color_from_spectrum
+    dialog.draw(types.SimpleNamespace(
+        layout=layout, properties=fields, FIELDS=dialog.FIELDS, AFTER=dialog.AFTER,
+        **{name: getattr(fields, name) for name in ("source", "illuminant", "temperature", "filepath", "scale")}),
+        bpy.context)
     return [(text, icon) for text, icon in lines]
 
 

@@ -119,7 +119,9 @@ def test_each_dialog_draws_the_fields_of_its_source(cls):
     for source in sources:
         drawn = []
         layout = types.SimpleNamespace(prop=lambda _data, name: drawn.append(name), use_property_split=False)
-        cls.draw(types.SimpleNamespace(layout=layout, source=source, FIELDS=cls.FIELDS, AFTER=cls.AFTER), None)
+        # the fields part every spectrum dialog shares (the light's adds its preview and note below it)
+        spectral_operators._SpectrumDialog.draw(
+            types.SimpleNamespace(layout=layout, source=source, FIELDS=cls.FIELDS, AFTER=cls.AFTER), None)
         assert drawn[0] == "source" and all(name in properties for name in drawn)
         assert set(cls.FIELDS[source]) <= set(drawn) and not set(drawn) & (
             {field for other in sources if other != source for field in cls.FIELDS[other]} - set(cls.FIELDS[source]))

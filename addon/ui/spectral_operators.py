@@ -139,7 +139,7 @@ class SHADING_LAB_OT_light_color_from_spectrum(_SpectrumDialog, bpy.types.Operat
 
 
     def draw(self, context):
-        super().draw(context)
+        _SpectrumDialog.draw(self, context)
         layout = self.layout
         _rgb, error = preview(self)
         if error is None:
