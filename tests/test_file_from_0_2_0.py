@@ -1,5 +1,5 @@
-"""A .blend saved by Shading Lab 0.2.0 (tests/data/shading_lab_0.2.0.blend, made by
-tests/data/make_0_2_0_file.py from commit 3cba3c9: a Phong sphere under a classic point light
+"""A .blend saved by Shading Lab 0.2.0 (tests/data/shading_lab_0.2.0-<Blender>.blend, made on
+4.5 and on 5.0 by tests/data/make_0_2_0_file.py from commit 3cba3c9: a Phong sphere under a classic point light
 and a sun, with the colour pass at Deuteranopia and a split) opens in this version: its groups
 are upgraded in place, its values, classic lights and pass record are kept, it renders as the
 model says, and the API edits it and removes its pass as if this version had made it."""
@@ -17,7 +17,8 @@ bp_spec = extension_module("node_groups.blinn_phong")
 srgb_spec = extension_module("node_groups.srgb")
 pass_spec = extension_module("node_groups.color_pass")
 
-FILE = pathlib.Path(__file__).resolve().parent / "data" / "shading_lab_0.2.0.blend"
+SAVED_ON = "4.5" if bpy.app.version < (5, 0, 0) else "5.0"  # 5.2 opens the file 5.0 saved, as a user's would
+FILE = pathlib.Path(__file__).resolve().parent / "data" / f"shading_lab_0.2.0-{SAVED_ON}.blend"
 MATERIAL = "Made by 0.2.0"
 KEYWORDS = dict(diffuse=(0.6, 0.3, 0.2), specular=(0.5, 0.5, 0.5), ambient=(0.1, 0.05, 0.02),
                 ambient_light=(0.3, 0.3, 0.3), shininess=77.0, specular_model="PHONG")

@@ -1,7 +1,8 @@
 """Save the .blend tests/test_file_from_0_2_0.py opens, made by Shading Lab 0.2.0 itself:
 
     git worktree add --detach /tmp/v020 3cba3c9
-    .venv/bin/python tests/data/make_0_2_0_file.py -- /tmp/v020 tests/data/shading_lab_0.2.0.blend
+    .venv/bin/python tests/data/make_0_2_0_file.py -- /tmp/v020 tests/data/shading_lab_0.2.0-5.0.blend
+    .venv-4.5/bin/python tests/data/make_0_2_0_file.py -- /tmp/v020 tests/data/shading_lab_0.2.0-4.5.blend
 """
 import importlib, math, os, pathlib, sys, tempfile
 os.environ["BLENDER_USER_RESOURCES"] = tempfile.mkdtemp(prefix="sl020-user-")
