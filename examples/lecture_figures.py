@@ -319,13 +319,15 @@ def metamer_pair():
 
 def metamer_scene(lamp, pair):
     """Two spheres, kd from the pair's reflectances under the lamp, lit head-on by a sun of its colour."""
-    scene = new_scene(*METAMER_RENDER, samples=1)
-    camera(scene, ortho_scale=METAMER_ORTHO_SCALE)
-    api.light_color_from_spectrum(light(scene, "SUN"), illuminant=lamp)
+    bpy.ops.wm.read_homefile(use_factory_startup=True, use_empty=True)
+    scene = bpy.context.scene
+    lecture.configure(scene, METAMER_RENDER, samples=1)
+    lecture.camera(scene, ortho_scale=METAMER_ORTHO_SCALE)
+    api.light_color_from_spectrum(lecture.light(scene, "SUN"), illuminant=lamp)
     for x, reflectance in zip(METAMER_CENTRES, pair):
         material = api.blinn_phong_material(scene=scene, terms=("DIFFUSE",))
         api.material_color_from_spectrum(material, reflectance=reflectance, illuminant=lamp)
-        sphere(scene, material, location=(x, 0.0, 0.0), radius=0.95)
+        lecture.sphere(scene, material, location=(x, 0.0, 0.0), radius=0.95)
     return scene
 
 
