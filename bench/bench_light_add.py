@@ -5,7 +5,7 @@ Each measurement runs in a fresh process (bench/light_add_probe.py) with Mesa's 
 cache off, alternating the two materials; medians over the processes. The steady-render ratio
 (the same scene rendered again, nothing changed) is reported beside it: it is the material's
 own per-frame cost, the part of the ratio a recompile does not explain. The first render
-(shader compilation) and the number of light slots are reported for each count.
+(shader compilation) and the number of LIGHT group nodes are reported for each count.
 
 Each figure is given in wall seconds and in the process's CPU seconds (all threads, Mesa's
 llvmpipe included): on a machine shared with other work, wall time is mostly the others'
@@ -60,7 +60,7 @@ def run(quick=False):
                      "repeats": repeats, "mesa_shader_cache": "disabled", "process": "fresh per measurement"},
         **figures,
         "ratios": ratios,
-        "light_slots": {f"{count}": probes[f"blinn_phong_{count}"][0]["light_nodes"] for count in COUNTS},
+        "light_nodes": {f"{count}": probes[f"blinn_phong_{count}"][0]["light_nodes"] for count in COUNTS},
         "goals": {"after_add_cpu_ratio": GOAL},
         "meets_goals": meets,
         "probes": probes,

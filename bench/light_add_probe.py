@@ -20,7 +20,7 @@ SIZE = 48
 
 
 def light_nodes(scene):
-    """The LIGHT group nodes (light slots) of the scene's lights group, or None (Principled)."""
+    """The LIGHT group nodes of the scene's lights group, or None (Principled)."""
     tree = scene.get("shading_lab_group_scene_lights")
     if tree is None:
         return None

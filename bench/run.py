@@ -163,8 +163,8 @@ def _light_add_rows(light_add: dict) -> list:
         cpu = light_add["cpu_seconds"][case]
         lines.append(f"| {label} | {case} lights: next render after the add, Shading Lab / Principled | CPU time "
                      f"{ratios['after_add_cpu']:.2f} ({cpu['blinn_phong']['after_add']:.2f} s / "
-                     f"{cpu['principled']['after_add']:.2f} s; wall {ratios['after_add']:.2f}; slots "
-                     f"{light_add['light_slots'][case.split('->')[0]]}) | <= {goal:.0f} | "
+                     f"{cpu['principled']['after_add']:.2f} s; wall {ratios['after_add']:.2f}; light nodes "
+                     f"{light_add['light_nodes'][case.split('->')[0]]}) | <= {goal:.0f} | "
                      f"{_status(light_add['meets_goals'][f'after_add_cpu_ratio_{case}'])} |")
         lines.append(f"| {label} | {case} lights: steady render (nothing changed), Shading Lab / Principled | "
                      f"CPU time {ratios['steady_cpu']:.2f} (wall {ratios['steady']:.2f}) | | |")
