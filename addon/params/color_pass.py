@@ -56,7 +56,8 @@ ANOMALY_LABELS = {"PROTAN": "Protanomaly", "DEUTAN": "Deuteranomaly", "TRITAN": 
 """Each deficiency's name below full severity (anomalous trichromacy)."""
 
 
-def _item_label(keyword, identifier):
+def item_label(keyword, identifier):
+    """The UI's label of one item of an enum row (e.g. "Deuteranopia" for deficiency DEUTAN)."""
     return next(item.label for item in BY_KEYWORD[keyword].items if item.identifier == identifier)
 
 
@@ -66,19 +67,19 @@ def split_label_texts(settings: dict) -> tuple:
     parts = []
     deficiency, severity = settings["deficiency"], settings["severity"]
     if deficiency is not None:
-        name = _item_label("deficiency", deficiency) if severity == 1.0 else \
+        name = item_label("deficiency", deficiency) if severity == 1.0 else \
             f"{ANOMALY_LABELS[deficiency]} {100 * severity:g} %"
         method = cvd.resolve_method(deficiency, severity, settings["method"])
         parts += [name] + [item.label for item in BY_KEYWORD["method"].items if item.identifier == method]
     encoding = settings["encoding"]
     if encoding == "GAMMA":
-        parts.append(f"{_item_label('encoding', encoding)} {settings['gamma']:g} encoding")
+        parts.append(f"{item_label('encoding', encoding)} {settings['gamma']:g} encoding")
     elif encoding == "DIFFERENCE":
-        parts.append(f"{_item_label('encoding', encoding)} (gamma {settings['gamma']:g}, "
+        parts.append(f"{item_label('encoding', encoding)} (gamma {settings['gamma']:g}, "
                      f"gain {settings['difference_gain']:g})")
     elif encoding != "SRGB" or not parts:
-        parts.append(_item_label("encoding", encoding) + (" encoding" if encoding == "SRGB" else ""))
+        parts.append(item_label("encoding", encoding) + (" encoding" if encoding == "SRGB" else ""))
     if settings["storage_bits"]:
-        parts.append(f"{settings['storage_bits']}-bit {_item_label('storage_encoding', settings['storage_encoding'])} "
+        parts.append(f"{settings['storage_bits']}-bit {item_label('storage_encoding', settings['storage_encoding'])} "
                      "storage")
-    return _item_label("deficiency", NONE), ", ".join(parts)
+    return item_label("deficiency", NONE), ", ".join(parts)

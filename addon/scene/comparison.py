@@ -9,19 +9,14 @@ import bpy
 
 from . import color_pass
 from ..maths import checks, cvd, png_io, sheet
-
-NAMES = {  # deficiency: (the dichromacy, the anomalous trichromacy)
-    "PROTAN": ("Protanopia", "Protanomaly"), "DEUTAN": ("Deuteranopia", "Deuteranomaly"),
-    "TRITAN": ("Tritanopia", "Tritanomaly"), "ACHROMAT": ("Achromatopsia", "Achromatopsia"),
-}
-
+from ..params import color_pass as pass_params
 
 def label(deficiency, severity, method) -> list:
     """The lines under one panel, e.g. ['DEUTERANOMALY 0.5', 'MACHADO2009']."""
     if deficiency is None:
         return ["Normal vision"]
-    dichromacy, anomaly = NAMES[deficiency]
-    name = dichromacy if severity == 1.0 else f"{anomaly} {severity:g}"
+    name = (pass_params.item_label("deficiency", deficiency) if severity == 1.0
+            else f"{pass_params.ANOMALY_LABELS[deficiency]} {severity:g}")
     return [name, cvd.resolve_method(deficiency, severity, method)]
 
 
