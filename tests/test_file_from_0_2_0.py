@@ -1,6 +1,6 @@
 """A .blend saved by Shading Lab 0.2.0 (tests/data/shading_lab_0.2.0-<Blender>.blend, made on
-4.5 and on 5.0 by tests/data/make_0_2_0_file.py from commit 3cba3c9: a Phong sphere under a classic point light
-and a sun, with the colour pass at Deuteranopia and a split) opens in this version: its groups
+4.5 and on 5.0 by tests/data/make_0_2_0_file.py from commit 3cba3c9: a Phong sphere under one classic light
+of each type, with the colour pass at Deuteranopia and a split) opens in this version: its groups
 are upgraded in place, its values, classic lights and pass record are kept, it renders as the
 model says, and the API edits it and removes its pass as if this version had made it."""
 
@@ -24,7 +24,11 @@ KEYWORDS = dict(diffuse=(0.6, 0.3, 0.2), specular=(0.5, 0.5, 0.5), ambient=(0.1,
                 ambient_light=(0.3, 0.3, 0.3), shininess=77.0, specular_model="PHONG")
 """What make_0_2_0_file.py gave api.blinn_phong_material."""
 CLASSIC = {"Point": dict(intensity=0.7, constant=1.0, linear=0.1, quadratic=0.05),
-           "Sun": dict(intensity=0.4, constant=1.0, linear=0.0, quadratic=0.0)}
+           "Sun": dict(intensity=0.4, constant=1.0, linear=0.0, quadratic=0.0),
+           "Spot": dict(intensity=0.5, constant=1.0, linear=0.0, quadratic=0.02),
+           "Area": dict(intensity=0.3, constant=1.0, linear=0.05, quadratic=0.0)}
+"""One light of each type; 0.2.0 shaded its area light as a bare point (type code 3), the
+upgraded group as an area light (4)."""
 FLOAT32 = 1e-7  # socket and ID property values are float32: 0.7 is stored as 0.699999988
 
 

@@ -4,7 +4,7 @@
     .venv/bin/python tests/data/make_0_2_0_file.py -- /tmp/v020 tests/data/shading_lab_0.2.0-5.0.blend
     .venv-4.5/bin/python tests/data/make_0_2_0_file.py -- /tmp/v020 tests/data/shading_lab_0.2.0-4.5.blend
 
-The scene: a Phong sphere under a classic point light and a sun, the colour pass at
+The scene: a Phong sphere under one classic light of each type (point, sun, spot, area), the colour pass at
 Deuteranopia with a split (the values tests/test_file_from_0_2_0.py expects).
 """
 
@@ -65,7 +65,13 @@ def main():
     point = add_light(scene, "POINT", "Point", (1.5, -1.0, 3.0), color=(1.0, 0.9, 0.8))
     sun = add_light(scene, "SUN", "Sun", (0.0, 0.0, 5.0), rotation=(0.5, 0.3, 0.0), color=(0.8, 0.9, 1.0))
     api.set_classic_light(point, intensity=0.7, constant=1.0, linear=0.1, quadratic=0.05)
+    spot = add_light(scene, "SPOT", "Spot", (-2.0, -1.0, 4.0), rotation=(0.25, -0.45, 0.0), color=(0.9, 1.0, 0.8))
+    spot.data.spot_size, spot.data.spot_blend = 1.2, 0.3
+    area = add_light(scene, "AREA", "Area", (0.0, 2.5, 3.0), rotation=(-0.7, 0.0, 0.0), color=(1.0, 0.8, 0.9))
+    area.data.size = 0.5
     api.set_classic_light(sun, intensity=0.4)
+    api.set_classic_light(spot, intensity=0.5, quadratic=0.02)
+    api.set_classic_light(area, intensity=0.3, linear=0.05)
     add_sphere(scene, api.blinn_phong_material(
         "Made by 0.2.0", scene=scene, diffuse=(0.6, 0.3, 0.2), specular=(0.5, 0.5, 0.5), ambient=(0.1, 0.05, 0.02),
         ambient_light=(0.3, 0.3, 0.3), shininess=77.0, specular_model="PHONG"))
