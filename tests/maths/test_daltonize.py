@@ -1,5 +1,7 @@
 """Tests for addon/maths/daltonize.py (bpy-free): the published matrices, the correction against a
-numpy reference written here from Fidaner, Lin & Ozguven's (2005) definition, greys unchanged."""
+numpy reference written here from Fidaner, Lin & Ozguven's (2005) definition (on simulations
+that do not come from addon/maths: Machado et al.'s published table as colour-science holds
+it, and Viénot et al.'s check values), outputs derived by hand, greys unchanged."""
 
 
 import numpy as np
@@ -15,6 +17,9 @@ PUBLISHED_ERR2MOD = np.array([[0, 0, 0], [0.7, 1, 0], [0.7, 0, 1]])
 # The tritan variant of open implementations: the blue error into red and green.
 TRITAN_VARIANT = np.array([[1, 0, 0.7], [0, 1, 0.7], [0, 0, 0]])
 TOLERANCE_REFERENCE = 1e-12
+TOLERANCE_MACHADO_TABLE = 2e-6  # the table is printed with 6 decimals; err2mod adds at most 1.7 of that rounding
+TOLERANCE_VIENOT_CHECK_VALUES = 2e-5  # check values printed with 5 decimals, times up to 1.7
+MACHADO_NAMES = {"PROTAN": "Protanomaly", "DEUTAN": "Deuteranomaly", "TRITAN": "Tritanomaly"}
 TOLERANCE_MATRIX_FORM = 1e-12
 # Greys are fixed points of Viénot and Brettel to rounding; Machado's table, printed to 6
 # decimals, moves white by up to 7.2e-7 (its error, times 1.7 through the matrix): measured 1.2e-6.
@@ -31,6 +36,68 @@ def reference_daltonize(rgb, deficiency, severity, method):
         error = pixel - cvd.simulate_linear(pixel, deficiency, severity, method)
         out[index] = np.clip(pixel + modification @ error, 0.0, 1.0)
     return out
+
+
+# Machado, Oliveira & Fernandes (2009), severity 1.0, as printed in their table (typed here):
+MACHADO_PROTAN_1 = np.array([[0.152286, 1.052583, -0.204868], [0.114503, 0.786281, 0.099216],
+                             [-0.003882, -0.048116, 1.051998]])
+MACHADO_TRITAN_1 = np.array([[1.255528, -0.076749, -0.178779], [-0.078411, 0.930809, 0.147602],
+                             [0.004733, 0.691367, 0.303900]])
+# Viénot, Brettel & Mollon (1999) in linear sRGB, DaltonLens's check values (5 decimals):
+VIENOT_PROTAN = np.array([[0.11238, 0.88762, 0.0], [0.11238, 0.88762, 0.0], [0.00401, -0.00401, 1.0]])
+VIENOT_DEUTAN = np.array([[0.29275, 0.70725, 0.0], [0.29275, 0.70725, 0.0], [-0.02234, 0.02234, 1.0]])
+
+HAND_DERIVED = [
+    # red, protan, Machado: S(red) = column 0 = (0.152286, 0.114503, -0.003882), err = (0.847714, -0.114503,
+    # 0.003882); err2mod err = (0, 0.7 * 0.847714 - 0.114503, 0.7 * 0.847714 + 0.003882) = (0, 0.478897, 0.597282).
+    ((1.0, 0.0, 0.0), "PROTAN", "MACHADO2009", (1.0, 0.478897, 0.597282)),
+    # red, protan, Viénot: S(red) = (0.11238, 0.11238, 0.00401), err = (0.88762, -0.11238, -0.00401);
+    # err2mod err = (0, 0.621334 - 0.11238, 0.621334 - 0.00401) = (0, 0.508954, 0.617324).
+    ((1.0, 0.0, 0.0), "PROTAN", "VIENOT1999", (1.0, 0.508954, 0.617324)),
+    # green, protan, Viénot: S(green) = (0.88762, 0.88762, -0.00401), err = (-0.88762, 0.11238, 0.00401);
+    # err2mod err = (0, -0.508954, -0.617324): blue -0.617324 is clipped to 0.
+    ((0.0, 1.0, 0.0), "PROTAN", "VIENOT1999", (0.0, 0.491046, 0.0)),
+    # blue, tritan, Machado: S(blue) = column 2 = (-0.178779, 0.147602, 0.303900), err = (0.178779, -0.147602,
+    # 0.696100); the tritan variant: (0.178779 + 0.7 * 0.6961, -0.147602 + 0.7 * 0.6961, 0) = (0.66605, 0.33967, 0).
+    ((0.0, 0.0, 1.0), "TRITAN", "MACHADO2009", (0.666049, 0.339668, 1.0)),
+    # a grey: S(grey) = grey, err = 0.
+    ((0.5, 0.5, 0.5), "DEUTAN", "VIENOT1999", (0.5, 0.5, 0.5)),
+]
+
+
+def published_daltonize(rgb, simulation, modification):
+    """Fidaner et al.'s definition with a simulation matrix given: rgb + err2mod (rgb - S rgb), clipped."""
+    rgb = np.asarray(rgb, float)
+    return np.clip(rgb + (rgb - rgb @ simulation.T) @ modification.T, 0.0, 1.0)
+
+
+@pytest.mark.parametrize("rgb, deficiency, method, expected", HAND_DERIVED)
+def test_outputs_derived_by_hand_from_the_published_matrices(rgb, deficiency, method, expected):
+    tolerance = TOLERANCE_VIENOT_CHECK_VALUES if method == "VIENOT1999" else TOLERANCE_MACHADO_TABLE
+    np.testing.assert_allclose(daltonize.daltonize_linear(rgb, deficiency, 1.0, method), expected,
+                               rtol=0, atol=tolerance)
+
+
+def test_the_hand_derivations_follow_from_the_typed_matrices():
+    simulations = {("PROTAN", "MACHADO2009"): MACHADO_PROTAN_1, ("PROTAN", "VIENOT1999"): VIENOT_PROTAN,
+                   ("TRITAN", "MACHADO2009"): MACHADO_TRITAN_1, ("DEUTAN", "VIENOT1999"): VIENOT_DEUTAN}
+    for rgb, deficiency, method, expected in HAND_DERIVED:
+        modification = TRITAN_VARIANT if deficiency == "TRITAN" else PUBLISHED_ERR2MOD
+        np.testing.assert_allclose(published_daltonize(rgb, simulations[deficiency, method], modification),
+                                   expected, rtol=0, atol=1e-6)
+
+
+@pytest.mark.parametrize("severity", (0.6, 1.0))
+@pytest.mark.parametrize("deficiency", daltonize.DALTONIZE_DEFICIENCIES)
+def test_machado_daltonization_matches_the_definition_on_colour_sciences_table(deficiency, severity):
+    from shading_lab.addon.maths import colour_science
+
+    table = colour_science.import_colour().blindness.CVD_MATRICES_MACHADO2010[MACHADO_NAMES[deficiency]]
+    modification = TRITAN_VARIANT if deficiency == "TRITAN" else PUBLISHED_ERR2MOD
+    rgb = np.random.default_rng(2009).random((300, 3))
+    np.testing.assert_allclose(daltonize.daltonize_linear(rgb, deficiency, severity, "MACHADO2009"),
+                               published_daltonize(rgb, table[severity], modification),
+                               rtol=0, atol=TOLERANCE_REFERENCE)
 
 
 def test_error_modification_matrices_are_the_published_ones():
