@@ -92,7 +92,7 @@ def color_pass(scene, *, encoding=_PASS["encoding"], gamma=_PASS["gamma"],
                difference_gain=_PASS["difference_gain"], storage_bits=_PASS["storage_bits"],
                storage_encoding=_PASS["storage_encoding"], compare=_PASS["compare"],
                deficiency=_PASS["deficiency"], severity=_PASS["severity"], method=_PASS["method"],
-               split_labels=_PASS["split_labels"], show_in_viewport=None) -> None:
+               split_labels=_PASS["split_labels"], daltonize=_PASS["daltonize"], show_in_viewport=None) -> None:
     """Add the colour pass to the scene's compositor, or update it in place.
 
     For each pixel's display-linear value x (the render as the scene's view transform shows
@@ -104,16 +104,20 @@ def color_pass(scene, *, encoding=_PASS["encoding"], gamma=_PASS["gamma"],
     (|srgb(x) - x^(1/gamma)| * difference_gain). compare: None, or a split position in (0, 1)
     with the image as without the pass on its left, a thin divider at the split, and with
     split_labels=True the sides named at the top corners ("Normal Vision", "Deuteranopia,
-    Viénot 1999"; False, the default: a clean image). show_in_viewport: True turns on the
-    viewport compositor of the 3D views showing the scene (so they show the pass live), False
-    puts their own settings back, None leaves the views as they are (a new pass: not shown).
+    Viénot 1999"; False, the default: a clean image). daltonize=True shows the image corrected
+    for the deficiency instead of simulated (Fidaner et al. 2005: x + M (x - S(x)), clipped;
+    PROTAN, DEUTAN or TRITAN, at the same severity and method), at the same place in the
+    chain; the split's right side is then "Daltonized for Deuteranopia, Viénot 1999".
+    show_in_viewport: True turns on the viewport compositor of the 3D views showing the scene
+    (so they show the pass live), False puts their own settings back, None leaves the views as
+    they are (a new pass: not shown).
     """
     if show_in_viewport is not None and not isinstance(show_in_viewport, bool):
         raise ValueError(f"show_in_viewport={checks.describe(show_in_viewport)}: expected None, True or False")
     color_pass_setup.apply(scene, dict(
         encoding=encoding, gamma=gamma, difference_gain=difference_gain, storage_bits=storage_bits,
         storage_encoding=storage_encoding, compare=compare, deficiency=deficiency, severity=severity,
-        method=method, split_labels=split_labels))
+        method=method, split_labels=split_labels, daltonize=daltonize))
     if show_in_viewport is not None:
         (viewport.show if show_in_viewport else viewport.hide)(scene)
 

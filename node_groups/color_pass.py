@@ -4,7 +4,9 @@ mistakes, storage quantisation and colour-vision deficiencies on any render.
 Input ``Image`` is the render; for any view but a plain 'Standard' it comes display-encoded,
 from the view-transform nodes in front of the group (``encoded_input``). Every pixel's
 display-linear value x (clip(srgb_decode(Image), 0, 1), or clip(Image, 0, 1)) is then
-  1. seen by the chosen colour-vision model (a 3x3 matrix, or Brettel's two half-planes),
+  1. seen by the chosen colour-vision model (a 3x3 matrix, or Brettel's two half-planes), or
+     daltonized for it (addon/maths/daltonize.py: I + M (I - S) for each of those matrices S,
+     in the same form; clipped to [0, 1] as daltonize_linear clips),
   2. stored with N bits in LINEAR or SRGB storage encoding (N = 0: not quantised),
   3. shown with the chosen encoding, giving the display code c,
 and the group outputs srgb_decode(c), so that the scene's 'Standard' view writes c (written
@@ -174,11 +176,12 @@ def _color_pass_graph(g, *, encoded_input, encoding, gamma, difference_gain, sto
 COLOR_PASS = GroupSpec(
     id="color_pass",
     name=COLOR_PASS_NAME,
-    version=3,
+    version=4,
     tree_type="CompositorNodeTree",
     inputs=(Socket("Image", "COLOR", (0.0, 0.0, 0.0, 1.0),
                    description="The render (display-encoded when a view transform node comes first)"),),
     outputs=(Socket("Image", "COLOR", description="Scene-linear values the Standard view writes as the codes shown"),),
     graph=_color_pass_graph,
-    description="Shading Lab colour pass: sRGB/gamma encoding, storage quantisation, colour-vision deficiency",
+    description="Shading Lab colour pass: sRGB/gamma encoding, storage quantisation, colour-vision deficiency "
+                "(simulated or daltonized)",
 )

@@ -48,6 +48,16 @@ def test_its_groups_are_upgraded_in_place_without_copies(opened):
     assert not [tree.name for tree in bpy.data.node_groups if tree.name[-4:-3] == "." and tree.name[-3:].isdigit()]
 
 
+def test_its_colour_pass_group_is_upgraded_on_load_from_its_record(opened):
+    color_pass = extension_module("addon.scene.color_pass")
+    tree = color_pass.pass_group(opened)
+    assert tree[builder.VERSION_KEY] == pass_spec.COLOR_PASS.version
+    frames = {node.label for node in tree.nodes if node.bl_idname == "NodeFrame"}
+    assert {"Colour vision: DEUTAN 1 (VIENOT1999)", "Comparison: without the pass | with it"} <= frames
+    assert "Divider at the split" in frames  # 0.2.0's group (version 1) had no divider: rebuilt from the record
+    assert color_pass.state(opened)["settings"]["deficiency"] == "DEUTAN"
+
+
 def test_its_material_and_classic_lights_keep_their_values(opened):
     node = next(node for node in bpy.data.materials[MATERIAL].node_tree.nodes if node.bl_idname == "ShaderNodeGroup")
     assert node.node_tree[builder.TAG] == bp_spec.BLINN_PHONG.id

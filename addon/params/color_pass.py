@@ -1,7 +1,7 @@
 """The colour pass's parameters: the keywords of api.color_pass, in the API's order. The
 identifiers are kept by saved scenes (the pass's JSON record) and users' scripts."""
 
-from ..maths import cvd, srgb
+from ..maths import cvd, daltonize, srgb
 from .parameter import CHOICE, FLAG, INTEGER, NONE, REAL, Item, Parameter, by_keyword
 
 COLOR_PASS = (
@@ -47,6 +47,10 @@ COLOR_PASS = (
     Parameter("split_labels", FLAG, False, "Split Labels",
               "Name each side of the split in the image (off: clean output); the UI turns it on for new passes",
               "on or off (names on the split's sides)"),
+    Parameter("daltonize", FLAG, False, "Daltonize",
+              "Show the render corrected for the chosen deficiency (Fidaner et al. 2005: the differences it "
+              "loses moved into colours it sees) instead of simulated",
+              "on or off (the deficiency corrected instead of simulated)"),
 )
 BY_KEYWORD = by_keyword(COLOR_PASS)
 DEFAULTS = {row.keyword: row.default for row in COLOR_PASS}
@@ -61,14 +65,36 @@ def item_label(keyword, identifier):
     return next(item.label for item in BY_KEYWORD[keyword].items if item.identifier == identifier)
 
 
+DALTONIZED_PREFIX = "Daltonized for "
+"""The split's right label starts with it when the pass daltonizes ("Daltonized for Deuteranopia, ...")."""
+
+
+def check_daltonize(settings: dict):
+    """ValueError ``daltonize=True: ...`` when the pass is to daltonize a deficiency the
+    correction cannot take (none, or achromatopsia)."""
+    if not settings["daltonize"]:
+        return
+    deficiency = settings["deficiency"]
+    choose = "choose deficiency=" + ", ".join(map(repr, daltonize.DALTONIZE_DEFICIENCIES[:-1])) + \
+        f" or {daltonize.DALTONIZE_DEFICIENCIES[-1]!r}"
+    if deficiency is None:
+        raise ValueError(f"daltonize=True: deficiency=None has nothing to correct; {choose}")
+    if deficiency not in daltonize.DALTONIZE_DEFICIENCIES:
+        raise ValueError(f"daltonize=True: deficiency={deficiency!r} leaves no colour to move the lost "
+                         f"differences into; {choose}")
+
+
 def split_label_texts(settings: dict) -> tuple:
     """The split's labels in the UI's words: ("Normal Vision", what the right side shows),
-    e.g. "Deuteranopia, Viénot 1999" or "Protanomaly 60 %, Machado 2009, Gamma 2.2 encoding"."""
+    e.g. "Deuteranopia, Viénot 1999", "Protanomaly 60 %, Machado 2009, Gamma 2.2 encoding" or,
+    daltonizing, "Daltonized for Deuteranopia, Viénot 1999"."""
     parts = []
     deficiency, severity = settings["deficiency"], settings["severity"]
     if deficiency is not None:
         name = item_label("deficiency", deficiency) if severity == 1.0 else \
             f"{ANOMALY_LABELS[deficiency]} {100 * severity:g} %"
+        if settings["daltonize"]:
+            name = DALTONIZED_PREFIX + name
         method = cvd.resolve_method(deficiency, severity, settings["method"])
         parts += [name] + [item.label for item in BY_KEYWORD["method"].items if item.identifier == method]
     encoding = settings["encoding"]

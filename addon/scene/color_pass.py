@@ -15,8 +15,8 @@ import bpy
 import numpy as np
 
 from .. import compat
-from .groups import build_for_scene, forget, scene_tree
-from ..maths import checks, cvd, split_labels
+from .groups import build_for_scene, forget, is_current, scene_tree
+from ..maths import checks, cvd, daltonize, split_labels
 from ..params import color_pass as pass_params
 from ...node_groups import color_pass as pass_spec
 
@@ -37,6 +37,7 @@ def check_settings(settings: dict) -> dict:
     keyword missing (the record of a file saved by an older release) takes its default."""
     checked = {key: pass_params.BY_KEYWORD[key].check(value) if key in pass_params.BY_KEYWORD else value
                for key, value in dict(DEFAULTS, **settings).items()}
+    pass_params.check_daltonize(checked)
     if checked["deficiency"] is not None:
         cvd.resolve_method(checked["deficiency"], checked["severity"], checked["method"])
     return checked
@@ -53,7 +54,8 @@ def note(settings: dict) -> str:
         parts.append(f"storage {settings['storage_bits']}-bit {settings['storage_encoding']}")
     if settings["deficiency"] is not None:
         method = cvd.resolve_method(settings["deficiency"], settings["severity"], settings["method"])
-        parts.append(f"{settings['deficiency']} severity {settings['severity']:g} ({method})")
+        parts.append(("daltonized for " if settings["daltonize"] else "")
+                     + f"{settings['deficiency']} severity {settings['severity']:g} ({method})")
     if settings["compare"] is not None:
         parts.append(f"split at {settings['compare']:g}" + (" with labels" if settings["split_labels"] else ""))
     return "Shading Lab colour pass: " + ", ".join(parts)
@@ -89,12 +91,13 @@ def _labels_atlas(scene, settings: dict):
 def _graph_parameters(settings: dict, view: dict, labels=None) -> dict:
     vision = label = None
     if settings["deficiency"] is not None:
-        matrix_1, matrix_2, normal = cvd.simulation_parameters(
-            settings["deficiency"], settings["severity"], settings["method"])
+        maps = daltonize.daltonize_parameters if settings["daltonize"] else cvd.simulation_parameters
+        matrix_1, matrix_2, normal = maps(settings["deficiency"], settings["severity"], settings["method"])
         vision = (_rows(matrix_1), _rows(matrix_2) if matrix_2 is not None else None,
                   tuple(map(float, normal)) if normal is not None else None)
         method = cvd.resolve_method(settings["deficiency"], settings["severity"], settings["method"])
-        label = f"{settings['deficiency']} {settings['severity']:g} ({method})"
+        label = ("daltonized for " if settings["daltonize"] else "") + \
+            f"{settings['deficiency']} {settings['severity']:g} ({method})"
     return dict(encoded_input=not _is_plain_standard(view), encoding=settings["encoding"], gamma=settings["gamma"],
                 difference_gain=settings["difference_gain"], storage_bits=settings["storage_bits"],
                 storage_encoding=settings["storage_encoding"], cvd=vision, cvd_label=label,
@@ -112,6 +115,19 @@ def pass_group(scene):
     view = record["view"] if record else _user_view(scene)
     return scene_tree(pass_spec.COLOR_PASS, scene) or build_for_scene(
         pass_spec.COLOR_PASS, scene, **_graph_parameters(settings, view, _labels_atlas(scene, settings)))
+
+
+def upgrade_all():
+    """After a file loads: rebuild each scene's pass group that an older release made, from its
+    record (the same settings and view; the group's graph as this release makes it)."""
+    for scene in bpy.data.scenes:
+        record = state(scene) if scene.library is None else None
+        tree = scene_tree(pass_spec.COLOR_PASS, scene)
+        if record is None or tree is None or is_current(tree, pass_spec.COLOR_PASS):
+            continue
+        settings = check_settings(record["settings"])
+        build_for_scene(pass_spec.COLOR_PASS, scene,
+                        **_graph_parameters(settings, record["view"], _labels_atlas(scene, settings)))
 
 
 def state(scene):

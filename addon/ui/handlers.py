@@ -1,12 +1,12 @@
-"""Application handlers: keep every scene's lights group in sync, upgrade groups from files
-made by older releases. Files never need these at render time (drivers do the live work);
-they only catch what drivers cannot (see lights.py). A handler never raises: an error is
+"""Application handlers: keep every scene's lights group in sync, upgrade groups (the lights',
+the Blinn-Phong, the colour pass's) from files made by older releases. Files never need these
+at render time (drivers do the live work); they only catch what drivers cannot (see lights.py). A handler never raises: an error is
 reported once on the console and the render goes on."""
 
 import bpy
 from bpy.app.handlers import persistent
 
-from ..scene import lights, viewport
+from ..scene import color_pass, lights, viewport
 
 _LOG_PREFIX = "Shading Lab:"
 
@@ -28,6 +28,7 @@ def on_scene_change(scene, _depsgraph=None):
 @persistent
 def on_load_post(_filepath=None, _unused=None):
     _guarded(lights.upgrade_all)
+    _guarded(color_pass.upgrade_all, "upgrade the color pass groups")
     _guarded(viewport.adopt_records, "read the 3D views' color pass records")
 
 

@@ -12,7 +12,7 @@ from ..scene import reflectance as reflectance_setup
 from ..scene import spectral as spectral_setup
 from . import properties, spectrum_previews, words
 from .fitting import draw_refusal, field, is_narrow
-from ..maths import checks
+from ..maths import checks, daltonize
 from ..params import material as material_params
 from .operators import (SHADING_LAB_MT_material_presets, SHADING_LAB_OT_color_pass_add,
                         SHADING_LAB_OT_color_pass_remove, SHADING_LAB_OT_light_classic_settings,
@@ -270,7 +270,7 @@ class SHADING_LAB_PT_light(bpy.types.Panel):
 # -- Render tab and the compositor's sidebar ------------------------------------------------------
 STORAGE_BITS_TEXT = "Storage Bits (0: Off)"
 PASS_FIELDS = ("show_in_viewport", "encoding", "gamma", "difference_gain", "storage_bits", "storage_encoding",
-               "deficiency", "severity", "method", "use_compare", "compare", "split_labels")
+               "deficiency", "severity", "method", "daltonize", "use_compare", "compare", "split_labels")
 """The settings the pass's panels draw (their labels decide whether a split fits)."""
 
 
@@ -312,6 +312,9 @@ def draw_color_pass(layout, scene, context):
     sub.active = settings.deficiency != "NONE"
     prop(sub, "severity", slider=True)
     prop(sub, "method")
+    sub = column.column()
+    sub.active = settings.deficiency in daltonize.DALTONIZE_DEFICIENCIES
+    prop(sub, "daltonize")
     column.separator()
     prop(column, "use_compare")
     sub = column.column()

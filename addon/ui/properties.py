@@ -121,6 +121,7 @@ class SHADING_LAB_PG_color_pass(bpy.types.PropertyGroup):
     deficiency: _setting("deficiency")
     severity: _setting("severity")
     method: _setting("method")
+    daltonize: _setting("daltonize")
     split_labels: _setting("split_labels")
     use_compare: BoolProperty(name="Comparison Split", get=_get_use_compare, set=_set_use_compare,
                               description="Show the image without the pass on the left of a split")

@@ -29,6 +29,7 @@ API_MATERIAL_DEFAULTS = {
 API_PASS_DEFAULTS = {
     "encoding": "SRGB", "gamma": 2.2, "difference_gain": 10.0, "storage_bits": 0, "storage_encoding": "SRGB",
     "compare": None, "deficiency": None, "severity": 1.0, "method": "AUTO", "split_labels": False,
+    "daltonize": False,
 }
 
 
