@@ -159,3 +159,24 @@ def test_bad_deficiency_raises_value_error_naming_it(deficiency, allowed):
 def test_bad_shape_names_the_array():
     with pytest.raises(ValueError, match=r"rgb has shape \(2,\): expected shape \(\.\.\., 3\)"):
         daltonize.daltonize_linear([0.1, 0.2], "PROTAN")
+
+
+@pytest.mark.parametrize("deficiency", ("PROTAN", "DEUTAN"))
+def test_colours_on_vienots_plane_are_unchanged(deficiency):
+    """What the dichromat already sees correctly (err = 0) is left alone: Viénot's simulations
+    of colours, inside [0, 1], are on its plane (blues and yellows, greys)."""
+    seen = cvd.simulate_linear(np.random.default_rng(1999).random((300, 3)), deficiency, 1.0, "VIENOT1999")
+    seen = seen[np.all((seen >= 0) & (seen <= 1), axis=-1)]
+    assert len(seen) > 200
+    np.testing.assert_allclose(daltonize.daltonize_linear(seen, deficiency, 1.0, "VIENOT1999"), seen,
+                               rtol=0, atol=TOLERANCE_GREY)
+
+
+def test_clipping_can_merge_a_pair_the_viewer_told_apart():
+    """The cannot: green and green with a little blue, distinct for a protanope (their blue
+    differs by 0.05 in the simulation), both lose their blue to the clip at 0 and become one."""
+    pair = np.array([[0.0, 1.0, 0.0], [0.0, 1.0, 0.05]])
+    simulated = cvd.simulate_linear(pair, "PROTAN", 1.0, "VIENOT1999")
+    assert np.abs(simulated[0] - simulated[1]).max() == pytest.approx(0.05, abs=1e-12)
+    daltonized = daltonize.daltonize_linear(pair, "PROTAN", 1.0, "VIENOT1999")
+    np.testing.assert_array_equal(daltonized[0], daltonized[1])
