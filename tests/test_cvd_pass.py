@@ -10,6 +10,7 @@ import helpers
 from conftest import extension_module
 from cvd_reference import (BRETTEL_VS_DALTONLENS_0_1_5, CODES, LINEAR, TOLERANCE_CODES_BRETTEL_VS_DALTONLENS,
                            TOLERANCE_CODES_VIENOT_VS_DALTONLENS, daltonlens_linear)
+from pass_renders import codes_of, render
 
 cvd = extension_module("addon.maths.cvd")
 srgb = extension_module("addon.maths.srgb")
@@ -33,20 +34,6 @@ def test_colours_fill_the_image():
 def cube_scene(scene):
     helpers.known_colors_scene(scene, LINEAR.reshape(HEIGHT, WIDTH, 3))
     return scene
-
-
-def render(api, scene, name, exr=False, **settings):
-    """The pass's output for every test colour: 8-bit codes (N, 3), or EXR linear values."""
-    api.color_pass(scene, **settings)
-    if exr:
-        pixels, _ = helpers.render(scene, name)
-        return pixels[..., :3].reshape(-1, 3).astype(np.float64)
-    pixels, _ = helpers.render_codes(scene, name)
-    return np.floor(pixels.reshape(-1, 3) * 255.0 + 0.5)
-
-
-def codes_of(linear):
-    return np.floor(255.0 * colour.cctf_encoding(np.clip(linear, 0.0, 1.0), function="sRGB") + 0.5)
 
 
 def assert_within(actual_codes, expected_codes, tolerance, what):

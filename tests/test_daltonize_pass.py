@@ -13,13 +13,17 @@ import pytest
 import helpers
 from conftest import extension_module
 from cvd_reference import CODES, LINEAR
+from pass_renders import codes_of, render
 
+cvd = extension_module("addon.maths.cvd")
 daltonize = extension_module("addon.maths.daltonize")
 pass_params = extension_module("addon.params.color_pass")
 color_pass = extension_module("addon.scene.color_pass")
 pass_spec = extension_module("node_groups.color_pass")
 split_labels = extension_module("addon.maths.split_labels")
 words = extension_module("addon.ui.words")
+runner = extension_module("addon.batch.runner")
+grid = extension_module("addon.batch.grid")
 properties = extension_module("addon.ui.properties")
 colour = extension_module("addon.maths.colour_science").import_colour()
 
@@ -54,20 +58,6 @@ def report_measured():
         print(f"daltonize pass, {what} {case}: max {value:.3g}")
 
 
-def render(api, scene, name, exr=False, **settings):
-    """The pass's output for every test colour: EXR linear values (N, 3), or 8-bit codes."""
-    api.color_pass(scene, **settings)
-    if exr:
-        pixels, _ = helpers.render(scene, name)
-        return pixels[..., :3].reshape(-1, 3).astype(np.float64)
-    pixels, _ = helpers.render_codes(scene, name)
-    return np.floor(pixels.reshape(-1, 3) * 255.0 + 0.5)
-
-
-def codes_of(linear):
-    return np.floor(255.0 * colour.cctf_encoding(np.clip(linear, 0.0, 1.0), function="sRGB") + 0.5)
-
-
 @pytest.mark.parametrize("deficiency,severity,method", CASES)
 def test_exr_output_is_the_daltonized_image(api, cube_scene, deficiency, severity, method):
     ours = render(api, cube_scene, f"dalt-{deficiency}-{severity}-{method}", exr=True, deficiency=deficiency,
@@ -76,7 +66,7 @@ def test_exr_output_is_the_daltonized_image(api, cube_scene, deficiency, severit
     difference = np.abs(ours - expected).max()
     MEASURED["EXR vs daltonize_linear", f"{deficiency} {severity} {method}"] = difference
     assert difference <= TOLERANCE_LINEAR
-    simulated = np.clip(extension_module("addon.maths.cvd").simulate_linear(LINEAR, deficiency, severity, method), 0, 1)
+    simulated = np.clip(cvd.simulate_linear(LINEAR, deficiency, severity, method), 0.0, 1.0)
     assert np.abs(ours - simulated).max() > 0.05, "the pass daltonizes, it does not simulate"
 
 
@@ -184,8 +174,6 @@ def test_the_panel_refuses_it_in_the_uis_words(api, scene):
 
 
 def test_the_batch_varies_it_and_refuses_it_without_a_deficiency():
-    runner = extension_module("addon.batch.runner")
-    grid = extension_module("addon.batch.grid")
     runner.validate(grid.parse_axes(["deficiency=PROTAN,TRITAN", "daltonize=off,on"], None))
     with pytest.raises(grid.UsageError, match="^--vary deficiency=none daltonize=on: daltonize=True: "):
         runner.validate(grid.parse_axes(["deficiency=none,DEUTAN", "daltonize=on"], None))

@@ -168,7 +168,7 @@ def test_color_pass_panels_draw_every_setting_and_the_compositor_sidebar(api, sc
         log = draw(panel_class, context_for(scene, space=space))
         drawn = {entry[1] for entry in log if entry[0] == "prop"}
         assert drawn == {"show_in_viewport", "encoding", "gamma", "difference_gain", "storage_bits", "storage_encoding", "deficiency",
-                         "severity", "method", "use_compare", "compare", "split_labels"}
+                         "severity", "method", "daltonize", "use_compare", "compare", "split_labels"}
     shader_space = types.SimpleNamespace(type="NODE_EDITOR", tree_type="ShaderNodeTree")
     assert not panels.SHADING_LAB_PT_color_pass_compositor.poll(context_for(scene, space=shader_space))
 
