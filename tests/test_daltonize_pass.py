@@ -177,3 +177,12 @@ def test_the_batch_varies_it_and_refuses_it_without_a_deficiency():
     runner.validate(grid.parse_axes(["deficiency=PROTAN,TRITAN", "daltonize=off,on"], None))
     with pytest.raises(grid.UsageError, match="^--vary deficiency=none daltonize=on: daltonize=True: "):
         runner.validate(grid.parse_axes(["deficiency=none,DEUTAN", "daltonize=on"], None))
+
+
+def test_the_cvd_sheet_simulates_under_a_daltonizing_pass_and_puts_it_back(api, scene, tmp_path):
+    helpers.known_colors_scene(scene, LINEAR[:256].reshape(16, 16, 3))
+    api.color_pass(scene, deficiency="DEUTAN", daltonize=True)
+    record = color_pass.state(scene)
+    path = api.cvd_sheet(scene, tmp_path / "sheet.png", deficiencies=(None, "PROTAN"))
+    assert helpers.load_pixels(path).shape[1] >= 32
+    assert color_pass.state(scene) == record

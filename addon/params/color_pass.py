@@ -48,8 +48,8 @@ COLOR_PASS = (
               "Name each side of the split in the image (off: clean output); the UI turns it on for new passes",
               "on or off (names on the split's sides)"),
     Parameter("daltonize", FLAG, False, "Daltonize",
-              "Show the render corrected for the chosen deficiency (Fidaner et al. 2005: the differences it "
-              "loses moved into colours it sees) instead of simulated",
+              "Show the render corrected for the chosen deficiency instead of simulated (Fidaner et al. 2005: "
+              "the differences that deficiency loses moved into colours it still sees)",
               "on or off (the deficiency corrected instead of simulated)"),
 )
 BY_KEYWORD = by_keyword(COLOR_PASS)

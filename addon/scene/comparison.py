@@ -61,8 +61,8 @@ def cvd_sheet(scene, filepath, deficiencies, severity, method) -> str:
     with tempfile.TemporaryDirectory(prefix="shading-lab-cvd-") as folder, _render_settings_kept(scene):
         try:
             for index, deficiency in enumerate(deficiencies):
-                color_pass.apply(scene, dict(base, deficiency=deficiency, severity=severity, method=method,
-                                                 daltonize=False))
+                simulated = dict(base, deficiency=deficiency, severity=severity, method=method, daltonize=False)
+                color_pass.apply(scene, simulated)
                 scene.render.filepath = os.path.join(folder, f"panel-{index}.png")
                 bpy.ops.render.render(write_still=True, scene=scene.name)
                 tiles.append(png_io.read_png(scene.render.filepath))

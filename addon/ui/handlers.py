@@ -1,7 +1,8 @@
 """Application handlers: keep every scene's lights group in sync, upgrade groups (the lights',
 the Blinn-Phong, the colour pass's) from files made by older releases. Files never need these
-at render time (drivers do the live work); they only catch what drivers cannot (see lights.py). A handler never raises: an error is
-reported once on the console and the render goes on."""
+at render time (drivers do the live work); they only catch what drivers cannot (see
+lights.py). A handler never raises: an error is reported once on the console and the render
+goes on."""
 
 import bpy
 from bpy.app.handlers import persistent
