@@ -174,7 +174,7 @@ def test_the_panel_refuses_it_in_the_uis_words(api, scene):
 
 
 def test_the_batch_varies_it_and_refuses_it_without_a_deficiency():
-    runner.validate(grid.parse_axes(["deficiency=PROTAN,TRITAN", "daltonize=off,on"], None))
+    runner.validate(grid.parse_axes(["deficiency=PROTAN,DEUTAN", "daltonize=off,on"], None))
     with pytest.raises(grid.UsageError, match="^--vary deficiency=none daltonize=on: daltonize=True: "):
         runner.validate(grid.parse_axes(["deficiency=none,DEUTAN", "daltonize=on"], None))
 
