@@ -7,6 +7,7 @@ from .scene import color_pass as color_pass_setup
 from .scene import chromaticity as chromaticity_setup
 from .scene import spectral as spectral_setup
 from .scene import reflectance as reflectance_setup
+from .scene import color_matching as color_matching_setup
 from .scene import lecture, lights, materials, viewport
 from .maths import checks
 from .maths import legibility as legibility_maths
@@ -18,7 +19,8 @@ from .params import material as material_params
 __all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light", "convert_material",
            "restore_material", "color_pass", "remove_color_pass", "cvd_sheet", "light_color_from_spectrum",
            "chromaticity_diagram", "lecture_scenes", "legibility_report", "batch", "reflectance_color",
-           "material_color_from_spectrum", "metamer", "metamerism_index"]
+           "material_color_from_spectrum", "metamer", "metamerism_index", "color_matching_experiment",
+           "update_color_matching", "match_colors"]
 
 _MATERIAL = material_params.DEFAULTS  # the defaults, as addon/params declares them
 _PASS = pass_params.DEFAULTS
@@ -246,3 +248,30 @@ def metamerism_index(standard, sample, *, reference="D65", test="A") -> float:
     CIEDE2000) of their XYZ. standard, sample, reference and test as in reflectance_color."""
     return metamers.metamerism_index(spectral_setup.absolute_path(standard), spectral_setup.absolute_path(sample),
                                      reference, test)
+
+
+def color_matching_experiment(test=550.0, *, name="Color Matching") -> bpy.types.Scene:
+    """A new scene (named name, or Blender's "name.001" if taken) with the colour matching
+    experiment: a disc split in two, seen by its camera, the test light on the left half and a
+    mix of the CIE 1931 primaries (700, 546.1, 435.8 nm) on the right, the weights at 0, and a
+    note (the Lecture panel shows it). test: a wavelength in nm (360 - 830; unit power there) or
+    a spectrum (wavelengths, values). Each half shows its XYZ in linear Rec.709 (no adaptation,
+    negative components clipped to 0), scaled so that the matched colour's largest component is
+    1; a primary with a negative weight is added to the test half. The scene is not made the
+    window's scene."""
+    return color_matching_setup.make(test, name)
+
+
+def update_color_matching(scene, *, test=None, weights=None) -> None:
+    """Change a colour matching experiment's test light (as color_matching_experiment's test)
+    and/or its weights (red, green, blue: the amounts of the primaries in CIE units, any finite
+    reals; negative: that primary added to the test half); the disc and its labels follow."""
+    color_matching_setup.update(scene, test=test, weights=weights)
+
+
+def match_colors(scene) -> tuple[float, float, float]:
+    """Set (and return) the weights (r, g, b) that match the experiment's test light, solved
+    from the colour matching functions: the primaries' XYZ at these weights is the test
+    light's XYZ, a negative weight being that primary added to the test half."""
+    return color_matching_setup.match(scene)
+

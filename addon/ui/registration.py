@@ -2,8 +2,8 @@
 
 import bpy
 
-from . import (chromaticity_operators, cli, handlers, lecture_ui, legibility_ui, menus, node_group_operators, operators,
-               panels, preferences, properties, spectral_operators, spectrum_previews, viewport_ui)
+from . import (chromaticity_operators, cli, color_matching_ui, handlers, lecture_ui, legibility_ui, menus,
+               node_group_operators, operators, panels, preferences, properties, spectral_operators, spectrum_previews, viewport_ui)
 
 CLASSES = (
     *preferences.CLASSES,
@@ -18,9 +18,10 @@ CLASSES = (
     *legibility_ui.PANELS,
     *viewport_ui.CLASSES,
     *lecture_ui.CLASSES,
+    *color_matching_ui.CLASSES,
 )
 
-MODULES = (handlers, properties, operators, menus, cli, viewport_ui, lecture_ui, spectrum_previews)
+MODULES = (handlers, properties, operators, menus, cli, viewport_ui, lecture_ui, color_matching_ui, spectrum_previews)
 """Modules with register()/unregister() of their own, run after the classes are registered."""
 
 
