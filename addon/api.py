@@ -20,7 +20,7 @@ __all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_l
            "restore_material", "color_pass", "remove_color_pass", "cvd_sheet", "light_color_from_spectrum",
            "chromaticity_diagram", "lecture_scenes", "legibility_report", "batch", "reflectance_color",
            "material_color_from_spectrum", "metamer", "metamerism_index", "color_matching_experiment",
-           "update_color_matching", "match_colors"]
+           "update_color_matching", "match_colors", "relight_from_scene_light"]
 
 _MATERIAL = material_params.DEFAULTS  # the defaults, as addon/params declares them
 _PASS = pass_params.DEFAULTS
@@ -275,3 +275,14 @@ def match_colors(scene) -> tuple[float, float, float]:
     light's XYZ, a negative weight being that primary added to the test half."""
     return color_matching_setup.match(scene)
 
+
+def relight_from_scene_light(scene) -> list:
+    """Re-evaluate every coefficient of the scene's Blinn-Phong materials that was set from a
+    reflectance spectrum (material_color_from_spectrum) under the spectrum its lights remember
+    (light_color_from_spectrum), as material_color_from_spectrum would with that spectrum as
+    the illuminant; the materials then remember it. Only lights the scene renders count (not
+    hidden from renders); lights without a spectrum are ignored; several lights must share
+    one spectrum (a coefficient is exact under one spectrum only), else ValueError, as with no
+    spectral light or no coefficient from a reflectance. Returns [(material, term, color)]."""
+    checks.editable(scene, "scene")
+    return reflectance_setup.relight_under_scene_light(scene)

@@ -133,6 +133,28 @@ def with_pass():
     return {}
 
 
+def spectral_lights(*illuminants):
+    """The stage's point light's colour from the first illuminant; a sun's from the second."""
+    api = extension_module("api")
+    api.light_color_from_spectrum(bpy.data.objects["Point"], illuminant=illuminants[0])
+    for illuminant in illuminants[1:]:
+        api.light_color_from_spectrum(helpers.add_light(bpy.context.scene, "SUN", name="Sun"), illuminant=illuminant)
+    return {}
+
+
+def sphere_from_spectrum(illuminant):
+    extension_module("api").material_color_from_spectrum(
+        bpy.data.materials["BP"], reflectance="ColorChecker N Ohta/orange", illuminant=illuminant)
+    return {}
+
+
+def matched_experiment():
+    api = extension_module("api")
+    experiment = api.color_matching_experiment(500.0)
+    api.match_colors(experiment)
+    return dict(scene=experiment)
+
+
 REFUSALS = [  # (operator, how to get there, the reason the user reads)
     ("material_new", lambda: active(None), "No active object"),
     ("material_new", lambda: active("Linked Cube"), "Object 'Linked Cube' or its data is linked from a library"),
@@ -186,6 +208,20 @@ REFUSALS = [  # (operator, how to get there, the reason the user reads)
     ("legibility_select", lambda: dict(view_layer=None), "No view layer"),
     ("lecture_scenes", lambda: edit_mode("Cube"),
      "Switch to Object Mode first: in other modes undo could not remove the scenes"),
+    ("color_matching_experiment", lambda: edit_mode("Cube"),
+     "Switch to Object Mode first: in other modes undo could not remove the scene"),
+    ("color_match", lambda: {},
+     "This scene is not a color matching experiment: add one with Color Matching Experiment"),
+    ("color_match", lambda: dict(scene=bpy.data.scenes["Library Scene"]),
+     "Scene 'Library Scene' is linked from a library"),
+    ("color_match", matched_experiment, "The halves already match"),
+    ("relight_from_scene_light", lambda: {},
+     "No light of this scene has a color from a spectrum: set one with Light Color from Spectrum"),
+    ("relight_from_scene_light", lambda: spectral_lights("A", "FL2"),
+     "The lights 'Point' (A), 'Sun' (FL2) have different spectra: a color from a reflectance is exact under one only"),
+    ("relight_from_scene_light", lambda: spectral_lights("A"), "No material of this scene has a color from a spectrum"),
+    ("relight_from_scene_light", lambda: spectral_lights("A") or sphere_from_spectrum("A"),
+     "Every color from a spectrum here is already under the light's spectrum (A)"),
 ]
 
 CODE_WORDS = re.compile(r"[_\[\]{}<>=]|\w\(|\b(None|True|False|context|bpy|poll|obj|self|cls)\b")

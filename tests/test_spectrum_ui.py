@@ -109,7 +109,7 @@ def test_the_panel_is_not_shown_for_a_material_without_blinn_phong(scene):
     assert draw(panels.SHADING_LAB_PT_material_spectrum, context_for(scene, obj=obj, material=user)) is None
 
 
-@pytest.mark.parametrize("cls", spectral_operators.CLASSES, ids=lambda cls: cls.bl_idname)
+@pytest.mark.parametrize("cls", spectral_operators.DIALOGS, ids=lambda cls: cls.bl_idname)
 def test_each_dialog_draws_the_fields_of_its_source(cls):
     """The dialog shows the source, that source's own fields, then the rest, each a property
     of the operator; every source of the Source menu has its fields."""

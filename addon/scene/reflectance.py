@@ -38,14 +38,17 @@ def material_color(material, *, reflectance, illuminant, term) -> tuple:
     return _set_color(material, term, {"source": source_label(reflectance)} | spectrum_record(*surface), illuminant)
 
 
-def _set_color(material, term, reflectance_record, illuminant) -> tuple:
+def _set_color(material, term, reflectance_record, illuminant, label=None) -> tuple:
+    """Set the term from the reflectance under illuminant; label: the illuminant's source to
+    remember (default: source_label(illuminant))."""
     surface = reflectance_record["wavelengths"], reflectance_record["values"]
     light = reflectance_maths.illuminant_source(illuminant)
     color = tuple(max(c, 0.0) for c in reflectance_maths.reflectance_color(surface, light))
     materials.update(material, {TERMS[term]: color})
     records = remembered(material) or {}
     records[term] = {"reflectance": reflectance_record,
-                     "illuminant": {"source": source_label(illuminant)} | spectrum_record(*light)}
+                     "illuminant": {"source": source_label(illuminant) if label is None else label}
+                     | spectrum_record(*light)}
     remember(material, records)
     return color
 
@@ -60,8 +63,61 @@ def relight(scene, illuminant) -> None:
     for obj in lights.rendered_lights(scene):
         if obj.data.library is None:
             set_light_color(obj, **source, scale=(remembered(obj.data) or {}).get("scale", "MAX"))
+    for material, records in spectral_materials(scene):
+        for term, record in records.items():
+            _set_color(material, term, record["reflectance"], illuminant)
+
+
+def spectral_materials(scene) -> list:
+    """(material, its records) of each local Blinn-Phong material the scene's objects use that
+    has a coefficient set from a reflectance spectrum, by name."""
     used = {slot.material for obj in scene.objects for slot in obj.material_slots if slot.material is not None}
-    for material in sorted(used, key=lambda m: m.name_full):
-        if material.library is None and materials.group_node(material) is not None:
-            for term, record in (remembered(material) or {}).items():
-                _set_color(material, term, record["reflectance"], illuminant)
+    return [(material, remembered(material)) for material in sorted(used, key=lambda m: m.name_full)
+            if material.library is None and materials.group_node(material) is not None and remembered(material)]
+
+
+def spectral_lights(scene) -> list:
+    """(light object, its record) of each light the scene renders (not hidden from renders)
+    whose colour came from a spectrum, by name."""
+    return [(obj, remembered(obj.data)) for obj in lights.rendered_lights(scene)
+            if not obj.hide_render and remembered(obj.data)]
+
+
+def scene_light_spectrum(scene) -> dict:
+    """The spectrum record the scene's spectral lights share; ValueError naming the scene if it
+    has none, or several (a coefficient kd can make kd * I exact under one spectrum only)."""
+    found = spectral_lights(scene)
+    if not found:
+        raise ValueError(f"scene={scene.name!r}: no light it renders has a color from a spectrum "
+                         "(light_color_from_spectrum)")
+    if len({(tuple(r["wavelengths"]), tuple(r["values"])) for _obj, r in found}) > 1:
+        names = ", ".join(f"{obj.name!r} ({light_source_label(r)})" for obj, r in found)
+        raise ValueError(f"scene={scene.name!r}: its lights {names} have different spectra; a color from a "
+                         "reflectance is exact under one spectrum only")
+    return found[0][1]
+
+
+def light_source_label(light_record):
+    """A light record's source as a material record keeps it: the illuminant's name, the
+    temperature or the CSV file's path."""
+    return next(iter(light_record["source"].values()))
+
+
+def is_under(material_record, light_record) -> bool:
+    """Whether a coefficient's record was evaluated under the light's spectrum."""
+    illuminant = material_record["illuminant"]
+    return (illuminant["wavelengths"], illuminant["values"]) == (light_record["wavelengths"], light_record["values"])
+
+
+def relight_under_scene_light(scene) -> list:
+    """api.relight_from_scene_light: every check first (scene_light_spectrum, and at least one
+    coefficient from a reflectance), then re-evaluate each under the lights' spectrum; returns
+    [(material, term, colour set)]."""
+    light = scene_light_spectrum(scene)
+    found = spectral_materials(scene)
+    if not found:
+        raise ValueError(f"scene={scene.name!r}: none of its Blinn-Phong materials has a color from a "
+                         "reflectance spectrum (material_color_from_spectrum)")
+    spectrum, label = (light["wavelengths"], light["values"]), light_source_label(light)
+    return [(material, term, _set_color(material, term, record["reflectance"], spectrum, label))
+            for material, records in found for term, record in records.items()]

@@ -104,12 +104,12 @@ class SHADING_LAB_OT_color_match(bpy.types.Operator):
     @classmethod
     def poll(cls, context):
         scene = context.scene
+        if is_linked(scene):
+            cls.poll_message_set(f"Scene {scene.name!r} is linked from a library")
+            return False
         if not color_matching.is_experiment(scene):
             cls.poll_message_set("This scene is not a color matching experiment: add one with Color Matching "
                                  "Experiment")
-            return False
-        if is_linked(scene):
-            cls.poll_message_set(f"Scene {scene.name!r} is linked from a library: make it local first")
             return False
         if color_matching.is_matched(scene):
             cls.poll_message_set("The halves already match")

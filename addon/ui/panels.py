@@ -20,7 +20,7 @@ from .operators import (SHADING_LAB_MT_material_presets, SHADING_LAB_OT_color_pa
                         SHADING_LAB_OT_material_new_from,
                         SHADING_LAB_OT_material_preset_add, SHADING_LAB_OT_material_restore, active_material)
 from .spectral_operators import (TERM_LABELS, SHADING_LAB_OT_light_color_from_spectrum,
-                                 SHADING_LAB_OT_material_color_from_spectrum)
+                                 SHADING_LAB_OT_material_color_from_spectrum, SHADING_LAB_OT_relight_from_scene_light)
 from ...node_groups import blinn_phong as bp_spec
 
 COEFFICIENTS = tuple(row for row in material_params.MATERIAL if row.draw in ("color", "slider"))
@@ -170,6 +170,7 @@ class SHADING_LAB_PT_material_spectrum(_MaterialSubpanel, bpy.types.Panel):
     def draw(self, context):
         layout = self.layout
         layout.operator(SHADING_LAB_OT_material_color_from_spectrum.bl_idname, icon="COLOR")
+        layout.operator(SHADING_LAB_OT_relight_from_scene_light.bl_idname, icon="LIGHT")
         material = active_material(context)
         node = blinn_phong_node(context)
         records = spectral_setup.remembered(material) or {}

@@ -241,4 +241,48 @@ class SHADING_LAB_OT_material_color_from_spectrum(_SpectrumDialog, bpy.types.Ope
         return {"FINISHED"}
 
 
-CLASSES = (SHADING_LAB_OT_light_color_from_spectrum, SHADING_LAB_OT_material_color_from_spectrum)
+def relight_refusal(scene):
+    """Why Re-light Under Scene Light cannot run in this scene, in the UI's words, or None."""
+    found = reflectance_setup.spectral_lights(scene)
+    if not found:
+        return "No light of this scene has a color from a spectrum: set one with Light Color from Spectrum"
+    try:
+        light = reflectance_setup.scene_light_spectrum(scene)
+    except ValueError:
+        names = ", ".join(f"{obj.name!r} ({reflectance_setup.light_source_label(record)})" for obj, record in found)
+        return f"The lights {names} have different spectra: a color from a reflectance is exact under one only"
+    records = [record for _material, records in reflectance_setup.spectral_materials(scene)
+               for record in records.values()]
+    if not records:
+        return "No material of this scene has a color from a spectrum"
+    if all(reflectance_setup.is_under(record, light) for record in records):
+        return f"Every color from a spectrum here is already under the light's spectrum " \
+               f"({reflectance_setup.light_source_label(light)})"
+    return None
+
+
+class SHADING_LAB_OT_relight_from_scene_light(bpy.types.Operator):
+    """Re-evaluate every color of this scene's materials set from a reflectance spectrum under the spectrum of the scene's lights (set with Light Color from Spectrum), so that kd times the light's color is the reflected light's color again"""  # noqa: E501
+
+    bl_idname = "shading_lab.relight_from_scene_light"
+    bl_label = "Re-light Under Scene Light"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        reason = relight_refusal(context.scene) if context.scene is not None else "No scene"
+        if reason:
+            cls.poll_message_set(reason)
+            return False
+        return True
+
+    def execute(self, context):
+        changed = api.relight_from_scene_light(context.scene)
+        light = reflectance_setup.light_source_label(reflectance_setup.scene_light_spectrum(context.scene))
+        materials_changed = {material.name for material, _term, _color in changed}
+        self.report({"INFO"}, f"Re-lit {len(changed)} color(s) of {len(materials_changed)} material(s) under {light}")
+        return {"FINISHED"}
+
+
+DIALOGS = (SHADING_LAB_OT_light_color_from_spectrum, SHADING_LAB_OT_material_color_from_spectrum)
+CLASSES = (*DIALOGS, SHADING_LAB_OT_relight_from_scene_light)
