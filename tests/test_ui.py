@@ -23,6 +23,7 @@ properties = extension_module("addon.ui.properties")
 preferences = extension_module("addon.ui.preferences")
 viewport_ui = extension_module("addon.ui.viewport_ui")
 lecture_ui = extension_module("addon.ui.lecture_ui")
+color_matching_ui = extension_module("addon.ui.color_matching_ui")
 lecture = extension_module("addon.scene.lecture")
 fitting = extension_module("addon.ui.fitting")
 
@@ -109,7 +110,7 @@ def demo(api, scene):
 
 
 ALL_PANELS = panels.CLASSES + tuple(cls for cls in viewport_ui.CLASSES + lecture_ui.CLASSES
-                                    if issubclass(cls, bpy.types.Panel))
+                                    + color_matching_ui.CLASSES if issubclass(cls, bpy.types.Panel))
 
 
 def test_every_panel_draws_on_an_empty_scene(scene):
