@@ -11,6 +11,7 @@ from ..maths.chromaticity import CIE_RGB_PRIMARY_WAVELENGTHS
 from ..scene import color_matching
 from . import fitting
 from .operators import is_linked
+from .lecture_ui import poll_adding_scenes
 from .viewport_ui import _SidebarPanel
 
 WAVELENGTH = dict(name="Test Wavelength", description="The test light: unit power at this wavelength (nm)",
@@ -64,16 +65,6 @@ class SHADING_LAB_PG_color_matching(bpy.types.PropertyGroup):
     blue: _weight(2, PRIMARY_LABELS[2])
 
 
-def _poll_free(cls, context):
-    if bpy.app.is_job_running("RENDER"):
-        cls.poll_message_set("Wait for the render to finish")
-        return False
-    if context.mode != "OBJECT":
-        cls.poll_message_set("Switch to Object Mode first: in other modes undo could not remove the scene")
-        return False
-    return True
-
-
 class SHADING_LAB_OT_color_matching_experiment(bpy.types.Operator):
     """Add a scene with the color matching experiment and open it: a disc whose left half is a test light (a wavelength) and whose right half mixes the CIE 1931 primaries 700, 546.1 and 435.8 nm at weights you move"""  # noqa: E501
 
@@ -85,7 +76,7 @@ class SHADING_LAB_OT_color_matching_experiment(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        return _poll_free(cls, context)
+        return poll_adding_scenes(cls, context, "the scene")
 
     def execute(self, context):
         scene = api.color_matching_experiment(self.wavelength)

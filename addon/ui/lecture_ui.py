@@ -16,6 +16,18 @@ NOTE_INDENT = 24
 """Pixels (at UI scale 1) of a note line's icon, the room wrapping leaves before the text."""
 
 
+def poll_adding_scenes(cls, context, added):
+    """Whether an operator that adds scenes can run: no render running, Object Mode (undo in
+    other modes cannot remove what it added, named by added)."""
+    if bpy.app.is_job_running("RENDER"):
+        cls.poll_message_set("Wait for the render to finish")
+        return False
+    if context.mode != "OBJECT":
+        cls.poll_message_set(f"Switch to Object Mode first: in other modes undo could not remove {added}")
+        return False
+    return True
+
+
 class SHADING_LAB_OT_lecture_scenes(bpy.types.Operator):
     """Add the lecture's scenes to this file (ambient, the three terms, exponents, colored lights, Phong against Blinn-Phong, linear against gamma space, local model against path tracing, the color pass scenes), each with its camera and a note. Running it again rebuilds the scenes it made; your own scenes and the current scene are left alone"""  # noqa: E501
 
@@ -25,13 +37,7 @@ class SHADING_LAB_OT_lecture_scenes(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        if bpy.app.is_job_running("RENDER"):
-            cls.poll_message_set("Wait for the render to finish")
-            return False
-        if context.mode != "OBJECT":
-            cls.poll_message_set("Switch to Object Mode first: in other modes undo could not remove the scenes")
-            return False
-        return True
+        return poll_adding_scenes(cls, context, "the scenes")
 
     def execute(self, context):
         keys = [definition.key for definition in lecture.DEFINITIONS]
