@@ -34,7 +34,7 @@ LABEL_SIZE = 0.13
 LABEL_COLOR = (0.8, 0.8, 0.8, 1.0)
 SEGMENTS = 48
 """Segments of each half's arc."""
-NOTE = ("Colour matching: the left half is the test light, the right half a mix of the CIE 1931 primaries "
+NOTE = ("Color matching: the left half is the test light, the right half a mix of the CIE 1931 primaries "
         "700, 546.1 and 435.8 nm. Move the sliders until the halves match, or press Match. A negative weight "
         "is that primary's light added to the test half, as in the real experiment.")
 
