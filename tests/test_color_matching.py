@@ -273,6 +273,20 @@ def test_match_is_undone_exactly(api, scene):
     assert state() == after
 
 
+def test_a_slider_moved_in_the_panel_is_undone(api, scene):
+    bpy.context.window.scene = api.color_matching_experiment(550.0)
+    bpy.ops.ed.undo_push(message="experiment")
+    before = disc_state(bpy.context.window.scene)
+    bpy.context.window.scene.shading_lab_matching_settings.blue = 0.25
+    bpy.ops.ed.undo_push(message="blue")  # what the UI does after a property changes
+    after = disc_state(bpy.context.window.scene)
+    assert json.loads(after[0])["weights"] == [0.0, 0.0, 0.25] and after != before
+    bpy.ops.ed.undo()
+    assert disc_state(bpy.context.window.scene) == before
+    bpy.ops.ed.redo()
+    assert disc_state(bpy.context.window.scene) == after
+
+
 def test_the_experiment_button_is_undone(scene):
     bpy.ops.ed.undo_push(message="start")
     assert_undo_and_redo(lambda: button("color_matching_experiment", wavelength=600.0))
