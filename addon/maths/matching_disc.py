@@ -5,6 +5,7 @@ The Colour Matching Experiment's Split Disc
 What the two halves of the experiment's disc show (:mod:`.colour_matching`
 holds the primaries and the matching):
 
+-   :func:`matched_weights`: the weights whose mix has the test light's *XYZ*.
 -   :func:`sides_xyz`: the *XYZ* of each half for weights of the three
     *CIE 1931* primaries.
 -   :func:`display_scale`: the factor the disc is shown at.
@@ -41,7 +42,7 @@ from .checks import as_float_array, describe
 from .colour_matching import primaries_xyz
 from .spectral import linear_rec709_from_xyz
 
-__all__ = ["check_weights", "sides_xyz", "display_scale", "disc_colors"]
+__all__ = ["check_weights", "matched_weights", "sides_xyz", "display_scale", "disc_colors"]
 
 
 def check_weights(weights) -> np.ndarray:
@@ -57,6 +58,15 @@ def _test_xyz(test_xyz) -> np.ndarray:
     if array.shape != (3,) or not np.all(np.isfinite(array)) or not array[1] > 0:
         raise ValueError(f"test_xyz={describe(test_xyz)}: expected the XYZ of a light the observer sees (Y > 0)")
     return array
+
+
+def matched_weights(test_xyz) -> np.ndarray:
+    """
+    Return the weights w with P w = test_xyz (P: :func:`colour_matching.primaries_xyz`), the
+    match :func:`colour_matching.match_weights` gives for the light of that *XYZ*. Shape (3,).
+    """
+
+    return np.linalg.solve(primaries_xyz(), _test_xyz(test_xyz))
 
 
 def sides_xyz(test_xyz, weights) -> tuple[np.ndarray, np.ndarray]:
@@ -90,7 +100,7 @@ def display_scale(test_xyz) -> float:
     """
 
     test_xyz = _test_xyz(test_xyz)
-    matched, _mix = sides_xyz(test_xyz, np.linalg.solve(primaries_xyz(), test_xyz))
+    matched, _mix = sides_xyz(test_xyz, matched_weights(test_xyz))
     return float(1.0 / np.maximum(linear_rec709_from_xyz(matched), 0.0).max())
 
 

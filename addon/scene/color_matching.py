@@ -16,6 +16,7 @@ import bpy
 import numpy as np
 
 from . import lecture
+from .spectral import spectrum_record
 from ..maths import checks, matching_disc
 from ..maths import colour_matching as matching
 
@@ -92,8 +93,8 @@ def match(scene) -> tuple:
 
 
 def matched_weights(scene) -> tuple:
-    """The weights that match the scene's test light: P^-1 XYZ (colour_matching.match_weights)."""
-    return tuple(float(w) for w in np.linalg.solve(matching.primaries_xyz(), record(scene)["test_xyz"]))
+    """The weights that match the scene's test light (maths.matching_disc.matched_weights)."""
+    return tuple(float(w) for w in matching_disc.matched_weights(record(scene)["test_xyz"]))
 
 
 def is_matched(scene, tolerance=1e-9) -> bool:
@@ -106,7 +107,7 @@ def objects(scene, role):
     return [obj for obj in scene.objects if obj.get(ROLE) == role]
 
 
-def test_label(test_record) -> str:
+def light_label(test_record) -> str:
     wavelength = test_record["test"].get("wavelength")
     return "a spectrum" if wavelength is None else f"{wavelength:g} nm"
 
@@ -115,7 +116,7 @@ def side_labels(test_record) -> tuple:
     """What each half shows, as lists of terms: (["Test 500 nm", "0.07169 Red"], ["0.08538 Green",
     "0.04777 Blue"]); ["No light"] for a half without any."""
     weights = test_record["weights"]
-    test = [f"Test {test_label(test_record)}"] + [f"{-w:.4g} {name}" for w, name in zip(weights, PRIMARY_NAMES)
+    test = [f"Test {light_label(test_record)}"] + [f"{-w:.4g} {name}" for w, name in zip(weights, PRIMARY_NAMES)
                                                   if w < 0]
     mix = [f"{w:.4g} {name}" for w, name in zip(weights, PRIMARY_NAMES) if w > 0]
     return test, mix or ["No light"]
@@ -129,8 +130,7 @@ def _test_record(test) -> dict:
     if isinstance(test, numbers.Real):
         source = {"wavelength": float(test)}
     else:
-        source = {"wavelengths": np.asarray(test[0], dtype=float).tolist(),
-                  "values": np.asarray(test[1], dtype=float).tolist()}
+        source = spectrum_record(test[0], test[1])
     return {"test": source, "test_xyz": xyz.tolist()}
 
 
