@@ -209,3 +209,90 @@ def test_the_pass_keeps_a_transparent_background_transparent(api, scene, compare
     expected = np.clip(cvd.simulate_linear(np.array(DEUTAN_RED), "DEUTAN"), 0.0, 1.0)
     assert np.abs(top[..., :3] - expected).max() <= TOLERANCE_FLOAT32
     assert np.all(top[..., 3] == 1.0)
+
+
+# -- two scenes showing their passes in the same views ------------------------------------------------
+def window():
+    return bpy.context.window_manager.windows[0]
+
+
+def reopened(path):
+    """Save the file and open it again with its UI (the views as saved, the records read back)."""
+    bpy.ops.wm.save_as_mainfile(filepath=path)
+    bpy.ops.wm.read_homefile(use_factory_startup=True, use_empty=True)
+    bpy.ops.wm.open_mainfile(filepath=path)
+
+
+@pytest.mark.parametrize("reopen", [False, True], ids=["in-session", "reopened"])
+@pytest.mark.parametrize("shown_first, removed_first", [("A", "A"), ("A", "B"), ("B", "A"), ("B", "B")])
+def test_two_scenes_share_the_views_and_the_last_remove_puts_them_back(api, scene, views, tmp_path, reopen,
+                                                                       shown_first, removed_first):
+    """Scenes A and B both show their pass in every view (the window showing each in turn):
+    the second records the first's originals, not the 'ALWAYS' it finds; removing either
+    pass leaves the views on for the other, removing both gives each view its own setting."""
+    scene.name = "A"
+    bpy.data.scenes.new("B")
+    path = str(tmp_path / "two-scenes.blend")
+
+    def step():
+        if reopen:
+            reopened(path)
+
+    for name in (shown_first, "AB".replace(shown_first, "")):
+        window().scene = bpy.data.scenes[name]
+        api.color_pass(bpy.data.scenes[name], deficiency="DEUTAN", show_in_viewport=True)
+        step()
+    assert set(view_settings().values()) == {"ALWAYS"}
+    for name in "AB":
+        assert {(view["screen"], view["area"]): view["original"]
+                for view in viewport.records(bpy.data.scenes[name])} == views, name
+    kept = "AB".replace(removed_first, "")
+    window().scene = bpy.data.scenes[removed_first]
+    api.remove_color_pass(bpy.data.scenes[removed_first])
+    step()
+    assert set(view_settings().values()) == {"ALWAYS"}, "the other scene's pass still holds the views"
+    assert viewport.is_shown(bpy.data.scenes[kept]) and not viewport.is_shown(bpy.data.scenes[removed_first])
+    window().scene = bpy.data.scenes[kept]
+    api.remove_color_pass(bpy.data.scenes[kept])
+    step()
+    assert view_settings() == views
+
+
+def test_show_in_viewport_off_in_one_scene_leaves_the_other_scenes_views_on(api, scene, views):
+    scene.name = "A"
+    other = bpy.data.scenes.new("B")
+    api.color_pass(scene, show_in_viewport=True)
+    window().scene = other
+    api.color_pass(other)
+    other.shading_lab_pass_settings.show_in_viewport = True  # the panel's switch
+    window().scene = scene
+    scene.shading_lab_pass_settings.show_in_viewport = False
+    assert set(view_settings().values()) == {"ALWAYS"} and other.shading_lab_pass_settings.show_in_viewport
+    other.shading_lab_pass_settings.show_in_viewport = False
+    assert view_settings() == views
+
+
+def test_undo_and_redo_of_two_scenes_removes_keep_the_views_right(scene, views):
+    scene.name = "A"
+    other = bpy.data.scenes.new("B")
+    bpy.ops.ed.undo_push(message="views set")
+    assert bpy.ops.shading_lab.color_pass_add("EXEC_DEFAULT", True) == {"FINISHED"}
+    window().scene = other
+    bpy.ops.ed.undo_push(message="window shows B")
+    assert bpy.ops.shading_lab.color_pass_add("EXEC_DEFAULT", True) == {"FINISHED"}
+    window().scene = bpy.data.scenes["A"]
+    bpy.ops.ed.undo_push(message="window shows A")
+    assert bpy.ops.shading_lab.color_pass_remove("EXEC_DEFAULT", True) == {"FINISHED"}
+    assert set(view_settings().values()) == {"ALWAYS"}, "B's pass still holds the views"
+    bpy.ops.ed.undo()
+    assert viewport.is_shown(bpy.data.scenes["A"]) and set(view_settings().values()) == {"ALWAYS"}
+    bpy.ops.ed.redo()
+    assert not viewport.is_shown(bpy.data.scenes["A"]) and set(view_settings().values()) == {"ALWAYS"}
+    window().scene = bpy.data.scenes["B"]
+    bpy.ops.ed.undo_push(message="window shows B")
+    assert bpy.ops.shading_lab.color_pass_remove("EXEC_DEFAULT", True) == {"FINISHED"}
+    assert view_settings() == views
+    bpy.ops.ed.undo()
+    assert viewport.is_shown(bpy.data.scenes["B"]) and set(view_settings().values()) == {"ALWAYS"}
+    bpy.ops.ed.redo()
+    assert view_settings() == views

@@ -10,6 +10,13 @@ their own settings are recorded on the scene (a JSON string property), so the re
 with the file, and undo puts it back with the scene. Screens are not part of undo, so after an
 undo or redo :func:`follow_records` makes the views follow the records again.
 
+Two scenes (a window showing one, then the other) can both show their pass in the same
+views. The rule: a view's own setting is recorded once, by whichever scene's pass turns the
+view on first; a scene that shows its pass in a view another scene's pass already holds
+records that scene's original, not the 'ALWAYS' it finds; and the original is put back only
+when the last scene's pass that holds the view lets it go (Remove, or Show in Viewport off),
+so removing one scene's pass never switches the views off under another's.
+
 Putting back: each recorded view that still exists and still shows 'ALWAYS' gets its own
 setting back; a view the user has set otherwise since is the user's choice and is left; a
 view that no longer exists has nothing to put back. Views made after the pass was shown (a
@@ -80,17 +87,27 @@ def is_shown(scene) -> bool:
     return bool(records(scene))
 
 
+def _held_by_others(scene) -> dict:
+    """{(screen name, area index): the view's own setting} of the views other scenes' passes hold."""
+    return {(view["screen"], view["area"]): view["original"]
+            for other in bpy.data.scenes if other != scene for view in records(other)}
+
+
 def show(scene, only=None):
     """Turn the viewport compositor on in every 3D view of the scene (or only in the view
-    ``only`` = (screen name, area index)), recording each view's own setting once."""
+    ``only`` = (screen name, area index)), recording each view's own setting once (the one
+    another scene's pass recorded, if it holds the view already)."""
     recorded = records(scene)
     known = {(view["screen"], view["area"]) for view in recorded}
+    held = _held_by_others(scene)
     for screen_name, index, space in views(scene):
-        if (screen_name, index) in known or (only is not None and only != (screen_name, index)):
+        key = (screen_name, index)
+        if key in known or (only is not None and only != key):
             continue
-        recorded.append({"screen": screen_name, "area": index, "original": space.shading.use_compositor})
+        recorded.append({"screen": screen_name, "area": index,
+                         "original": held.get(key, space.shading.use_compositor)})
         space.shading.use_compositor = SHOWN
-        _APPLIED[(screen_name, index)] = recorded[-1]["original"]
+        _APPLIED[key] = recorded[-1]["original"]
     _write(scene, recorded)
 
 
@@ -101,10 +118,14 @@ def _put_back(screen_name, area_index, original):
 
 
 def hide(scene):
-    """Put every recorded view's own setting back (see the module's note) and forget them."""
+    """Let go of the scene's recorded views and forget them: each view no other scene's pass
+    holds gets its own setting back (see the module's note)."""
+    held = _held_by_others(scene)
     for view in records(scene):
-        _put_back(view["screen"], view["area"], view["original"])
-        _APPLIED.pop((view["screen"], view["area"]), None)
+        key = (view["screen"], view["area"])
+        if key not in held:
+            _put_back(*key, view["original"])
+            _APPLIED.pop(key, None)
     _write(scene, [])
 
 
