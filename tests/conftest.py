@@ -65,3 +65,33 @@ def scene():
 
     bpy.ops.wm.read_homefile(use_factory_startup=True, use_empty=True)
     return bpy.context.scene
+
+
+USER_PATH_VARIABLES = ("BLENDER_USER_RESOURCES", "BLENDER_USER_CONFIG", "BLENDER_USER_SCRIPTS",
+                       "BLENDER_USER_EXTENSIONS", "BLENDER_USER_DATAFILES")
+"""Blender's environment variables for the user's folders: an installed profile sets the first
+and drops the others, so nothing of the machine's own profile is read."""
+
+
+@pytest.fixture(scope="session")
+def installed_profile(tmp_path_factory):
+    """(env, user folder): a fresh Blender user profile with the built linux zip installed and
+    enabled, as Install from Disk... does (binary only: `blender -c shading_lab` runs with env)."""
+    import os
+    import subprocess
+
+    import bpy
+
+    import helpers
+    from tools import build_extension
+
+    dist = tmp_path_factory.mktemp("dist")
+    linux = next(path for path in build_extension.build(dist) if "linux_x64" in path.name)
+    user = tmp_path_factory.mktemp("user")
+    env = {key: value for key, value in os.environ.items() if key not in USER_PATH_VARIABLES and key != "PYTHONPATH"}
+    env["BLENDER_USER_RESOURCES"] = str(user)  # PYTHONPATH dropped: the installed copy brings its colour-science
+    result = subprocess.run([bpy.app.binary_path, "-b", "--python-exit-code", "1", "-P",
+                             str(helpers.SCRIPTS / "install_zip.py"), "--", str(linux)],
+                            capture_output=True, text=True, env=env, timeout=600)
+    assert result.returncode == 0 and "INSTALLED" in result.stdout, result.stdout[-3000:] + result.stderr[-3000:]
+    return env, user

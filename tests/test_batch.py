@@ -493,30 +493,13 @@ def test_example_wrapper_runs_the_same_command():
 
 
 # -- the real command line ---------------------------------------------------------------------------
-@pytest.fixture(scope="module")
-def installed_profile(tmp_path_factory):
-    """A Blender user profile with the built linux zip installed and enabled (binary only)."""
-    from tools import build_extension
-
-    dist = tmp_path_factory.mktemp("dist")
-    linux = next(path for path in build_extension.build(dist) if "linux_x64" in path.name)
-    user = tmp_path_factory.mktemp("user")
-    env = dict(os.environ, BLENDER_USER_RESOURCES=str(user))
-    env.pop("PYTHONPATH", None)
-    result = subprocess.run([bpy.app.binary_path, "-b", "--python-exit-code", "1", "-P",
-                             str(helpers.SCRIPTS / "install_zip.py"), "--", str(linux)],
-                            capture_output=True, text=True, env=env, timeout=600)
-    assert result.returncode == 0 and "INSTALLED" in result.stdout, result.stdout[-3000:] + result.stderr[-3000:]
-    return env
-
-
 def test_blender_c_help_in_an_installed_blender(request, api, capsys, tmp_path):
     if not bpy.app.binary_path:  # the bpy module has no `blender -c`: its entry point, in-process
         assert api.batch(["--help"]) == 0
         assert "usage: blender -c shading_lab" in capsys.readouterr().out
         print("bpy module: no `blender -c` here; checked api.batch(['--help']) (the 5.2 binary runs the real one)")
         return
-    env = request.getfixturevalue("installed_profile")
+    env, _user = request.getfixturevalue("installed_profile")
     result = subprocess.run([bpy.app.binary_path, "-c", "shading_lab", "--help"], capture_output=True,
                             text=True, env=env, timeout=300)
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]

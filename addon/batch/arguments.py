@@ -86,8 +86,9 @@ def build_parser(prog=PROG):
 
 CHECK_EXAMPLES = """outputs in --out: legibility.json and its figure legibility.png (with --frames:
 legibility-frame-<N>.json and .png per frame), written under a hidden .partial-* name, then
-renamed; --json also prints the report to stdout
-(with --frames: {"<frame>": report, ...}).
+renamed; --json also prints the report to stdout, last, after Blender's own lines
+(its version; from the first line that is "{" to the end; with --frames:
+{"<frame>": report, ...}).
 
 examples:
   blender -c shading_lab check --blend figure.blend --out out/check

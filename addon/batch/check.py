@@ -8,6 +8,7 @@ import os
 import sys
 
 from ..scene import legibility as legibility_check
+from . import console
 from .arguments import CONFUSABLE_EXIT
 from .grid import BatchError, UsageError
 
@@ -44,5 +45,5 @@ def run(scene, args) -> int:
     if args.json:
         printed = reports[frames[0] if frames[0] is not None else scene.frame_current] if frames == [None] \
             else {str(frame): report for frame, report in reports.items()}
-        print(json.dumps(printed, indent=2))
+        console.print_last(json.dumps(printed, indent=2))
     return CONFUSABLE_EXIT if any(report["confusable"] for report in reports.values()) else 0
