@@ -103,10 +103,10 @@ def color_pass(scene, *, encoding=_PASS["encoding"], gamma=_PASS["gamma"],
     "GAMMA" (x^(1/gamma)), "LINEAR" (not encoded), "DOUBLE" (encoded twice) or "DIFFERENCE"
     (|srgb(x) - x^(1/gamma)| * difference_gain). compare: None, or a split position in (0, 1)
     with the image as without the pass on its left, a thin divider at the split, and with
-    split_labels=True the sides named at the top corners ("Normal Vision", "Deuteranopia,
-    Viénot 1999"; False, the default: a clean image). show_in_viewport: True turns on the
-    viewport compositor of the 3D views showing the scene (so they show the pass live), False
-    puts their own settings back, None leaves the views as they are (a new pass: not shown).
+    split_labels=True the sides named at the bottom corners, clear of the 3D view's toolbar
+    and navigation gizmo ("Normal Vision", "Deuteranopia, Viénot 1999"; False, the default:
+    a clean image). show_in_viewport: True turns on the viewport compositor of the 3D views
+    showing the scene (so they show the pass live), False puts their own settings back, None leaves the views as they are (a new pass: not shown).
     """
     if show_in_viewport is not None and not isinstance(show_in_viewport, bool):
         raise ValueError(f"show_in_viewport={checks.describe(show_in_viewport)}: expected None, True or False")

@@ -13,8 +13,9 @@ without the decode where it cancels an encode: exact, and cheaper), with the inp
 Preview's in the viewport, would turn black).
 
 With a split (``compare``) the left shows the input unprocessed, with a two-pixel divider at
-the split and, with ``labels``, the sides' names at the top corners, read from a packed
-image (addon/maths/split_labels.py draws them) at the pixel's position: all of it in the
+the split and, with ``labels``, the sides' names at the bottom corners (clear of the 3D
+view's toolbar and navigation gizmo; addon/maths/split_labels.py says why), read from a packed
+image (split_labels.py draws them) at the pixel's position: all of it in the
 graph, so the viewport compositor and a render farm without the add-on show the same.
 
 The graph is generated for the pass's settings (only the steps in use), so the numbers it
@@ -114,14 +115,14 @@ def _labels(g, image, alpha, step, labels):
     size = g.add("ShaderNodeSeparateXYZ", {"Vector": g.add("CompositorNodeImageInfo", {"Image": image})["Dimensions"]})
     pixel = g.add("CompositorNodeImageCoordinates", {"Image": image})["Pixel"]
     scale = g.math("MAXIMUM", g.math("FLOOR", g.math("DIVIDE", size["X"], labels_math.WIDTH_PER_FONT_PIXEL)), 1.0)
-    bottom = g.math("SUBTRACT", size["Y"], g.math("MULTIPLY", scale, labels_math.MARGIN + height))
+    margin = g.math("MULTIPLY", scale, labels_math.MARGIN)  # from the bottom edge (pixel y is up) and the sides
     step_value = g.add("CompositorNodeSeparateColor", {"Image": step})["Red"]
     sides = (g.math("SUBTRACT", 1.0, step_value), step_value)
     right_width = boxes[1][1]
-    lefts = (g.math("MULTIPLY", scale, labels_math.MARGIN),  # split_labels.placements: left, right-aligned
+    lefts = (margin,  # split_labels.placements: bottom left, bottom right right-aligned
              g.math("SUBTRACT", size["X"], g.math("MULTIPLY", scale, labels_math.MARGIN + right_width)))
     for (offset, width), side, left in zip(boxes, sides, lefts):
-        corner = g.combine_xyz(left, bottom).out
+        corner = g.combine_xyz(left, margin).out
         texel = g.add("ShaderNodeSeparateXYZ", {"Vector": g.vmath("FLOOR", g.vmath(
             "DIVIDE", g.vmath("SUBTRACT", pixel, corner), g.combine_xyz(scale, scale, 1.0).out))})
         inside = side
@@ -174,7 +175,7 @@ def _color_pass_graph(g, *, encoded_input, encoding, gamma, difference_gain, sto
 COLOR_PASS = GroupSpec(
     id="color_pass",
     name=COLOR_PASS_NAME,
-    version=3,
+    version=4,
     tree_type="CompositorNodeTree",
     inputs=(Socket("Image", "COLOR", (0.0, 0.0, 0.0, 1.0),
                    description="The render (display-encoded when a view transform node comes first)"),),

@@ -33,6 +33,7 @@ OUT = ROOT / "out" / "ui"
 IS_BINARY = bool(bpy.app.binary_path)
 cvd = importlib.import_module(f"{PACKAGE}.addon.maths.cvd")
 DIVIDER_CODES = importlib.import_module(f"{PACKAGE}.node_groups.color_pass").DIVIDER_CODES
+split_labels = importlib.import_module(f"{PACKAGE}.addon.maths.split_labels")
 SCREENSHOTS = ("00-material-before", "01-material-panel", "02-viewport", "03-viewport-light-moved",
                "04-light-panel", "06-color-pass-panel", "07-compositor-sidebar", "09-add-menu-search",
                "10-new-material-panel", "14-viewport-pass-live-window", "17-viewport-sidebar")
@@ -182,8 +183,8 @@ if IS_BINARY:
 
     def test_gui_viewport_shows_the_split_divider_and_labels(gui_report):
         """The live viewport's split: through the strips, the divider's dark column and, right
-        of it, its light one (node_groups/color_pass.DIVIDER_CODES), at the split; above the
-        strips, in the frame's top band, the labels' white ink left and right of the split
+        of it, its light one (node_groups/color_pass.DIVIDER_CODES), at the split; below the
+        strips, in the frame's bottom band, the labels' white ink left and right of the split
         (the Add button turns Split Labels on), which the viewport without the pass has not."""
         original, live = (screenshot_codes(name) for name in ("13-viewport-original", "14-viewport-pass-live"))
         strips = strip_masks(original, gui_report["deutan_colours"])
@@ -195,9 +196,51 @@ if IS_BINARY:
         split = (first + last) / 2
         assert len(darks) == 1 and abs(darks[0] + 1 - split) <= SPLIT_MARGIN, (darks, split)
         for side in (slice(first, darks[0]), slice(darks[0] + 2, last)):
-            white = [np.all(codes[:top, side] == 255, axis=-1) for codes in (live, original)]
+            white = [np.all(codes[bottom:, side] == 255, axis=-1) for codes in (live, original)]
             ink = (white[0] & ~white[1]).sum()
             assert ink > LABEL_MIN_INK_PIXELS, (side, ink)
+
+
+    def test_gui_viewport_split_labels_are_in_full_view_clear_of_the_toolbar(gui_report):
+        """In the default layout (the toolbar shown, drawn over the view's top left) both labels
+        are in full view: at the camera frame's bottom corners the live shot's pixels are the
+        labels' bitmaps (addon/maths/split_labels.label_image of the UI's words, scaled by the
+        font scale of the frame's width), white ink and black outline to the code. What the
+        toolbar covers (the pixels the shot with it shows differently from the shot without it,
+        View > Toolbar off, all inside its region's rectangle, read from the regions' sizes, or in
+        the headers, whose tool settings show the active tool while the toolbar is off) misses
+        the left label's rectangle, though it reaches into the frame's top-left corner, where
+        the labels used to be drawn. (The region itself is the view's full height and mostly
+        transparent: its rectangle alone says nothing.)"""
+        original, live = (screenshot_codes(name) for name in ("13-viewport-original", "14-viewport-pass-live"))
+        top, bottom, first, last = camera_frame(strip_masks(original, gui_report["deutan_colours"]))
+        left_edge, right_edge = first - FRAME_EDGE, last + FRAME_EDGE  # the strips span the frame's width
+        width = right_edge - left_edge
+        resolution_x, resolution_y = gui_report["camera_resolution"]
+        frame_top = (top + bottom) / 2 - width * resolution_y / resolution_x / 2  # the strips straddle its middle
+        frame_bottom = frame_top + width * resolution_y / resolution_x
+        scale = split_labels.font_scale(width)
+        labels = [split_labels.label_image(text) for text in SPLIT_LABEL_TEXTS]
+        margin = split_labels.MARGIN * scale
+        height = labels[0].shape[0] * scale
+        lefts = (left_edge + margin, right_edge - margin - labels[1].shape[1] * scale)
+        boxes = [label_in_shot(live, label, scale, left, round(frame_bottom) - margin - height)
+                 for label, left in zip(labels, lefts)]
+        assert None not in boxes, (boxes, lefts, frame_bottom, scale)
+        assert gui_report["viewport_toolbar_shown"]
+        changed = np.any(live != screenshot_codes("14-viewport-pass-live-no-toolbar"), axis=-1)
+        covered, outside = np.zeros_like(changed), changed.copy()
+        for kind in ("TOOLS", "HEADER", "TOOL_HEADER"):
+            left, top_row, right, bottom_row = region_in_shot(gui_report["viewport_regions"], kind)
+            outside[top_row:bottom_row, left:right] = False
+            if kind == "TOOLS":
+                covered[top_row:bottom_row, left:right] = changed[top_row:bottom_row, left:right]
+        assert covered.any() and not outside.any(), (covered.sum(), np.argwhere(outside)[:5].tolist())
+        label_left, label_top, label_right, label_bottom = boxes[0]
+        assert not covered[label_top:label_bottom, label_left:label_right].any()
+        top_left = round(frame_top) + margin
+        assert covered[top_left:top_left + height, lefts[0]:lefts[0] + labels[0].shape[1] * scale].any(), (
+            "the toolbar reaches into the frame's top-left corner")
 
 
     def test_gui_viewport_material_preview_keeps_its_background_right_of_the_split(gui_report):
@@ -343,6 +386,37 @@ def camera_frame(strips):
     camera frame, which the viewport compositor processes."""
     rows, columns = np.nonzero(strips["red"] | strips["green"])
     return rows.min(), rows.max() + 1, columns.min(), columns.max() + 1
+
+
+SPLIT_LABEL_TEXTS = ("Normal Vision", "Deuteranopia, Viénot 1999")  # the README's words for the pass shown
+LABEL_REACH = 4  # pixels the labels are searched for around where the frame's measured edges put them
+
+
+def label_in_shot(codes, label, scale, left, top, reach=LABEL_REACH):
+    """(left, top, right, bottom) of the place within reach pixels of (left, top) where the shot
+    shows the label (RGBA, row 0 top) drawn scale pixels a font pixel: its ink and outline to
+    TOLERANCE_VIEWPORT_CODES of their codes; None if it is nowhere there (covered, or moved)."""
+    bitmap = np.kron(label, np.ones((scale, scale, 1)))
+    drawn = bitmap[..., 3] == 1.0
+    expected = np.round(bitmap[..., :3] * 255)
+    rows, columns = drawn.shape
+    for dy in range(-reach, reach + 1):
+        for dx in range(-reach, reach + 1):
+            y, x = top + dy, left + dx
+            window = codes[y:y + rows, x:x + columns]
+            if y >= 0 and x >= 0 and window.shape[:2] == drawn.shape and \
+                    np.abs(window[drawn] - expected[drawn]).max() <= TOLERANCE_VIEWPORT_CODES:
+                return x, y, x + columns, y + rows
+    return None
+
+
+def region_in_shot(regions, kind):
+    """(left, top, right, bottom) of the 3D view's region of that type in the shot of its WINDOW
+    region (row 0 top; Blender's region y counts from the window's bottom)."""
+    window_x, window_y, _width, window_height = regions["WINDOW"]
+    x, y, width, height = regions[kind]
+    top = window_y + window_height - (y + height)
+    return x - window_x, top, x - window_x + width, top + height
 
 
 def red_sphere(codes):

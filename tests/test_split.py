@@ -102,7 +102,7 @@ def test_a_saved_file_renders_the_labels_and_divider_without_the_addon(api, scen
     farm = tmp_path / "labels-farm.png"
     helpers.run_blender("render_file.py", blend, farm)
     assert np.array_equal(helpers.load_pixels(farm)[..., :3], ours)
-    assert np.any(ours[:, :WIDTH // 2 - 1] != ours[HEIGHT - 1, 0]), "the left label is in the image"
+    assert np.any(ours[:, :WIDTH // 2 - 1] != ours[0, 0]), "the left label is in the image (the top left is clear)"
 
 
 def images():

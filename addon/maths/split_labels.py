@@ -1,6 +1,13 @@
 """The split's labels ("Normal Vision" | what the pass shows) as the colour pass draws them:
-the built-in 3x5 font (sheet.py), white with a one-pixel black outline, at the top corners
+the built-in 3x5 font (sheet.py), white with a one-pixel black outline, at the BOTTOM corners
 of the image, each clipped to its side of the split.
+
+Bottom, not top: in the 3D view's default layout the toolbar (the tool shelf) overlaps the
+top-left of the view and the navigation gizmo its top-right, and both are drawn over the
+viewport compositor's image, so labels at the top corners were partly hidden there; nothing
+of the default layout sits in the bottom corners (only the Adjust Last Operation panel, for a
+moment after an operator, at the bottom left). In renders the labels are captions under each
+side, as readable as at the top.
 
 Label images are RGBA float arrays, row 0 at the TOP, premultiplied (ink and outline are
 opaque, the rest transparent). :func:`overlay` is the reference the render tests compare
@@ -15,7 +22,7 @@ WIDTH_PER_FONT_PIXEL = 480
 """The text grows one step for every this many pixels of image width: 1 font pixel a pixel
 below 960 wide, 4 at 1920 (glyphs 12 x 20 pixels)."""
 MARGIN = 2
-"""Font pixels between a label and the image's top edge and its own side edge."""
+"""Font pixels between a label and the image's bottom edge and its own side edge."""
 
 
 def font_scale(width: int) -> int:
@@ -46,12 +53,14 @@ def atlas(texts) -> tuple:
     return np.concatenate(labels, axis=1), boxes
 
 
-def placements(width: int, right_label_width: int) -> list:
-    """(x, y) of each label's top-left image pixel (row 0 top): the first at the top-left
-    corner, the second (right_label_width font pixels wide) right-aligned at the top-right
-    corner, MARGIN font pixels in."""
+def placements(width: int, height: int, right_label_width: int, label_height: int) -> list:
+    """(x, y) of each label's top-left image pixel (row 0 top) in a width x height image: the
+    first at the bottom-left corner, the second (right_label_width font pixels wide)
+    right-aligned at the bottom-right corner, both label_height font pixels high, MARGIN font
+    pixels in from the bottom and side edges."""
     scale = font_scale(width)
-    return [(MARGIN * scale, MARGIN * scale), (width - (MARGIN + right_label_width) * scale, MARGIN * scale)]
+    y = height - (MARGIN + label_height) * scale
+    return [(MARGIN * scale, y), (width - (MARGIN + right_label_width) * scale, y)]
 
 
 def overlay(image: np.ndarray, texts, split_column: int) -> np.ndarray:
@@ -62,7 +71,8 @@ def overlay(image: np.ndarray, texts, split_column: int) -> np.ndarray:
     labels = [label_image(text) for text in texts]
     result = image.astype(np.float64).copy()
     sides = (slice(0, split_column), slice(split_column, width))
-    for label, (x, y), side in zip(labels, placements(width, labels[1].shape[1]), sides):
+    corners = placements(width, height, labels[1].shape[1], labels[0].shape[0])
+    for label, (x, y), side in zip(labels, corners, sides):
         scaled = np.kron(label, np.ones((scale, scale, 1)))
         layer = np.zeros((height, width, 4))
         rows, columns = scaled.shape[:2]

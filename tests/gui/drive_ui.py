@@ -526,6 +526,24 @@ def step_cvd_live():
     screenshot("14-viewport-pass-live-window")
 
 
+def step_cvd_regions():
+    """The 3D view's regions as the live shot shows them: {type: (x, y, width, height)}, y from
+    the bottom of the window (the test finds the toolbar's rectangle in the shot from them)."""
+    REPORT["viewport_regions"] = {r.type: (r.x, r.y, r.width, r.height) for r in area("VIEW_3D").regions}
+    REPORT["viewport_toolbar_shown"] = view_3d().show_region_toolbar
+    render = bpy.context.scene.render
+    REPORT["camera_resolution"] = (render.resolution_x, render.resolution_y)
+
+
+def step_cvd_toolbar_hidden():
+    view_3d().show_region_toolbar = False  # View > Toolbar (T): the shot without it shows what it covers
+
+
+def step_cvd_toolbar_hidden_shot():
+    screenshot("14-viewport-pass-live-no-toolbar", rect=viewport_rect())
+    view_3d().show_region_toolbar = True
+
+
 def step_cvd_material_preview():
     view_3d().shading.type = "MATERIAL"
 
@@ -576,6 +594,7 @@ def step_cvd_removed():
 
 CVD_STEPS = [
     (step_cvd_scene, 10.0), (step_cvd_original, 0.5), (step_cvd_add, 10.0), (step_cvd_live, 0.5),
+    (step_cvd_regions, 0.1), (step_cvd_toolbar_hidden, 4.0), (step_cvd_toolbar_hidden_shot, 0.5),
     (step_cvd_material_preview, 30.0), (step_cvd_material_preview_shot, 8.0),
     (step_cvd_hide, 8.0), (step_cvd_hidden, 0.5), (step_cvd_show_here, 1.0),
     *sidebar_tab_steps("VIEW_3D", "3D view sidebar"), (step_cvd_sidebar_screenshot, 0.5),

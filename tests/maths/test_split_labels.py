@@ -44,10 +44,11 @@ def test_the_atlas_holds_both_labels_side_by_side():
     assert np.array_equal(atlas[:, :5], split_labels.label_image("I"))
 
 
-def test_the_overlay_puts_the_labels_in_the_top_corners_clipped_to_their_sides():
+def test_the_overlay_puts_the_labels_in_the_bottom_corners_clipped_to_their_sides():
     background = np.full((10, 20, 3), 0.5)
     out = split_labels.overlay(background, ("I", "I"), split_column=9)
-    left, right = (slice(2, 9), slice(2, 7)), (slice(2, 9), slice(13, 18))  # 2 in from the top, left, right
+    # each label 7 rows x 5 columns, 2 in from the bottom (rows 10 - 2 - 7 = 1 to 8) and its side
+    left, right = (slice(1, 8), slice(2, 7)), (slice(1, 8), slice(13, 18))
     assert np.array_equal(out[left][..., 0] == 1.0, I_INK)
     assert np.array_equal(out[right][..., 0] == 1.0, I_INK)
     assert np.all(out[left][I_ALPHA & ~I_INK] == 0.0)
@@ -62,4 +63,6 @@ def test_the_overlay_puts_the_labels_in_the_top_corners_clipped_to_their_sides()
 def test_the_text_scales_by_whole_pixels():
     background = np.zeros((40, 960, 3))
     out = split_labels.overlay(background, ("I", "I"), split_column=480)
-    assert np.array_equal(out[4:18, 4:14, 0] == 1.0, np.kron(I_INK, np.ones((2, 2), dtype=bool)))
+    top = 40 - 2 * (split_labels.MARGIN + 7)  # 7 font rows and the margin below them, 2 pixels each
+    assert np.array_equal(out[top:top + 14, 4:14, 0] == 1.0, np.kron(I_INK, np.ones((2, 2), dtype=bool)))
+    assert np.all(out[:top] == 0.0) and np.all(out[top + 14:] == 0.0), "nothing above or below the label"
