@@ -11,6 +11,9 @@ cone fundamentals, for the lecture's figures and its interactive experiment:
     700, 546.1 and 435.8 nm.
 -   :func:`cie_rgb_to_xyz_matrix`: the *CIE RGB* to *XYZ* matrix those
     primaries give (the lecture's matrix, derived).
+-   :func:`fitted_cie_rgb_to_xyz_matrix`: the matrix that maps
+    colour-science's *Wright & Guild* table onto its *CIE 1931* *XYZ* table
+    (the lecture's matrix, fitted), and its scale.
 -   :func:`cie_rgb_cmfs`: the *CIE 1931 RGB* colour matching functions at
     1 nm, from the *XYZ* ones.
 -   :func:`match_weights`: the primaries' amounts matching a test light.
@@ -30,7 +33,12 @@ normalised so that (1, 1, 1) gives (1, 1, 1), is the lecture's matrix::
     0.49000 0.31000 0.20000 / 0.17697 0.81240 0.01063 / 0.00000 0.01000 0.99000
 
 within 1.9e-4 (:func:`cie_rgb_to_xyz_matrix`; the *CIE 1931* tables are
-rounded and the primaries' values at 546.1 and 435.8 nm interpolated). The *CIE
+rounded and the primaries' values at 546.1 and 435.8 nm interpolated). Fitted
+instead, [x, y, z](l) = s M [r, g, b](l) by least squares over the *Wright &
+Guild* table's 81 wavelengths with M's rows summing to 1 (as printed), M is the
+lecture's matrix within 4e-5 and s (the *Y* row's sum) = 1 / 0.17697 within
+0.002 %: the lecture's 1/0.17697 factor is the *Wright & Guild* units' scale
+(:func:`fitted_cie_rgb_to_xyz_matrix`). The *CIE
 1931 RGB* colour matching functions are r, g, b (l) = P^-1 [x, y, z](l): the
 amounts of the primaries matching unit power at l. They have *Wright &
 Guild*'s negative lobe (r < 0 from 436 to 546 nm; 440 to 545 nm in the 5 nm
@@ -86,6 +94,7 @@ __all__ = [
     "monochromatic_xyz",
     "primaries_xyz",
     "cie_rgb_to_xyz_matrix",
+    "fitted_cie_rgb_to_xyz_matrix",
     "cie_rgb_cmfs",
     "stimulus_xyz",
     "match_weights",
@@ -180,6 +189,33 @@ def cie_rgb_to_xyz_matrix() -> np.ndarray:
     """
 
     return rgb_to_xyz_matrix(xyz_to_xy(primaries_xyz().T), EQUAL_ENERGY_WHITE_XY)
+
+
+def fitted_cie_rgb_to_xyz_matrix() -> tuple[np.ndarray, float]:
+    """
+    Return the *CIE RGB* to *XYZ* matrix fitted to colour-science's tables:
+    the least-squares map from its *Wright & Guild* r, g, b to its *CIE
+    1931* x, y, z at the former's 81 wavelengths, written s M with M's rows
+    summing to 1 (the lecture's form).
+
+    Returns
+    -------
+    tuple
+        ``(M, s)``: M, shape (3, 3), and the scale s, the *Y* row's sum
+        (1 / 0.17697 in the lecture's convention: the luminance of r's unit).
+
+    Examples
+    --------
+    >>> matrix, scale = fitted_cie_rgb_to_xyz_matrix()
+    >>> matrix.round(5).tolist(), round(1 / scale, 5)
+    ([[0.49003, 0.30996, 0.20001], [0.17697, 0.8124, 0.01063], [1e-05, 0.01, 0.98999]], 0.17697)
+    """
+
+    wavelengths, rgb_bar = wright_guild_rgb_cmfs()
+    xyz_bar = cmfs_cie1931()[1][np.searchsorted(cmfs_cie1931()[0], wavelengths)]
+    fit = np.linalg.lstsq(rgb_bar, xyz_bar, rcond=None)[0].T
+    scale = float(fit[1].sum())
+    return fit / fit.sum(axis=1, keepdims=True), scale
 
 
 def cie_rgb_cmfs() -> tuple[np.ndarray, np.ndarray]:

@@ -20,8 +20,17 @@ TOLERANCE_LECTURE_DERIVED = 2e-4
 # ... against colour.RGB_COLOURSPACES["CIE RGB"] (its primaries rounded): measured 1.0e-4.
 TOLERANCE_LECTURE_COLOURSPACE = 1.5e-4
 # ... against the least-squares map from colour-science's Wright & Guild table to the CIE 1931
-# XYZ table (at the table's 81 wavelengths), scaled to r's luminance 0.17697: measured 5.9e-5.
-TOLERANCE_LECTURE_FIT = 1e-4
+# XYZ table (at the table's 81 wavelengths), rows normalised to 1: measured 3.93e-5; its Y row's
+# sum is 1 / 0.17697337 (the lecture's 1/0.17697); s M reproduces the XYZ table (peak 1.78) within
+# 9.6e-4 (one scale for three rows whose sums differ by up to 1e-4 relative).
+TOLERANCE_LECTURE_FIT = 5e-5
+TOLERANCE_LUMINANCE_FACTOR = 1e-5
+TOLERANCE_FIT_RESIDUAL = 1.5e-3
+# ... against colour-science's normalised_primary_matrix of the CIE 1931 xy at the primaries'
+# wavelengths and E (rows normalised): measured 1.96e-4 to the lecture's, 1.67e-4 to the fit's,
+# 1.2e-5 to cie_rgb_to_xyz_matrix (which interpolates the 1 nm table linearly, colour-science not).
+TOLERANCE_LECTURE_PRIMARIES = 2.5e-4
+TOLERANCE_PRIMARY_INTERPOLATION = 2e-5
 # The derived RGB CMFs against colour-science's Wright & Guild table (5 decimals): measured
 # 3.55e-4 (r at 500 nm).
 TOLERANCE_WRIGHT_GUILD = 4e-4
@@ -35,6 +44,8 @@ TOLERANCE_SMITH_POKORNY_RATIO = 4e-3
 # uv_to_CCT "Ohno 2013": measured 0.03 K and 6e-9 in Duv.
 TOLERANCE_CCT_KELVIN = 0.1
 TOLERANCE_DUV = 1e-6
+# ... and against a brute-force search with colour.sd_blackbody to 0.01 K: measured 0.005 K.
+TOLERANCE_BRUTE_FORCE_KELVIN = 0.01
 LECTURE_INCANDESCENT_CCT = 4079.5  # K, CIE 1960 UCS, as measured
 LECTURE_INCANDESCENT_ILLUMINANT = "FL6"
 
@@ -121,11 +132,33 @@ def test_lecture_matrix_is_colour_sciences_cie_rgb(colour):
     np.testing.assert_allclose(theirs, chromaticity.CIE_RGB_TO_XYZ, rtol=0, atol=TOLERANCE_LECTURE_COLOURSPACE)
 
 
-def test_lecture_matrix_maps_wright_and_guild_to_the_cie_1931_observer(colour, cmfs):
-    wavelengths, rgb_bar = matching.wright_guild_rgb_cmfs()
-    fit = np.linalg.lstsq(rgb_bar, cmfs[wavelengths], rcond=None)[0].T
-    print(f"lecture vs fit: {np.abs(fit * 0.17697 - chromaticity.CIE_RGB_TO_XYZ).max():.2e}")
-    np.testing.assert_allclose(fit * 0.17697, chromaticity.CIE_RGB_TO_XYZ, rtol=0, atol=TOLERANCE_LECTURE_FIT)
+def test_lecture_matrix_is_the_fit_of_wright_and_guild_to_the_cie_1931_observer(colour, cmfs):
+    """The fitted matrix maps colour-science's Wright & Guild table onto its CIE 1931 XYZ table,
+    is the lecture's within TOLERANCE_LECTURE_FIT and carries the lecture's 1/0.17697 scale."""
+    matrix, scale = matching.fitted_cie_rgb_to_xyz_matrix()
+    msds = colour.MSDS_CMFS[matching.WRIGHT_GUILD_NAME]
+    residual = np.abs(msds.values @ (scale * matrix).T - cmfs[msds.wavelengths]).max()
+    print(f"lecture vs fit: {np.abs(matrix - chromaticity.CIE_RGB_TO_XYZ).max():.2e}, 1/s = {1 / scale:.6f}, "
+          f"residual {residual:.2e}")
+    np.testing.assert_allclose(matrix.sum(axis=1), 1.0, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(matrix, chromaticity.CIE_RGB_TO_XYZ, rtol=0, atol=TOLERANCE_LECTURE_FIT)
+    assert 1 / scale == pytest.approx(0.17697, abs=TOLERANCE_LUMINANCE_FACTOR)
+    assert residual < TOLERANCE_FIT_RESIDUAL
+
+
+def test_lecture_matrix_is_colour_sciences_primary_matrix(colour, cmfs):
+    """colour-science alone: its normalised primary matrix of the CIE 1931 observer's xy at
+    700, 546.1 and 435.8 nm (its own interpolation) and the equal-energy white, rows normalised
+    to 1 as printed, is the lecture's matrix and the fitted one within their tolerances."""
+    xy = colour.XYZ_to_xy(np.array([cmfs[wavelength] for wavelength in chromaticity.CIE_RGB_PRIMARY_WAVELENGTHS]))
+    npm = colour.normalised_primary_matrix(xy, [1 / 3, 1 / 3])
+    npm /= npm.sum(axis=1, keepdims=True)
+    fitted, _scale = matching.fitted_cie_rgb_to_xyz_matrix()
+    print(f"colour-science's primaries vs lecture {np.abs(npm - chromaticity.CIE_RGB_TO_XYZ).max():.2e}, "
+          f"vs fit {np.abs(npm - fitted).max():.2e}, vs derived {np.abs(npm - matching.cie_rgb_to_xyz_matrix()).max():.2e}")
+    np.testing.assert_allclose(npm, chromaticity.CIE_RGB_TO_XYZ, rtol=0, atol=TOLERANCE_LECTURE_PRIMARIES)
+    np.testing.assert_allclose(npm, fitted, rtol=0, atol=TOLERANCE_LECTURE_PRIMARIES)
+    np.testing.assert_allclose(npm, matching.cie_rgb_to_xyz_matrix(), rtol=0, atol=TOLERANCE_PRIMARY_INTERPOLATION)
 
 
 # -- Cone fundamentals ----------------------------------------------------------------------------
@@ -190,6 +223,30 @@ def test_nearest_illuminant_is_nearest_by_colour_sciences_sums(colour, cmfs):
         distances[name] = float(np.hypot(*(colour.xy_to_UCS_uv(xy) - lights.uv)))
     assert min(distances, key=distances.get) == lights.illuminant
     assert distances[lights.illuminant] == pytest.approx(lights.illuminant_distance, abs=1e-9)
+
+
+def test_nearest_blackbody_is_colour_sciences_by_brute_force(colour, cmfs):
+    """colour.sd_blackbody at 360 - 830 nm, 1 nm, summed by colour.sd_to_XYZ, searched on a
+    logarithmic grid of 300 temperatures over the whole range, then every 1 K and every 0.01 K
+    around the best: the same temperature (to the last grid's step) and distance."""
+    lights = closest_light.closest_lights(closest_light.LECTURE_INCANDESCENT)
+    shape = colour.SpectralShape(360, 830, 1)
+    trimmed = cmfs.copy().trim(shape)
+
+    def distance(kelvin):
+        xyz = colour.sd_to_XYZ(colour.sd_blackbody(kelvin, shape), trimmed, method="Integration", k=1)
+        return float(np.hypot(*(colour.xy_to_UCS_uv(colour.XYZ_to_xy(xyz)) - lights.uv)))
+
+    grid = np.geomspace(*closest_light.TEMPERATURE_RANGE, 300)
+    for step in (None, 1.0, 0.01):
+        if step is not None:
+            grid = np.arange(best - reach, best + reach + step / 2, step)
+        distances = [distance(kelvin) for kelvin in grid]
+        index = int(np.argmin(distances))
+        best, reach = grid[index], (grid[min(index + 1, len(grid) - 1)] - grid[max(index - 1, 0)])
+    print(f"brute force: {best:.2f} K at {min(distances):.6f}; closest_lights {lights.temperature:.3f} K")
+    assert lights.temperature == pytest.approx(best, abs=TOLERANCE_BRUTE_FORCE_KELVIN)
+    assert lights.temperature_distance == pytest.approx(min(distances), abs=1e-9)
 
 
 def test_an_illuminants_own_color_finds_its_temperature():
