@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Idempotent: a Debian sid chroot at $SID_ROOT with Debian's Blender 5.2.x (LTS) and what the
-# tests need inside it. See shared notes "real-blender.md" for why each package is here.
+# tests need inside it. See shared notes "real-blender.md" for why each package is here;
+# python3-matplotlib draws the plots of examples/lecture_figures.py, which tests/test_figures.py runs.
 set -euo pipefail
 SID_ROOT=${SID_ROOT:-/opt/sid}
-PACKAGES="blender xvfb xauth imagemagick python3-numpy python3-scipy python3-pytest python3-pil
+PACKAGES="blender xvfb xauth imagemagick python3-numpy python3-scipy python3-pytest python3-pil python3-matplotlib
   libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1 libopengl0
   python3-cattr python3-requests python3-zstandard"
 STAMP="$SID_ROOT/.shading-lab-ready-$(echo "$PACKAGES" | md5sum | cut -c1-12)"

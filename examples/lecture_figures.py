@@ -7,10 +7,13 @@ index.html:
 Each figure's scenes are the add-on's lecture scenes (addon/scene/lecture.py: the definitions
 the Lecture Scenes command builds in a file), rendered here with the add-on's API (colour pass,
 cvd sheet, chromaticity diagram); Pillow (from the development environment) lays out panels and
-writes the captions.
+writes the captions, matplotlib (also from the development environment, requirements-dev.txt)
+draws the plots, each with axis titles and units, tick values and a legend or labels on its
+curves. The plots' data come from the add-on's maths modules, which read colour-science's tables.
 """
 
 import argparse
+import functools
 import html
 import importlib
 import math
@@ -19,7 +22,10 @@ import sys
 import time
 
 import bpy
+import matplotlib
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
 from PIL import Image, ImageDraw, ImageFont
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -87,26 +93,88 @@ def pass_panels(key):
 
 
 # -- layout ---------------------------------------------------------------------------------------
-def figure(panels, caption, columns=None, sizes=False):
-    """Panels [(label, image)] side by side with their labels, the caption above; every cell as
-    large as the largest panel (sizes=True lets panels differ; otherwise they must not)."""
-    columns = columns or len(panels)
+def cell_sizes(panels, columns, sizes):
+    """(widths of the columns, heights of the rows): every cell as large as the largest panel,
+    or (sizes=True) each column as wide and each row as high as its largest panel."""
     rows = math.ceil(len(panels) / columns)
-    width = max(image.shape[1] for _, image in panels)
-    height = max(image.shape[0] for _, image in panels)
-    assert sizes or all(image.shape[:2] == (height, width) for _, image in panels)
+    shapes = [image.shape[:2] for _, image in panels]
+    if not sizes:
+        assert len(set(shapes)) == 1, shapes
+        return [shapes[0][1]] * columns, [shapes[0][0]] * rows
+    widths = [max(shape[1] for shape in shapes[column::columns]) for column in range(columns)]
+    heights = [max(shape[0] for shape in shapes[row * columns:(row + 1) * columns]) for row in range(rows)]
+    return widths, heights
+
+
+def panel_origin(widths, heights, index, columns):
+    """(x, y) of panel index's top-left pixel in a figure of these column widths and row heights."""
     pad, label_h, caption_h = LAYOUT
-    sheet = Image.new("RGB", (columns * (width + pad) + pad, caption_h + rows * (height + label_h + pad) + pad),
-                      (32, 32, 32))
+    column, row = index % columns, index // columns
+    return pad + sum(w + pad for w in widths[:column]), caption_h + sum(h + label_h + pad for h in heights[:row])
+
+
+def figure(panels, caption, columns=None, sizes=False):
+    """Panels [(label, image)] in a grid with their labels, the caption above; every cell as
+    large as the largest panel (sizes=True: each column and row as large as its largest; otherwise
+    the panels must be of one size)."""
+    columns = columns or len(panels)
+    widths, heights = cell_sizes(panels, columns, sizes)
+    pad, label_h, caption_h = LAYOUT
+    sheet = Image.new("RGB", (sum(widths) + pad * (len(widths) + 1),
+                              caption_h + sum(heights) + (label_h + pad) * len(heights) + pad), (32, 32, 32))
     draw = ImageDraw.Draw(sheet)
     draw.text((pad, 5), caption, fill=(235, 235, 235), font=FONT)
     for index, (label, image) in enumerate(panels):
-        x = pad + (index % columns) * (width + pad)
-        y = caption_h + (index // columns) * (height + label_h + pad)
+        x, y = panel_origin(widths, heights, index, columns)
         sheet.paste(Image.fromarray(image), (x, y))
         draw.text((x, y + image.shape[0] + 3), label, fill=(210, 210, 210), font=FONT)
     sheet.info["caption"] = caption
     return sheet
+
+
+# -- plots (matplotlib) ---------------------------------------------------------------------------
+PLOT_DPI = 100
+PLOT_STYLE = {  # light on the figures' dark grey, as the renders' labels
+    "figure.facecolor": "#181818", "axes.facecolor": "#181818", "savefig.facecolor": "#181818",
+    "axes.edgecolor": "#909090", "axes.labelcolor": "#e0e0e0", "text.color": "#e0e0e0",
+    "xtick.color": "#c8c8c8", "ytick.color": "#c8c8c8", "grid.color": "#3a3a3a", "axes.grid": True,
+    "legend.facecolor": "#202020", "legend.edgecolor": "#606060", "legend.framealpha": 0.9,
+    "font.size": 8.5, "axes.titlesize": 9.5, "lines.linewidth": 1.6,
+}
+# Curves told apart by line style as well as colour (legible in grey and for colour-blind readers).
+CURVE_STYLES = ("-", "--", ":", "-.", (0, (6, 2, 1, 2, 1, 2)), (0, (1, 1)))
+CURVE_COLOURS = ("#f0a040", "#e05050", "#60b0f0", "#70d070", "#d0d0d0", "#c080f0")
+LMS_COLOURS = ("#f06060", "#60d060", "#7090ff")  # L, M, S (and r, g, b; x, y, z)
+
+
+def styled(make_plot):
+    """Build (and later draw) a plot in PLOT_STYLE: matplotlib reads its settings when an artist
+    is made, so the whole plot function runs inside them."""
+    @functools.wraps(make_plot)
+    def make_styled(*args, **kwargs):
+        with matplotlib.rc_context(PLOT_STYLE):
+            return make_plot(*args, **kwargs)
+    return make_styled
+
+
+def new_plot(size, rows=1, columns=1, **grid):
+    """A matplotlib Figure of size (width, height) pixels and its axes, laid out by matplotlib's
+    constrained layout (labels inside the figure, no empty margins); call it within @styled."""
+    fig = Figure(figsize=(size[0] / PLOT_DPI, size[1] / PLOT_DPI), dpi=PLOT_DPI, layout="constrained")
+    return fig, fig.subplots(rows, columns, squeeze=False, **grid)
+
+
+def plot_image(fig):
+    """The figure drawn by Agg as (H, W, 3) uint8."""
+    canvas = FigureCanvasAgg(fig)
+    with matplotlib.rc_context(PLOT_STYLE):
+        canvas.draw()
+    return np.asarray(canvas.buffer_rgba())[..., :3].copy()
+
+
+def wavelength_axis(ax, low=380.0, high=780.0):
+    ax.set_xlim(low, high)
+    ax.set_xlabel("wavelength (nm)")
 
 
 # -- the figures ----------------------------------------------------------------------------------
@@ -194,7 +262,11 @@ def spectral_module():
 LIGHT_SOURCES = (("Illuminant A (incandescent)", dict(illuminant="A")), ("Blackbody 4000 K", dict(temperature=4000)),
                  ("Blackbody 4500 K", dict(temperature=4500)), ("FL2 (fluorescent)", dict(illuminant="FL2")),
                  ("D65 (daylight)", dict(illuminant="D65")))
-LECTURE_INCANDESCENT = (255, 220, 160)
+SPECTRA_PLOT = (540, 330)
+UV_PLOT = (420, 330)
+SWATCH_ROW, SWATCH_HEIGHT, SWATCH_PANEL_WIDTH = 40, 30, 400
+UV_TEMPERATURE_MARKS = (2000, 2500, 3000, 4000, 5000, 6500, 10000)  # K, on the Planckian locus
+UV_NAMED_ILLUMINANTS = ("A", "D65", "FL2")
 
 
 def srgb8(linear):
@@ -203,38 +275,189 @@ def srgb8(linear):
     return tuple(int(v) for v in np.floor(255 * encoded + 0.5))
 
 
-def fig_spectra():
+def lecture_incandescent():
+    """closest_light's answer for the lecture's incandescent RGB: the codes, the nearest
+    blackbody and CIE illuminant (ClosestLights)."""
+    closest_light = maths_module("closest_light")
+    return closest_light.LECTURE_INCANDESCENT, closest_light.closest_lights(closest_light.LECTURE_INCANDESCENT)
+
+
+def source_spectrum(source):
     spectral = spectral_module()
-    width, height, pad = 560, 300, 40
-    plot = Image.new("RGB", (width, height), (24, 24, 24))
-    draw = ImageDraw.Draw(plot)
-    draw.rectangle((pad, 10, width - 10, height - pad), outline=(120, 120, 120))
-    low, high = 380.0, 780.0
-    rows = []
-    for label, source in LIGHT_SOURCES:
-        wavelengths, values = (spectral.blackbody_spectrum(source["temperature"]) if "temperature" in source
-                               else spectral.illuminant_spectrum(source["illuminant"]))
-        inside = (wavelengths >= low) & (wavelengths <= high)
-        wavelengths, values = wavelengths[inside], values[inside] / values[inside].max()
-        colour = srgb8(spectral.light_color(**source))
-        xs = pad + (wavelengths - low) / (high - low) * (width - 10 - pad)
-        ys = height - pad - values * (height - pad - 20)
-        draw.line(list(zip(xs, ys)), fill=colour, width=2)
-        rows.append((label, colour))
-    for nm in range(400, 800, 50):
-        x = pad + (nm - low) / (high - low) * (width - 10 - pad)
-        draw.text((x - 10, height - pad + 6), f"{nm} nm", fill=(180, 180, 180), font=FONT)
-    swatches = Image.new("RGB", (width, 28 * (len(rows) + 1) + 8), (24, 24, 24))
+    return (spectral.blackbody_spectrum(source["temperature"]) if "temperature" in source
+            else spectral.illuminant_spectrum(source["illuminant"]))
+
+
+@styled
+def spectra_plot():
+    """The light sources' spectra over 380 - 780 nm, each scaled to its peak there, told apart by
+    colour and line style, in a legend."""
+    fig, axes = new_plot(SPECTRA_PLOT)
+    ax = axes[0, 0]
+    for (label, source), style, colour in zip(LIGHT_SOURCES, CURVE_STYLES, CURVE_COLOURS):
+        wavelengths, values = source_spectrum(source)
+        inside = (wavelengths >= 380.0) & (wavelengths <= 780.0)
+        ax.plot(wavelengths[inside], values[inside] / values[inside].max(), linestyle=style, color=colour, label=label)
+    wavelength_axis(ax)
+    ax.set_ylim(0.0, 1.05)
+    ax.set_ylabel("relative spectral power (peak in 380-780 nm = 1)")
+    ax.set_title("Spectral power distributions")
+    ax.legend(loc="lower right", fontsize=7.5)
+    return fig
+
+
+@styled
+def uv_plot():
+    """The CIE 1960 UCS around the lecture's incandescent RGB: the Planckian locus (temperatures
+    marked), every CIE illuminant of colour-science, the light, and lines to its nearest
+    blackbody and illuminant (closest_light)."""
+    spectra, closest_light = maths_module("spectra"), maths_module("closest_light")
+    codes, lights = lecture_incandescent()
+    fig, axes = new_plot(UV_PLOT)
+    ax = axes[0, 0]
+    kelvins = np.geomspace(1600.0, 12000.0, 200)
+    locus = np.array([closest_light.uv_of_spectrum(*spectra.blackbody_spectrum(k)) for k in kelvins])
+    ax.plot(*locus.T, color=CURVE_COLOURS[4], label="Planckian locus (blackbodies)")
+    for kelvin in UV_TEMPERATURE_MARKS:
+        u, v = closest_light.uv_of_spectrum(*spectra.blackbody_spectrum(kelvin))
+        ax.plot(u, v, "|", color=CURVE_COLOURS[4], markersize=7, gid="guide")
+        ax.annotate(f"{kelvin} K", (u, v), xytext=(0, -11), textcoords="offset points", ha="center", fontsize=7)
+    illuminants = {name: closest_light.uv_of_spectrum(*spectra.illuminant_spectrum(name))
+                   for name in spectra.illuminant_names()}
+    ax.plot(*np.array(list(illuminants.values())).T, "o", color="#8a8a8a", markersize=3,
+            label=f"CIE illuminants ({len(illuminants)}, colour-science)")
+    for name in UV_NAMED_ILLUMINANTS:
+        ax.annotate(name, illuminants[name], xytext=(4, 3), textcoords="offset points", fontsize=7)
+    nearest_blackbody = closest_light.uv_of_spectrum(*spectra.blackbody_spectrum(lights.temperature))
+    ax.plot(*zip(lights.uv, nearest_blackbody), "-", color=CURVE_COLOURS[0],
+            label=f"nearest blackbody {lights.temperature:.0f} K (|Duv| {lights.temperature_distance:.4f})")
+    ax.plot(*zip(lights.uv, illuminants[lights.illuminant]), "--", color=CURVE_COLOURS[2],
+            label=f"nearest illuminant {lights.illuminant} (distance {lights.illuminant_distance:.4f})")
+    ax.plot(*lights.uv, "*", color=np.array(codes) / 255, markersize=11, markeredgecolor="black",
+            label=f"the lecture's RGB {codes}")
+    ax.set_xlim(0.175, 0.29)
+    ax.set_ylim(0.295, 0.365)
+    ax.set_xlabel("u (CIE 1960 UCS, unitless)")
+    ax.set_ylabel("v (CIE 1960 UCS, unitless)")
+    ax.set_title("Which light is (255, 220, 160)?")
+    ax.legend(loc="upper left", fontsize=6.5)
+    return fig
+
+
+def swatch_rows():
+    """[(label, codes)]: each light source's colour, then the lecture's incandescent RGB and the
+    colours of the blackbody and the illuminant nearest to it."""
+    spectral = spectral_module()
+    codes, lights = lecture_incandescent()
+    rows = [(label, srgb8(spectral.light_color(**source))) for label, source in LIGHT_SOURCES]
+    return rows + [("The lecture's incandescent RGB", codes),
+                   (f"Nearest blackbody to it: {lights.temperature:.0f} K", srgb8(spectral.light_color(
+                       temperature=lights.temperature))),
+                   (f"Nearest CIE illuminant to it: {lights.illuminant}",
+                    srgb8(spectral.light_color(illuminant=lights.illuminant)))]
+
+
+def swatch_panel(rows):
+    swatches = Image.new("RGB", (SWATCH_PANEL_WIDTH, SPECTRA_PLOT[1]), (24, 24, 24))
     draw = ImageDraw.Draw(swatches)
-    for index, (label, colour) in enumerate(rows + [("The lecture's incandescent RGB", LECTURE_INCANDESCENT)]):
-        y = 6 + index * 28
-        draw.rectangle((8, y, 60, y + 22), fill=colour)
-        draw.text((70, y + 6), f"{label}: {colour}", fill=(220, 220, 220), font=FONT)
-    return figure([("Spectra, each scaled to its peak (line colour: the light's colour)", np.asarray(plot)),
-                   ("Their colours in 8-bit sRGB (CIE 1931 observer, no adaptation, largest = 255)",
-                    np.asarray(swatches))],
-                  "Light colours from spectra: incandescent light is not (255, 220, 160) but redder", columns=1,
-                  sizes=True)
+    for index, (label, colour) in enumerate(rows):
+        y = 6 + index * SWATCH_ROW
+        draw.rectangle((8, y, 60, y + SWATCH_HEIGHT - 1), fill=colour)
+        draw.text((70, y + SWATCH_HEIGHT // 2 - 5), f"{label}: {colour}", fill=(220, 220, 220), font=FONT)
+    return np.asarray(swatches)
+
+
+def fig_spectra():
+    rows, (codes, lights) = swatch_rows(), lecture_incandescent()
+    return figure([("Spectra (matplotlib; data: colour-science's tables, Planck's law)", plot_image(spectra_plot())),
+                   ("The incandescent RGB and the lights nearest to it (closest_light)", plot_image(uv_plot())),
+                   ("Colours in 8-bit sRGB (CIE 1931, no adaptation, largest = 255)", swatch_panel(rows))],
+                  f"Light colours from spectra: incandescent light is redder than {codes}, a colour nearest to a "
+                  f"{lights.temperature:.0f} K blackbody and to {lights.illuminant}", sizes=True)
+
+
+MATCHING_PLOT = (1380, 700)
+LECTURE_CIE_RGB_TO_XYZ = ((0.49000, 0.31000, 0.20000), (0.17697, 0.81240, 0.01063), (0.00000, 0.01000, 0.99000))
+CONE_MODELS = (("STOCKMAN_SHARPE_2", "Stockman & Sharpe 2°", "-"), ("SMITH_POKORNY_1975", "Smith & Pokorny 1975", "--"))
+
+
+def matrix_check():
+    """The lecture's matrix as printed, the one fitted to colour-science's tables (rows
+    normalised, and its scale) and the largest difference."""
+    fitted, scale = maths_module("colour_matching").fitted_cie_rgb_to_xyz_matrix()
+    lecture_matrix = np.array(LECTURE_CIE_RGB_TO_XYZ)
+    return lecture_matrix, fitted, scale, float(np.abs(fitted - lecture_matrix).max())
+
+
+@styled
+def colour_matching_plot():
+    """Four panels: colour-science's Wright & Guild CIE 1931 RGB colour matching functions (the
+    negative lobe shaded, the primaries marked), its CIE 1931 XYZ ones, the cone fundamentals of
+    both models, and the lecture's matrix against the fitted one."""
+    matching, spectra = maths_module("colour_matching"), maths_module("spectra")
+    chromaticity = maths_module("chromaticity")
+    fig, axes = new_plot(MATCHING_PLOT, 2, 2)
+    (rgb_ax, xyz_ax), (cone_ax, table_ax) = axes
+    wavelengths, rgb_bar = matching.wright_guild_rgb_cmfs()
+    for column, (name, colour) in enumerate(zip("rgb", LMS_COLOURS)):
+        rgb_ax.plot(wavelengths, rgb_bar[:, column], color=colour, linestyle=CURVE_STYLES[column],
+                    label=f"{name}̅(λ)")
+    negative = rgb_bar[:, 0] < 0
+    rgb_ax.fill_between(wavelengths, rgb_bar[:, 0], 0, where=negative, color=LMS_COLOURS[0], alpha=0.3,
+                        label=f"r̅ < 0 ({wavelengths[negative][0]:.0f}-{wavelengths[negative][-1]:.0f} nm): "
+                              "red added to the test light")
+    for primary, colour in zip(chromaticity.CIE_RGB_PRIMARY_WAVELENGTHS, LMS_COLOURS):
+        rgb_ax.axvline(primary, color=colour, linewidth=0.8, linestyle=":", gid="guide")
+        rgb_ax.annotate(f"{primary:g} nm", (primary, -0.105), xytext=(3, 0), textcoords="offset points",
+                        fontsize=7, color=colour)
+    rgb_ax.axhline(0.0, color="#909090", linewidth=0.8, gid="guide")
+    wavelength_axis(rgb_ax)
+    rgb_ax.set_ylabel("tristimulus value (W&G units)")
+    rgb_ax.set_title("CIE 1931 RGB colour matching functions (Wright & Guild data), primaries 700 / 546.1 / 435.8 nm")
+    rgb_ax.legend(loc="lower right", fontsize=7.5)
+
+    wavelengths, xyz_bar = spectra.cmfs_cie1931()
+    for column, (name, colour) in enumerate(zip("xyz", LMS_COLOURS)):
+        xyz_ax.plot(wavelengths, xyz_bar[:, column], color=colour, linestyle=CURVE_STYLES[column],
+                    label=f"{name}̅(λ)")
+    wavelength_axis(xyz_ax)
+    xyz_ax.set_ylim(0.0, None)
+    xyz_ax.set_ylabel("tristimulus value (y̅ peak = 1)")
+    xyz_ax.set_title("CIE 1931 XYZ colour matching functions (2° observer)")
+    xyz_ax.legend(loc="upper right", fontsize=7.5)
+
+    for name, label, style in CONE_MODELS:
+        wavelengths, lms_bar = matching.cone_fundamentals(name)
+        for column, (cone, colour) in enumerate(zip("LMS", LMS_COLOURS)):
+            cone_ax.plot(wavelengths, lms_bar[:, column], color=colour, linestyle=style, label=f"{cone}: {label}")
+    wavelength_axis(cone_ax)
+    cone_ax.set_ylim(0.0, 1.05)
+    cone_ax.set_ylabel("relative sensitivity (peak = 1)")
+    cone_ax.set_title("Cone fundamentals: Stockman & Sharpe 2° and Smith & Pokorny 1975 (the CVD simulation's)")
+    cone_ax.legend(loc="center right", fontsize=7.5)
+
+    lecture_matrix, fitted, scale, difference = matrix_check()
+    table_ax.set_gid("table")
+    table_ax.axis("off")
+
+    def rows(matrix):
+        return "\n".join("  ".join(f"{value:8.5f}" for value in row) for row in matrix)
+
+    table_ax.text(0.0, 1.0, "CIE RGB → XYZ, rows normalised to 1 (XYZ = 1/0.17697 · M · RGB)\n\n"
+                  f"the lecture's M:\n{rows(lecture_matrix)}\n\n"
+                  "fitted to colour-science's tables (least squares of x̅y̅z̅ on\n"
+                  f"Wright & Guild r̅g̅b̅, 81 wavelengths):\n{rows(fitted)}\n\n"
+                  f"largest difference {difference:.1e}; fitted scale 1/{1 / scale:.5f}",
+                  family="monospace", fontsize=9, va="top", transform=table_ax.transAxes)
+    return fig
+
+
+def fig_colour_matching():
+    *_, difference = matrix_check()
+    return figure([("matplotlib; data: colour-science 0.4.7's tables (colour.MSDS_CMFS)",
+                    plot_image(colour_matching_plot()))],
+                  "Colour matching: the CIE 1931 RGB functions with their negative lobe, XYZ, the cone fundamentals;"
+                  f" the lecture's matrix agrees with colour-science's data within {difference:.0e}")
 
 
 def fig_chromaticity():
@@ -364,13 +587,16 @@ def fig_metamers():
     return figure(panels, "Metamers: one colour under D65, two under incandescent A", columns=1, sizes=True)
 
 
+PLOTS = {"light_spectra": (spectra_plot, uv_plot), "colour_matching": (colour_matching_plot,)}
+"""The matplotlib plots of each figure (tests/test_figures.py checks that each is readable)."""
+
 FIGURES = [
     ("ambient", fig_ambient), ("terms", fig_terms), ("exponent", fig_exponent),
     ("coloured_lights", fig_coloured_lights), ("phong_vs_blinn_phong", fig_phong),
     ("linear_vs_gamma_shading", fig_gamma_shading), ("local_model", fig_local_model),
     ("grey_ramp", fig_ramp), ("banding", fig_banding), ("srgb_vs_gamma", fig_difference),
     ("split_comparison", fig_split), ("colour_blindness", fig_cvd), ("severity", fig_severity),
-    ("light_spectra", fig_spectra), ("chromaticity", fig_chromaticity), ("rgb_shortcut", fig_rgb_shortcut),
+    ("light_spectra", fig_spectra), ("colour_matching", fig_colour_matching), ("chromaticity", fig_chromaticity), ("rgb_shortcut", fig_rgb_shortcut),
     ("metamers", fig_metamers),
 ]
 

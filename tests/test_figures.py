@@ -8,6 +8,7 @@ observer's tables, the chromaticity diagram with the xy of the render's own pixe
 import importlib
 import math
 import pathlib
+import re
 import sys
 
 import numpy as np
@@ -21,6 +22,8 @@ EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / "examples"
 sheet = extension_module("addon.maths.sheet")
 comparison = extension_module("addon.scene.comparison")
 colour_science = extension_module("addon.maths.colour_science")
+closest_light = extension_module("addon.maths.closest_light")
+chromaticity_diagram = extension_module("addon.maths.chromaticity_diagram")
 
 # Flat emission patches at 1 sample: the code is exact up to rounding.
 TOLERANCE_CODES = 1
@@ -44,6 +47,9 @@ SHARE_TRITAN_WITHIN_TOLERANCE = 0.99
 # A light's colour from its spectrum (summed at 1 nm here, colour-science's integration in the
 # add-on): measured 0 codes on all five; 1 allows rounding a value that falls between codes.
 TOLERANCE_SPECTRUM_CODES = 1
+# A plotted spectrum (scaled to its peak) against colour-science's sd_blackbody and its tables:
+# the same formula and numbers in another order.
+TOLERANCE_PLOTTED_RELATIVE = 1e-9
 # Chromaticity diagram: share of the render's pixels whose xy falls on a drawn point (measured
 # 0.9989, the rest under the gamut's lines); shifted by 0.02 in x only 0.15 would.
 SHARE_POINTS_ON_DIAGRAM = 0.995
@@ -66,12 +72,14 @@ def load(out, name):
     return np.asarray(Image.open(out / f"{name}.png").convert("RGB")).astype(int)
 
 
-def panel(module, image, index, columns, size=None):
-    """Panel index of a figure laid out by lecture_figures.figure (its own geometry)."""
-    width, height = size or module.PANEL
-    pad, label_h, caption_h = module.LAYOUT
-    x = pad + (index % columns) * (width + pad)
-    y = caption_h + (index // columns) * (height + label_h + pad)
+def panel(module, image, index, columns, size=None, sizes=None):
+    """Panel index of a figure laid out by lecture_figures.figure (its own geometry): panels of
+    one size, or of these sizes [(width, height)] (each column and row as large as its largest)."""
+    sizes = sizes or [size or module.PANEL] * max(index + 1, columns)
+    widths = [max(w for w, _h in sizes[column::columns]) for column in range(columns)]
+    heights = [max(h for _w, h in sizes[row * columns:(row + 1) * columns]) for row in range(math.ceil(len(sizes) / columns))]
+    x, y = module.panel_origin(widths, heights, index, columns)
+    width, height = sizes[index]
     return image[y:y + height, x:x + width]
 
 
@@ -497,19 +505,186 @@ LIGHT_SOURCES = (("Illuminant A (incandescent)", dict(illuminant="A")), ("Blackb
                  ("D65 (daylight)", dict(illuminant="D65")))  # what each swatch's label says it is
 
 
-def test_light_colour_swatches_are_the_spectra_colours(figures):
-    module, out = figures
+def light_spectra_panels(module, out):
+    sizes = [module.SPECTRA_PLOT, module.UV_PLOT, (module.SWATCH_PANEL_WIDTH, module.SPECTRA_PLOT[1])]
     image = load(out, "light_spectra")
-    swatches = panel(module, image, 1, 1, size=(560, 300))
+    return [panel(module, image, index, 3, sizes=sizes) for index in range(3)]
+
+
+def test_light_colour_swatches_are_the_spectra_colours(figures):
+    """Each source's swatch, then the lecture's incandescent RGB and the colours of the blackbody
+    and the illuminant closest_light finds nearest to it (their spectra's colours, here)."""
+    module, out = figures
+    swatches = light_spectra_panels(module, out)[2]
     assert [label for label, _source in module.LIGHT_SOURCES] == [label for label, _source in LIGHT_SOURCES]
-    sources = list(LIGHT_SOURCES) + [("The lecture's incandescent RGB", None)]
+    lights = closest_light.closest_lights((255, 220, 160))
+    sources = list(LIGHT_SOURCES) + [("The lecture's incandescent RGB", None),
+                                     ("nearest blackbody", dict(temperature=lights.temperature)),
+                                     ("nearest illuminant", dict(illuminant=lights.illuminant))]
+    row, height = module.SWATCH_ROW, module.SWATCH_HEIGHT
     for index, (label, source) in enumerate(sources):
-        swatch = swatches[6 + index * 28 + 2:6 + index * 28 + 21, 10:59].reshape(-1, 3)
+        swatch = swatches[6 + index * row + 2:6 + index * row + height - 2, 10:59].reshape(-1, 3)
         assert np.all(swatch == swatch[0]), label
         expected = np.array((255, 220, 160)) if source is None else light_colour_codes(source)
         assert np.abs(swatch[0] - expected).max() <= TOLERANCE_SPECTRUM_CODES, (label, swatch[0], expected)
+    assert 6 + len(sources) * row <= swatches.shape[0]
     # the caption's point: incandescent light (A) is redder than the lecture's (255, 220, 160)
     assert light_colour_codes({"illuminant": "A"})[2] < 160 - 40
+
+
+def test_light_spectra_plot_curves_are_the_sources_spectra(figures):
+    """The spectra plot's curves, one per source in its order, are the spectra scaled to their
+    peak in 380 - 780 nm: colour-science's blackbodies (CIE 15's c2 = 1.4388e-2 m K, which defines
+    illuminant A) and its tables for the illuminants."""
+    module, _out = figures
+    colour = colour_science.import_colour()
+    ax = module.spectra_plot().axes[0]
+    curves = [line for line in ax.lines if line.get_gid() != "guide"]
+    assert [line.get_label() for line in curves] == [label for label, _source in LIGHT_SOURCES]
+    for line, (label, source) in zip(curves, LIGHT_SOURCES):
+        wavelengths, values = line.get_xdata(), line.get_ydata()
+        if "temperature" in source:
+            sd = colour.sd_blackbody(source["temperature"], colour.SpectralShape(380, 780, 1))
+            expected = np.interp(wavelengths, sd.wavelengths, sd.values)
+        else:
+            sd = colour.SDS_ILLUMINANTS[source["illuminant"]]
+            expected = np.interp(wavelengths, sd.wavelengths, sd.values)
+        np.testing.assert_allclose(values, expected / expected.max(), rtol=TOLERANCE_PLOTTED_RELATIVE, err_msg=label)
+
+
+def test_uv_plot_marks_the_lecture_light_and_its_nearest(figures):
+    """The star is (255, 220, 160) in the CIE 1960 UCS by colour-science; the two lines join it
+    to the blackbody and the illuminant closest_light names, whose labels say them."""
+    module, _out = figures
+    colour = colour_science.import_colour()
+    ax = module.uv_plot().axes[0]
+    lines = {line.get_label(): line for line in ax.lines}
+    lights = closest_light.closest_lights((255, 220, 160))
+    linear = colour.cctf_decoding(np.array([255, 220, 160]) / 255, function="sRGB")
+    uv = colour.xy_to_UCS_uv(colour.XYZ_to_xy(np.linalg.solve(XYZ_TO_LINEAR_SRGB, linear)))
+    star = lines["the lecture's RGB (255, 220, 160)"]
+    np.testing.assert_allclose([star.get_xdata()[0], star.get_ydata()[0]], uv, rtol=0, atol=1e-5)
+    blackbody = lines[f"nearest blackbody {lights.temperature:.0f} K (|Duv| {lights.temperature_distance:.4f})"]
+    illuminant = lines[f"nearest illuminant {lights.illuminant} (distance {lights.illuminant_distance:.4f})"]
+    for line, distance in ((blackbody, lights.temperature_distance), (illuminant, lights.illuminant_distance)):
+        assert np.hypot(np.diff(line.get_xdata())[0], np.diff(line.get_ydata())[0]) == pytest.approx(distance, abs=1e-9)
+    assert round(lights.temperature) == 4080 and lights.illuminant == "FL6"  # tests/maths check both by brute force
+
+
+# -- plots people can read ----------------------------------------------------------------------------
+# An axis title names its quantity and its unit in parentheses, e.g. "wavelength (nm)".
+AXIS_TITLE = re.compile(r"\w.*\(.+\)")
+MIN_TICK_LABELS = 3
+# The curves' extent over the axes' range, in each direction: below it the plot wastes its area.
+MIN_DATA_SHARE = 0.8
+
+
+def visible_tick_labels(ax, axis):
+    low, high = sorted(ax.get_xlim() if axis == "x" else ax.get_ylim())
+    labels = ax.get_xticklabels() if axis == "x" else ax.get_yticklabels()
+    ticks = ax.get_xticks() if axis == "x" else ax.get_yticks()
+    return [label.get_text() for tick, label in zip(ticks, labels) if low <= tick <= high and label.get_visible()]
+
+
+def assert_readable(fig, what):
+    """Every plot axes (those not marked gid "table") has axis titles with units, at least
+    MIN_TICK_LABELS tick values on each axis, every curve (lines not marked gid "guide", and
+    filled areas) labelled in its legend or by a text on the plot, and its curves spread over
+    at least MIN_DATA_SHARE of its range in x and in y."""
+    FigureCanvasAgg = importlib.import_module("matplotlib.backends.backend_agg").FigureCanvasAgg
+    FigureCanvasAgg(fig).draw()
+    plots = [ax for ax in fig.axes if ax.get_gid() != "table"]
+    assert plots, what
+    for ax in plots:
+        where = f"{what}: {ax.get_title()!r}"
+        assert AXIS_TITLE.fullmatch(ax.get_xlabel()), (where, ax.get_xlabel())
+        assert AXIS_TITLE.fullmatch(ax.get_ylabel()), (where, ax.get_ylabel())
+        for axis in "xy":
+            texts = visible_tick_labels(ax, axis)
+            assert len(texts) >= MIN_TICK_LABELS and all(texts), (where, axis, texts)
+        legend = ax.get_legend()
+        named = {text.get_text() for text in legend.get_texts()} if legend else set()
+        named |= {text.get_text() for text in ax.texts}
+        curves = [line for line in ax.lines if line.get_gid() != "guide"] + list(ax.collections)
+        assert curves, where
+        for curve in curves:
+            assert curve.get_label() in named, (where, curve.get_label())
+        points = np.concatenate([curve.get_xydata() if hasattr(curve, "get_xydata")
+                                 else curve.get_datalim(ax.transData).get_points() for curve in curves])
+        for index, limits in enumerate((ax.get_xlim(), ax.get_ylim())):
+            low, high = points[:, index].min(), points[:, index].max()
+            share = (min(high, max(limits)) - max(low, min(limits))) / abs(limits[1] - limits[0])
+            assert share >= MIN_DATA_SHARE, (where, "xy"[index], share)
+
+
+def test_every_plot_is_readable(figures):
+    module, _out = figures
+    assert set(module.PLOTS) <= {name for name, _make in module.FIGURES}
+    for name, makers in module.PLOTS.items():
+        for make in makers:
+            assert_readable(make(), f"{name}/{make.__name__}")
+
+
+def test_readability_check_fails_a_plot_without_units_or_legend(figures):
+    """The check above is not vacuous: a plot without a unit, or with an unlabelled curve, fails it."""
+    module, _out = figures
+    fig = module.spectra_plot()
+    fig.axes[0].set_ylabel("power")
+    with pytest.raises(AssertionError):
+        assert_readable(fig, "no unit")
+    fig = module.spectra_plot()
+    fig.axes[0].get_legend().remove()
+    with pytest.raises(AssertionError):
+        assert_readable(fig, "no legend")
+
+
+# -- colour matching ------------------------------------------------------------------------------------
+def test_colour_matching_plot_shows_colour_sciences_tables(figures):
+    """The four panels: Wright & Guild's r g b with the negative lobe shaded where r < 0 and the
+    primaries marked, the CIE 1931 x y z, both cone models' L M S: colour-science's own tables."""
+    module, _out = figures
+    colour = colour_science.import_colour()
+    rgb_ax, xyz_ax, cone_ax, table_ax = module.colour_matching_plot().axes
+    tables = [(rgb_ax, ["Wright & Guild 1931 2 Degree RGB CMFs"]), (xyz_ax, ["CIE 1931 2 Degree Standard Observer"]),
+              (cone_ax, ["Stockman & Sharpe 2 Degree Cone Fundamentals", "Smith & Pokorny 1975 Normal Trichromats"])]
+    for ax, names in tables:
+        curves = [line for line in ax.lines if line.get_gid() != "guide"]
+        assert len(curves) == 3 * len(names), ax.get_title()
+        for index, line in enumerate(curves):
+            msds = colour.MSDS_CMFS[names[index // 3]]
+            np.testing.assert_array_equal(line.get_xdata(), msds.wavelengths)
+            np.testing.assert_array_equal(line.get_ydata(), msds.values[:, index % 3])
+    r_bar = colour.MSDS_CMFS["Wright & Guild 1931 2 Degree RGB CMFs"]
+    negative = r_bar.wavelengths[r_bar.values[:, 0] < 0]
+    lobe = rgb_ax.collections[0].get_paths()[0].vertices
+    assert lobe[:, 0].min() == negative[0] and lobe[:, 0].max() == negative[-1]
+    assert lobe[:, 1].min() == pytest.approx(r_bar.values[:, 0].min())
+    guides = sorted(line.get_xdata()[0] for line in rgb_ax.lines if line.get_gid() == "guide" and
+                    line.get_xdata()[0] == line.get_xdata()[1])
+    assert guides == [435.8, 546.1, 700.0]
+    assert table_ax.get_gid() == "table"
+
+
+def test_colour_matching_plot_states_the_matrix_check(figures):
+    """The table shows the lecture's matrix as printed and the fitted one; both agree with
+    colour-science's normalised primary matrix of the CIE 1931 primaries and E (rows normalised)
+    within 2.5e-4, and the stated largest difference is theirs."""
+    module, _out = figures
+    colour = colour_science.import_colour()
+    text = module.colour_matching_plot().axes[3].texts[0].get_text()
+    numbers = [[float(value) for value in line.split()] for line in text.splitlines()
+               if re.fullmatch(r"\s*(-?\d\.\d{5}\s*){3}", line)]
+    lecture, fitted = np.array(numbers[:3]), np.array(numbers[3:])
+    assert lecture.tolist() == [[0.49, 0.31, 0.2], [0.17697, 0.8124, 0.01063], [0.0, 0.01, 0.99]]
+    cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
+    xy = colour.XYZ_to_xy(np.array([cmfs[wavelength] for wavelength in (700.0, 546.1, 435.8)]))
+    npm = colour.normalised_primary_matrix(xy, [1 / 3, 1 / 3])
+    npm /= npm.sum(axis=1, keepdims=True)
+    for matrix in (lecture, fitted):
+        np.testing.assert_allclose(matrix, npm, rtol=0, atol=2.5e-4)
+    stated = float(re.search(r"largest difference (\S+);", text).group(1))
+    assert stated == pytest.approx(np.abs(fitted - lecture).max(), abs=1e-5)
+    assert stated < 5e-5
 
 
 # -- the chromaticity diagram --------------------------------------------------------------------------
@@ -529,11 +704,9 @@ def diagram_mapping(diagram):
 def test_chromaticity_figure_plots_the_render_pixels_at_their_xy(figures):
     module, out = figures
     image = load(out, "chromaticity")
-    pad, label_h, caption_h = module.LAYOUT
-    width = (image.shape[1] - 3 * pad) // 2
-    height = image.shape[0] - caption_h - label_h - 2 * pad
-    render = panel(module, image, 0, 2, (width, height))[:180, :320]
-    diagram = panel(module, image, 1, 2, (width, height))
+    frame = chromaticity_diagram.Frame()  # the diagram api.chromaticity_diagram writes
+    sizes = [(320, 180), (frame.width, frame.height)]  # the chromaticity lecture scene's render
+    render, diagram = (panel(module, image, index, 2, sizes=sizes) for index in (0, 1))
     column0, row0, scale = diagram_mapping(diagram)
     assert scale == 560.0
 
