@@ -460,16 +460,50 @@ def fig_colour_matching():
                   f" the lecture's matrix agrees with colour-science's data within {difference:.0e}")
 
 
+CHROMATICITY_RENDER_ZOOM = 2  # the 320 x 180 render shown at 2x (each pixel repeated)
+CHROMATICITY_KEY = (("points", "the render's pixels (brighter: more of them)"), ("white_point", "D65, the sRGB white"),
+                    ("gamut", "the sRGB gamut (its primaries)"), ("locus", "the spectral locus, ticks every 20 nm"))
+
+
+def render_with_key(codes, height):
+    """The render at CHROMATICITY_RENDER_ZOOM over a key to the diagram's marks (in its colours),
+    as tall as the diagram beside it."""
+    colours = maths_module("chromaticity_diagram").COLORS
+    zoomed = np.repeat(np.repeat(codes, CHROMATICITY_RENDER_ZOOM, axis=0), CHROMATICITY_RENDER_ZOOM, axis=1)
+    panel = Image.new("RGB", (zoomed.shape[1], height), (24, 24, 24))
+    panel.paste(Image.fromarray(zoomed), (0, 0))
+    draw = ImageDraw.Draw(panel)
+    y = zoomed.shape[0] + 16
+    draw.text((8, y), "Key to the diagram:", fill=(220, 220, 220), font=FONT)
+    fill = (70, 90, 70)  # the gamut's black line shows on the locus fill
+    for index, (part, text) in enumerate(CHROMATICITY_KEY, start=1):
+        top = y + index * 30
+        draw.rectangle((8, top - 4, 48, top + 16), fill=fill)
+        ink = tuple(round(255 * value) for value in colours[part][:3])
+        if part == "points":
+            for dx, dy in ((14, 2), (22, 8), (30, 4), (36, 11), (18, 12)):
+                draw.point((8 + dx, top + dy), fill=ink)
+        elif part == "white_point":
+            draw.ellipse((24, top + 2, 32, top + 10), fill=tuple(round(255 * v) for v in colours["white_point_ring"][:3]))
+            draw.ellipse((26, top + 4, 30, top + 8), fill=ink)
+        else:
+            draw.line((12, top + 6, 44, top + 6), fill=ink, width=2)
+        draw.text((60, top + 1), text, fill=(220, 220, 220), font=FONT)
+    return np.asarray(panel)
+
+
 def fig_chromaticity():
     scene = built("chromaticity")
     folder = SCRATCH
     scene.render.image_settings.file_format = "PNG"
     scene.render.filepath = str(folder / "render.png")
     bpy.ops.render.render(write_still=True, scene=scene.name)
-    diagram = api.chromaticity_diagram(str(folder / "render.png"), str(folder / "diagram.png"))
-    return figure([("The demo render", render(scene)),
-                   ("Its pixels on the CIE 1931 xy diagram, with the sRGB gamut and D65",
-                    np.asarray(Image.open(diagram).convert("RGB")))],
+    diagram = np.asarray(Image.open(api.chromaticity_diagram(str(folder / "render.png"),
+                                                             str(folder / "diagram.png"))).convert("RGB"))
+    return figure([(f"The demo render (shown at {CHROMATICITY_RENDER_ZOOM}x) and a key to the diagram",
+                    render_with_key(render(scene), diagram.shape[0])),
+                   ("Its pixels on the CIE 1931 xy diagram (api.chromaticity_diagram), with the sRGB gamut and D65",
+                    diagram)],
                   "The chromaticity diagram: (x, y) = (X, Y) / (X + Y + Z), the spectral locus from the CMFs",
                   sizes=True)
 
@@ -531,7 +565,7 @@ METAMER_RENDER = (384, 192)
 METAMER_ORTHO_SCALE = 4.4
 METAMER_CENTRES = (-1.05, 1.05)  # the two spheres' x; radius 0.95, lit head-on (n.l = 1 at their centres)
 METAMER_LAMPS = ("D65", "A")
-METAMER_PLOT = (384, 192)
+METAMER_PLOT = (384, 230)
 
 
 def metamer_pair():
@@ -554,40 +588,34 @@ def metamer_scene(lamp, pair):
     return scene
 
 
-def metamer_plot(pair):
-    width, height = METAMER_PLOT
-    left, right, top, bottom = 40, 10, 10, 30
-    image = Image.new("RGB", (width, height), (24, 24, 24))
-    draw = ImageDraw.Draw(image)
-    draw.rectangle((left, top, width - right, height - bottom), outline=(120, 120, 120))
+@styled
+def metamer_plot(pair=None):
+    """The patch's and its metamer's reflectances over 380 - 780 nm (api.metamer's pair)."""
     reflectance = maths_module("reflectance")
-
-    def point(wavelength, value):
-        return (left + (wavelength - 380.0) / 400.0 * (width - right - left),
-                height - bottom - value * (height - bottom - top))
-
-    for value in (0.0, 0.5, 1.0):
-        draw.text((6, point(380.0, value)[1] - 5), f"{value:.1f}", fill=(180, 180, 180), font=FONT)
-    for nm in range(400, 800, 100):
-        draw.text((point(nm, 0.0)[0] - 14, height - bottom + 4), f"{nm} nm", fill=(180, 180, 180), font=FONT)
-    draw.text(point(650.0, 0.95), "reflectance", fill=(180, 180, 180), font=FONT)  # the y axis, in an empty corner
-    for (label, colour), spectrum in zip((("the patch", (235, 235, 235)), ("its metamer", (255, 150, 60))), pair):
+    fig, axes = new_plot(METAMER_PLOT)
+    ax = axes[0, 0]
+    for label, style, colour, spectrum in zip(("the patch", "its metamer (BLACK method)"), CURVE_STYLES,
+                                              (CURVE_COLOURS[4], CURVE_COLOURS[0]), pair or metamer_pair()):
         wavelengths, values = reflectance.reflectance_spectrum(spectrum)
         inside = (wavelengths >= 380.0) & (wavelengths <= 780.0)
-        draw.line([point(w, v) for w, v in zip(wavelengths[inside], values[inside])], fill=colour, width=2)
-        draw.text(point(680.0, 0.32 - 0.1 * (label != "the patch")), label, fill=colour, font=FONT)  # an empty corner
-    return np.asarray(image)
+        ax.plot(wavelengths[inside], values[inside], linestyle=style, color=colour, label=label)
+    wavelength_axis(ax)
+    ax.set_ylim(0.0, 1.0)
+    ax.set_ylabel("reflectance (0-1)")
+    ax.legend(loc="upper right", fontsize=7)
+    return fig
 
 
 def fig_metamers():
     pair = metamer_pair()
     panels = [(f"Lit by {lamp}: left the patch, right its metamer", render(metamer_scene(lamp, pair)))
               for lamp in METAMER_LAMPS]
-    panels.append(("Their reflectances (same XYZ under D65)", metamer_plot(pair)))
+    panels.append(("Their reflectances (same XYZ under D65)", plot_image(metamer_plot(pair))))
     return figure(panels, "Metamers: one colour under D65, two under incandescent A", columns=1, sizes=True)
 
 
-PLOTS = {"light_spectra": (spectra_plot, uv_plot), "colour_matching": (colour_matching_plot,)}
+PLOTS = {"light_spectra": (spectra_plot, uv_plot), "colour_matching": (colour_matching_plot,),
+         "metamers": (metamer_plot,)}
 """The matplotlib plots of each figure (tests/test_figures.py checks that each is readable)."""
 
 FIGURES = [

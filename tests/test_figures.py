@@ -705,8 +705,11 @@ def test_chromaticity_figure_plots_the_render_pixels_at_their_xy(figures):
     module, out = figures
     image = load(out, "chromaticity")
     frame = chromaticity_diagram.Frame()  # the diagram api.chromaticity_diagram writes
-    sizes = [(320, 180), (frame.width, frame.height)]  # the chromaticity lecture scene's render
-    render, diagram = (panel(module, image, index, 2, sizes=sizes) for index in (0, 1))
+    zoom = module.CHROMATICITY_RENDER_ZOOM  # the chromaticity lecture scene's 320 x 180 render, zoomed
+    sizes = [(320 * zoom, frame.height), (frame.width, frame.height)]
+    zoomed, diagram = (panel(module, image, index, 2, sizes=sizes) for index in (0, 1))
+    render = zoomed[:180 * zoom:zoom, :320 * zoom:zoom]
+    assert np.array_equal(np.repeat(np.repeat(render, zoom, axis=0), zoom, axis=1), zoomed[:180 * zoom, :320 * zoom])
     column0, row0, scale = diagram_mapping(diagram)
     assert scale == 560.0
 

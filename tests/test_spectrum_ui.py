@@ -97,7 +97,7 @@ def test_the_panel_shows_each_coefficient_with_its_colour_and_spectrum(api, scen
     assert {f"{material.name_full}/DIFFUSE", f"{material.name_full}/SPECULAR"} <= set(spectrum_previews._collection)
     preview = spectrum_previews._collection[f"{material.name_full}/DIFFUSE"]
     sd = colour_science.import_colour().SDS_COLOURCHECKERS[OHTA]["orange"]
-    expected = spectrum_plot.spectrum_plot(sd.wavelengths, sd.values, diffuse(material))
+    expected = spectrum_plot.labelled_spectrum_plot(sd.wavelengths, sd.values, diffuse(material))
     assert tuple(preview.image_size) == (expected.shape[1], expected.shape[0])
     stored = np.array(preview.image_pixels_float).reshape(expected.shape)
     assert np.abs(np.round(stored * 255) - np.round(expected[::-1] * 255)).max() <= TOLERANCE_CODE

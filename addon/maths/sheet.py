@@ -39,11 +39,19 @@ _GLYPHS = {
     "%": ("#.#", "..#", ".#.", "#..", "#.#"), "?": ("##.", "..#", ".#.", "...", ".#."),
     "É": ("..#", "###", "##.", "#..", "###"),  # Viénot: the accent above a four-row E
 }
+# Lower-case letters a plot's labels need (the coordinates x, y and the unit nm); text_mask
+# draws them only when asked, so labels written before keep their upper-case look.
+_LOWER_CASE_GLYPHS = {
+    "x": ("...", "...", "#.#", ".#.", "#.#"), "y": ("...", "#.#", "#.#", ".#.", "#.."),
+    "n": ("...", "...", "##.", "#.#", "#.#"), "m": ("...", "...", "###", "###", "#.#"),
+}
 GLYPH_WIDTH, GLYPH_HEIGHT = 3, 5
 ADVANCE, LINE_HEIGHT = GLYPH_WIDTH + 1, GLYPH_HEIGHT + 2
 FONT = {char: np.array([[c == "#" for c in row] for row in rows], dtype=bool) for char, rows in _GLYPHS.items()}
-"""Each character as a 5 x 3 boolean mask; lower case is drawn as upper case, anything
-else as '?'."""
+"""Each character as a 5 x 3 boolean mask; lower case is drawn as upper case (but the letters
+of LOWER_CASE with lower_case=True), anything else as '?'."""
+LOWER_CASE = {char: np.array([[c == "#" for c in row] for row in rows], dtype=bool)
+              for char, rows in _LOWER_CASE_GLYPHS.items()}
 
 
 def text_size(lines, scale=1):
@@ -52,13 +60,14 @@ def text_size(lines, scale=1):
     return max(0, columns * ADVANCE - 1) * scale, max(0, len(lines) * LINE_HEIGHT - 2) * scale
 
 
-def text_mask(lines, scale=1):
-    """A boolean mask (row 0 top) of the lines, left-aligned, each glyph scaled by scale."""
+def text_mask(lines, scale=1, lower_case=False):
+    """A boolean mask (row 0 top) of the lines, left-aligned, each glyph scaled by scale;
+    lower_case: the letters of LOWER_CASE as they are."""
     width, height = text_size(lines, scale)
     mask = np.zeros((height // scale, width // scale), dtype=bool)
     for row, line in enumerate(lines):
         for column, char in enumerate(line):
-            glyph = FONT.get(char.upper(), FONT["?"])
+            glyph = LOWER_CASE[char] if lower_case and char in LOWER_CASE else FONT.get(char.upper(), FONT["?"])
             y, x = row * LINE_HEIGHT, column * ADVANCE
             mask[y:y + GLYPH_HEIGHT, x:x + GLYPH_WIDTH] |= glyph
     return np.kron(mask, np.ones((scale, scale), dtype=bool)) if scale > 1 else mask

@@ -10,6 +10,9 @@ Blender), on :mod:`chromaticity_diagram`'s canvas and polyline:
     :data:`WAVELENGTH_RANGE` (x) and reflectance 0 - 1 (y).
 -   :func:`spectrum_plot`: the curve over a grid (every 100 nm, reflectance
     0.5), the area under it filled with the surface's colour.
+-   :func:`labelled_spectrum_plot`: that plot with its tick values in the
+    built-in bitmap font of :mod:`sheet`: the grid's wavelengths under it
+    ("nm" after the last), reflectance 0, 0.5 and 1 left of it.
 
 The frame maps wavelength l to x = (l - 380) / 400 * :data:`ASPECT` and the
 reflectance to y, so one unit of x is ``pixels_per_unit`` pixels as one unit
@@ -20,15 +23,19 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import sheet
 from .chromaticity_diagram import COLORS, Frame, draw_polyline, new_canvas, polygon_mask
 from .srgb import srgb_encode
 
-__all__ = ["WAVELENGTH_RANGE", "ASPECT", "spectrum_frame", "to_plot_xy", "spectrum_plot"]
+__all__ = ["WAVELENGTH_RANGE", "ASPECT", "LABEL_LEFT", "LABEL_BOTTOM", "spectrum_frame", "to_plot_xy",
+           "spectrum_plot", "labelled_spectrum_plot"]
 
 WAVELENGTH_RANGE = (380.0, 780.0)  # the visible range, where ColorChecker data is given
 ASPECT = 2.0  # the plot's width / height
 GRID_WAVELENGTHS = (400.0, 500.0, 600.0, 700.0)
 GRID_REFLECTANCES = (0.5,)
+LABELLED_REFLECTANCES = (0.0, 0.5, 1.0)
+LABEL_LEFT, LABEL_BOTTOM = 14, 7  # pixels added for the tick values (3 x 5 glyphs, scale 1)
 
 
 def spectrum_frame(pixels_per_unit: float = 64.0, margin: int = 3) -> Frame:
@@ -72,4 +79,38 @@ def spectrum_plot(wavelengths, values, fill=(0.5, 0.5, 0.5), frame: Frame | None
     draw_polyline(canvas, frame, to_plot_xy([start, end, end, start], [0.0, 0.0, 1.0, 1.0]), COLORS["axes"],
                   closed=True)
     draw_polyline(canvas, frame, curve, COLORS["locus"], width=2.0)
+    return canvas
+
+
+def _write(canvas, text: str, top: int, left: int) -> None:
+    mask = sheet.text_mask([text], lower_case=True)
+    canvas[top:top + mask.shape[0], left:left + mask.shape[1]][mask] = COLORS["axes"]
+
+
+def labelled_spectrum_plot(wavelengths, values, fill=(0.5, 0.5, 0.5), frame: Frame | None = None) -> np.ndarray:
+    """
+    Return :func:`spectrum_plot` with LABEL_LEFT pixels added on the left and
+    LABEL_BOTTOM under it (the background's colour), holding the tick values:
+    each grid wavelength centred under its line ("nm" after the last) and the
+    reflectances of LABELLED_REFLECTANCES right-aligned, centred on their rows.
+    """
+
+    frame = frame or spectrum_frame()
+    plot = spectrum_plot(wavelengths, values, fill, frame)
+    canvas = np.empty((plot.shape[0] + LABEL_BOTTOM, plot.shape[1] + LABEL_LEFT, 4))
+    canvas[...] = COLORS["background"]
+    canvas[:plot.shape[0], LABEL_LEFT:] = plot
+    glyph_height = sheet.GLYPH_HEIGHT
+    for wavelength in GRID_WAVELENGTHS:
+        column = LABEL_LEFT + frame.to_pixel(to_plot_xy([wavelength], [0.0]))[0, 0]
+        width, _ = sheet.text_size([f"{wavelength:.0f}"])
+        _write(canvas, f"{wavelength:.0f}", plot.shape[0] + 1, int(round(column - width / 2)))
+    right = LABEL_LEFT + frame.to_pixel(to_plot_xy([WAVELENGTH_RANGE[1]], [0.0]))[0, 0]
+    _write(canvas, "nm", plot.shape[0] + 1, int(right) - sheet.text_size(["nm"])[0])
+    for reflectance in LABELLED_REFLECTANCES:
+        row = frame.to_pixel(to_plot_xy([WAVELENGTH_RANGE[0]], [reflectance]))[0, 1]
+        text = f"{reflectance:g}"
+        width, _ = sheet.text_size([text])
+        top = min(max(int(round(row - glyph_height / 2)), 0), plot.shape[0] - glyph_height)
+        _write(canvas, text, top, LABEL_LEFT - 2 - width)
     return canvas

@@ -9,7 +9,7 @@ import numpy as np
 
 from .. import compat
 from ..maths import checks
-from ..maths import chromaticity, chromaticity_diagram
+from ..maths import chromaticity, chromaticity_labels
 
 # Byte-image colour spaces and how their stored values (codes / 255) become linear Rec.709.
 BYTE_TRANSFERS = {"sRGB": "SRGB", "Linear Rec.709": "LINEAR", "Linear": "LINEAR", "Non-Color": "LINEAR"}
@@ -116,5 +116,5 @@ def write_diagram(image, filepath, *, color_space="sRGB") -> str:
             bpy.data.images.remove(loaded)
     else:
         raise ValueError(f"image={image!r}: expected a bpy.types.Image or the path of an image file")
-    write_png(chromaticity_diagram.diagram(rgb, alpha, color_space=color_space), path)
+    write_png(chromaticity_labels.labelled_diagram(rgb, alpha, color_space=color_space), path)
     return path

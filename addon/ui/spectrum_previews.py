@@ -17,7 +17,7 @@ def icon_id(name: str, wavelengths, values, fill) -> int:
     shown = (tuple(wavelengths), tuple(values), tuple(round(c, 6) for c in fill))
     preview = _collection.get(name) or _collection.new(name)
     if _drawn.get(name) != shown:
-        canvas = spectrum_plot.spectrum_plot(wavelengths, values, fill)
+        canvas = spectrum_plot.labelled_spectrum_plot(wavelengths, values, fill)
         height, width = canvas.shape[:2]
         preview.image_size = (width, height)
         preview.image_pixels_float = canvas[::-1].astype(np.float32).ravel()  # rows from the bottom

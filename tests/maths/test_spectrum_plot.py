@@ -4,7 +4,7 @@ the reflectance is, the area under it has the surface's sRGB colour, above it th
 import numpy as np
 import pytest
 
-from shading_lab.addon.maths import chromaticity_diagram, spectrum_plot, srgb
+from shading_lab.addon.maths import chromaticity_diagram, sheet, spectrum_plot, srgb
 
 COLORS = chromaticity_diagram.COLORS
 STEP = ([380.0, 579.0, 581.0, 780.0], [0.2, 0.2, 0.8, 0.8])  # 0.2 up to 579 nm, 0.8 from 581 nm
@@ -40,3 +40,32 @@ def test_outside_the_visible_range_is_not_drawn():
     wide = spectrum_plot.spectrum_plot([300.0, 900.0], [0.5, 0.5], FILL, frame)
     visible = spectrum_plot.spectrum_plot([380.0, 780.0], [0.5, 0.5], FILL, frame)
     np.testing.assert_array_equal(wide, visible)
+
+
+# -- the picture's tick values --------------------------------------------------------------------
+def ink_at(canvas, text, top, left):
+    """Whether every pixel of text's glyphs (3 x 5 font) at (top, left) is in the axes' colour."""
+    mask = sheet.text_mask([text], lower_case=True)
+    window = canvas[top:top + mask.shape[0], left:left + mask.shape[1]]
+    return window.shape[:2] == mask.shape and bool(np.all(window[mask] == COLORS["axes"]))
+
+
+@pytest.mark.parametrize("wavelength", [400, 500, 600, 700])
+def test_wavelengths_are_written_under_their_grid_lines(wavelength):
+    """The default frame: 64 pixels a unit, 3 of margin, 2 units for 380 - 780 nm; the labels
+    add 14 pixels on the left and start a pixel under the 71-pixel plot."""
+    canvas = spectrum_plot.labelled_spectrum_plot(*STEP, FILL)
+    column = 14 + 3.5 + (wavelength - 380) / 400 * 128
+    assert canvas.shape == (71 + 7, 135 + 14, 4)
+    assert ink_at(canvas, str(wavelength), 72, int(round(column - 11 / 2)))
+    assert ink_at(canvas, "nm", 72, int(14 + 3.5 + 128) - 7)
+    np.testing.assert_array_equal(canvas[:71, 14:], spectrum_plot.spectrum_plot(*STEP, FILL))
+
+
+@pytest.mark.parametrize("reflectance, text", [(0.0, "0"), (0.5, "0.5"), (1.0, "1")])
+def test_reflectances_are_written_left_of_their_rows(reflectance, text):
+    canvas = spectrum_plot.labelled_spectrum_plot(*STEP, FILL)
+    row = 3.5 + (1 - reflectance) * 64
+    width = sheet.text_size([text])[0]
+    top = min(max(int(round(row - 2.5)), 0), 71 - 5)
+    assert ink_at(canvas, text, top, 14 - 2 - width)
