@@ -15,6 +15,7 @@ from conftest import extension_module
 spectral = extension_module("addon.maths.spectral")
 chromaticity = extension_module("addon.maths.chromaticity")
 chromaticity_diagram = extension_module("addon.maths.chromaticity_diagram")
+chromaticity_labels = extension_module("addon.maths.chromaticity_labels")
 srgb = extension_module("addon.maths.srgb")
 operators = extension_module("addon.ui.spectral_operators")
 chromaticity_operators = extension_module("addon.ui.chromaticity_operators")
@@ -172,7 +173,7 @@ def test_diagram_file_of_a_pure_red_image(api, scene, tmp_path):
     pixels = helpers.load_pixels(path)
     assert pixels.shape == (FRAME.height, FRAME.width, 4)
     assert len(np.unique(codes(pixels).reshape(-1, 4), axis=0)) >= MIN_DISTINCT_COLORS
-    expected = chromaticity_diagram.diagram(pure(0))
+    expected = chromaticity_labels.labelled_diagram(pure(0))
     assert np.abs(codes(pixels) - codes(expected)).max() <= TOLERANCE_CODE
     assert tuple(codes(pixels[PIXEL_RED])) == tuple(codes(COLORS["points"]))
     assert tuple(codes(pixels[PIXEL_D65])) == tuple(codes(COLORS["white_point"]))
@@ -189,14 +190,14 @@ def test_diagram_of_an_image_file_path(api, scene, tmp_path):
     assert sorted(i.name for i in bpy.data.images) == images_before
     # The file's pixels are 8-bit sRGB codes; the diagram decodes them.
     loaded = helpers.load_pixels(source)[..., :3].astype(np.float64)
-    expected = chromaticity_diagram.diagram(srgb.srgb_decode(loaded))
+    expected = chromaticity_labels.labelled_diagram(srgb.srgb_decode(loaded))
     assert np.abs(codes(helpers.load_pixels(path)) - codes(expected)).max() <= TOLERANCE_CODE
 
 
 def test_float_pixels_are_used_as_linear(api, scene, tmp_path):
     rgb = np.array([[[0.2, 0.5, 0.05], [0.6, 0.1, 0.4]]])
     float_path = api.chromaticity_diagram(new_image("Float", rgb, float_buffer=True), tmp_path / "float.png")
-    assert np.abs(codes(helpers.load_pixels(float_path)) - codes(chromaticity_diagram.diagram(rgb))).max() <= TOLERANCE_CODE
+    assert np.abs(codes(helpers.load_pixels(float_path)) - codes(chromaticity_labels.labelled_diagram(rgb))).max() <= TOLERANCE_CODE
     byte_path = api.chromaticity_diagram(new_image("Byte", rgb), tmp_path / "byte.png")
     counts_float, _ = chromaticity_diagram.chromaticity_histogram(FRAME, chromaticity.pixel_chromaticities(rgb))
     points = np.argwhere(counts_float > 0)
