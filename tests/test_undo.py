@@ -201,6 +201,7 @@ PANEL_EDITS = [  # every setting the Color Pass panel shows, changed as the pane
     ("encoding", "GAMMA"), ("gamma", 1.8), ("difference_gain", 25.0), ("storage_bits", 6),
     ("storage_encoding", "LINEAR"), ("deficiency", "TRITAN"), ("severity", 0.4), ("method", "BRETTEL1997"),
     ("use_compare", False), ("compare", 0.3), ("split_labels", True), ("show_in_viewport", True),
+    ("daltonize", True),
 ]
 
 
