@@ -8,7 +8,9 @@ The layout is OpenEXR's "file layout" document: magic, version flags, header att
 then the offset tables and the scanline chunks (a part number first in a multipart file,
 then y, the byte count and each channel's row in the header's channel order).
 
-Channels come back as float arrays H x W with row 0 at the TOP (increasing y).
+Channels come back as arrays H x W in the file's pixel type (float32, float16 or uint32) with
+row 0 at the TOP (increasing y); only the channels asked for are decoded. The string attributes
+of the headers (e.g. Cryptomatte's manifest, "cryptomatte/<key>/manifest") are read apart.
 """
 
 import struct
@@ -38,14 +40,15 @@ def _channels(value):
 
 
 def _headers(data, at, multipart):
+    """([{attribute name: (type name, value bytes)}] one per part, the offset after them)."""
     headers = []
     while True:
         header = {}
         while data[at:at + 1] != b"\0":
             name, at = _null_terminated(data, at)
-            _kind, at = _null_terminated(data, at)
+            kind, at = _null_terminated(data, at)
             (size,) = struct.unpack_from("<i", data, at)
-            header[name] = data[at + 4:at + 4 + size]
+            header[name] = (kind, data[at + 4:at + 4 + size])
             at += 4 + size
         headers.append(header)
         at += 1
@@ -53,29 +56,44 @@ def _headers(data, at, multipart):
             return headers, at + (1 if multipart else 0)
 
 
-def read_exr(path) -> dict:
-    """Every channel of an uncompressed scanline OpenEXR file, {name: float64 H x W}
-    (multilayer names as Blender writes them, e.g. "ViewLayer.IndexMA.X"); ValueError for a
-    compressed, tiled, deep or subsampled file."""
-    with open(path, "rb") as file:
-        data = file.read()
+def _layout(path, data):
     magic, version = struct.unpack_from("<ii", data, 0) if len(data) >= 8 else (None, 0)
     if magic != MAGIC or version & TILED:
         raise ValueError(f"path={path!r}: expected a scanline OpenEXR file")
     multipart = bool(version & MULTIPART)
     headers, at = _headers(data, 8, multipart)
+    return multipart, headers, at
+
+
+def read_exr(path, names=None) -> dict:
+    """The channels of an uncompressed scanline OpenEXR file, {name: H x W array} (multilayer
+    names as Blender writes them, e.g. "ViewLayer.IndexMA.X"): every channel, or those of
+    ``names`` that the file has; ValueError for a compressed, tiled, deep or subsampled file."""
+    with open(path, "rb") as file:
+        data = file.read()
+    multipart, headers, at = _layout(path, data)
     parts = []
     for header in headers:
-        compression = header.get("compression", b"\0")[0]
-        kind = header.get("type", b"scanlineimage").rstrip(b"\0")
-        channels = _channels(header["channels"])
+        compression = header.get("compression", ("", b"\0"))[1][0]
+        kind = header.get("type", ("", b"scanlineimage"))[1].rstrip(b"\0")
+        channels = _channels(header["channels"][1])
         if compression or kind != b"scanlineimage" or any(c[2:] != (1, 1) for c in channels):
             raise ValueError(f"path={path!r}: expected uncompressed scanline images without subsampling")
-        x_min, y_min, x_max, y_max = struct.unpack("<iiii", header["dataWindow"])
+        x_min, y_min, x_max, y_max = struct.unpack("<iiii", header["dataWindow"][1])
         parts.append((channels, x_max - x_min + 1, y_max - y_min + 1, y_min))
     at += 8 * sum(height for _channels, _width, height, _y in parts)  # the offset tables
-    images = [{name: np.zeros((height, width)) for name, *_rest in channels}
-              for channels, width, height, _y in parts]
+    wanted = None if names is None else set(names)
+    images, layouts = [], []
+    for channels, width, height, y_min in parts:
+        image, layout, row = {}, [], 0  # layout: (array, byte offset in a chunk, dtype) per channel read
+        for name, pixel_type, *_sampling in channels:
+            dtype = PIXEL_TYPES[pixel_type]
+            if wanted is None or name in wanted:
+                image[name] = np.empty((height, width), dtype)
+                layout.append((image[name], row, dtype))
+            row += width * dtype.itemsize
+        images.append(image)
+        layouts.append((layout, width, y_min))
     while at < len(data):
         part = 0
         if multipart:
@@ -83,11 +101,18 @@ def read_exr(path) -> dict:
             at += 4
         y, size = struct.unpack_from("<ii", data, at)
         at += 8
-        channels, width, _height, y_min = parts[part]
-        row = at
-        for name, pixel_type, *_sampling in channels:
-            dtype = PIXEL_TYPES[pixel_type]
-            images[part][name][y - y_min] = np.frombuffer(data, dtype, width, row)
-            row += width * dtype.itemsize
+        layout, width, y_min = layouts[part]
+        for image, row, dtype in layout:
+            image[y - y_min] = np.frombuffer(data, dtype, width, at + row)
         at += size
     return {name: image for part in images for name, image in part.items()}
+
+
+def read_exr_strings(path) -> dict:
+    """The string attributes of an OpenEXR file's headers, {name: str} (every part's; in a
+    multilayer file from Blender, e.g. "cryptomatte/<key>/manifest", its JSON)."""
+    with open(path, "rb") as file:
+        data = file.read()
+    _multipart, headers, _at = _layout(path, data)
+    return {name: value.decode("utf-8") for header in headers for name, (kind, value) in header.items()
+            if kind == "string"}

@@ -1,6 +1,7 @@
 """The uncompressed OpenEXR reader (addon/maths/exr_io.py) on files laid out by hand from
 OpenEXR's "file layout" document: a single-part file (Blender 4.5's multilayer output) and a
-multipart one (5.x's, one part per pass), FLOAT, HALF and UINT channels; compressed refused.
+multipart one (5.x's, one part per pass), FLOAT, HALF and UINT channels, only some channels
+decoded, the headers' string attributes (Cryptomatte's manifest); compressed refused.
 The Blender tests read real renders with it (tests/test_legibility.py)."""
 
 import struct
@@ -81,3 +82,32 @@ def test_compressed_and_non_exr_files_are_refused(tmp_path):
     (tmp_path / "not.exr").write_bytes(b"\x89PNG\r\n\x1a\n")
     with pytest.raises(ValueError, match="expected a scanline OpenEXR file"):
         exr_io.read_exr(tmp_path / "not.exr")
+
+
+def test_only_the_channels_asked_for_are_decoded_in_their_own_types(tmp_path):
+    channels = [("A.Combined.R", 2), ("A.IndexMA.X", 2), ("B.Depth.Z", 1), ("C.Count.U", 0)]
+    data = struct.pack("<ii", exr_io.MAGIC, 2) + header(channels) + b"\0" * (8 * HEIGHT)
+    data += b"".join(struct.pack("<ii", y, len(line)) + line for y, line in enumerate(rows(channels, VALUES)))
+    (tmp_path / "some.exr").write_bytes(data)
+    read = exr_io.read_exr(tmp_path / "some.exr", ["B.Depth.Z", "C.Count.U", "D.Missing.X"])
+    assert sorted(read) == ["B.Depth.Z", "C.Count.U"]
+    assert (read["B.Depth.Z"].dtype, read["C.Count.U"].dtype) == (np.float16, np.uint32)
+    np.testing.assert_array_equal(read["B.Depth.Z"], VALUES["B.Depth.Z"])
+    np.testing.assert_array_equal(read["C.Count.U"], VALUES["C.Count.U"])
+    assert exr_io.read_exr(tmp_path / "some.exr", []) == {}
+
+
+def test_string_attributes_of_every_part_are_read(tmp_path):
+    manifest = '{"Orange plane":"94ad5518"}'  # as Blender writes Cryptomatte's (tests/test_legibility.py)
+    extra = (attribute("cryptomatte/542cafa/name", "string", b"ViewLayer.CryptoObject")
+             + attribute("cryptomatte/542cafa/manifest", "string", manifest.encode())
+             + attribute("owner", "string", "Ümlaut".encode()) + attribute("pixelAspectRatio", "float",
+                                                                            struct.pack("<f", 1.0)))
+    data = struct.pack("<ii", exr_io.MAGIC, 2 | exr_io.MULTIPART)
+    data += header([("A.Combined.R", 2)], extra) + header([("A.IndexMA.X", 2)], attribute("name", "string", b"p1"))
+    data += b"\0"
+    path = tmp_path / "strings.exr"
+    path.write_bytes(data)
+    assert exr_io.read_exr_strings(path) == {"cryptomatte/542cafa/name": "ViewLayer.CryptoObject",
+                                             "cryptomatte/542cafa/manifest": manifest, "owner": "Ümlaut",
+                                             "name": "p1"}
