@@ -3,20 +3,24 @@ Regions of an Image
 ===================
 
 Finds each region of an image (a render's material or object, from an index
-pass) and its representative colour, for :mod:`legibility`:
+or Cryptomatte pass) and its representative colour, for :mod:`legibility`:
 
 -   :func:`region_statistics`
 
 Definitions
 -----------
 -   *Representative colour*: the per-channel median of the region's pixels in
-    display-linear RGB (:data:`REPRESENTATIVE_STATISTIC`). Under shading, a
-    region of one albedo has pixels s * albedo, and the per-channel median is
-    median(s) * albedo: the colour of a real pixel of the region, with its
-    hue. A median ignores the minorities that pull a mean: specular
-    highlights, and anti-aliased edge pixels blended with the neighbours. It
-    is unchanged by any per-channel monotone encoding (the same in linear
-    light and in sRGB codes) and stays in the range of the pixels.
+    linear RGB (:data:`REPRESENTATIVE_STATISTIC`); the legibility check takes
+    it of the render's scene-linear pixels and then shows it through the
+    view transform (display-linear). Under shading, a region of one albedo
+    has pixels s * albedo, and the per-channel median is median(s) * albedo:
+    the colour of a real pixel of the region, with its hue, so its display
+    colour is that pixel's. A median ignores the minorities that pull a
+    mean: specular highlights, and anti-aliased edge pixels blended with the
+    neighbours. It is unchanged by any per-channel monotone encoding (the
+    same in linear light, in sRGB codes, or after a view transform that acts
+    on each channel alone, such as Standard) and stays in the range of the
+    pixels.
 """
 
 from __future__ import annotations
@@ -38,7 +42,7 @@ def region_statistics(image, labels, names) -> list:
     Parameters
     ----------
     image
-        Display-linear sRGB, shape (H, W, 3).
+        Linear RGB, shape (H, W, 3) (the check's: scene-linear).
     labels
         Integer label map, shape (H, W), e.g. a render's index pass.
     names
@@ -60,7 +64,9 @@ def region_statistics(image, labels, names) -> list:
     [0.4, 0.2, 0.0]
     """
 
-    image = as_float_array(image, "image")
+    image = np.asarray(image)
+    if image.dtype not in (np.float32, np.float64):  # a render's float32 is read as it is
+        image = as_float_array(image, "image")
     if image.ndim != 3 or image.shape[-1] != 3:
         raise ValueError(f"image has shape {image.shape}: expected shape (H, W, 3)")
     label_map = np.asarray(labels)
@@ -85,11 +91,19 @@ def region_statistics(image, labels, names) -> list:
     order = np.argsort(codes, kind="stable")
     counts = np.bincount(codes, minlength=len(keys) + 1)[:-1]
     ends = np.cumsum(counts)
-    by_region = np.stack([np.take(channel, order[:ends[-1]])
-                          for channel in image.reshape(-1, 3).T])
+    flat = image.reshape(-1, 3)
+    by_region = [np.take(flat[:, channel], order[:ends[-1]]) for channel in range(3)]
     statistics = {}
     for key, count, end in zip(keys.tolist(), counts.tolist(), ends.tolist()):
-        pixels = by_region[:, end - count:end]
-        statistics[key] = (count, np.median(pixels, axis=1).tolist() if count else None)
+        statistics[key] = (count, [_median(channel[end - count:end]) for channel in by_region] if count else None)
     return [{"name": name, "label": int(label), "pixel_count": statistics[label][0],
              "color": statistics[label][1]} for label, name in names.items()]
+
+
+def _median(values) -> float:
+    """np.median of the values in float64, from a partition of the values in their own type."""
+    middle = len(values) // 2
+    if len(values) % 2:
+        return float(np.partition(values, middle)[middle])
+    low, high = np.partition(values, (middle - 1, middle))[middle - 1:middle + 1]
+    return (float(low) + float(high)) / 2
