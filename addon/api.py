@@ -148,13 +148,14 @@ def legibility_report(scene, *, deficiencies=("PROTAN", "DEUTAN", "TRITAN"), sev
                       by="MATERIAL", min_pixels=legibility_maths.DEFAULT_MIN_PIXELS,
                       threshold=legibility_maths.CONFUSABLE_DELTA_E, distinct_at=legibility_maths.DISTINCT_DELTA_E,
                       filepath=None, figure=None, fixes=False) -> dict:
-    """Render the scene once (Cycles, its own view transform, the compositor off) and say which
+    """Render the scene once (Cycles or EEVEE, its own view transform, the compositor off) and say which
     pairs of its materials (by="MATERIAL") or objects (by="OBJECT") become confusable for a
     viewer with each deficiency (PROTAN, DEUTAN, TRITAN, ACHROMAT at severity 0..1, by method).
 
-    Each region's colour is the per-channel median of its visible pixels in display-linear
-    sRGB; a region with fewer than min_pixels is "TOO_SMALL", one with none (hidden, or seen
-    only in a mirror: the index pass names the mirror) "HIDDEN", and both are left out of the
+    Each region's pixels come from Cycles' index pass or EEVEE's Cryptomatte pass; its colour
+    is the per-channel median of its scene-linear pixels shown through the view transform
+    (display-linear sRGB); a region with fewer than min_pixels is "TOO_SMALL", one with none
+    (hidden, or seen only in a mirror: the pass names the mirror) "HIDDEN", and both are left out of the
     pairs. For every other pair: CIEDE2000 ("delta_e") and the WCAG 2 contrast ratio
     ("contrast_ratio"), keyed "NORMAL" and by deficiency; a pair is confusable for a deficiency
     when its CIEDE2000 is at least distinct_at (default 10) in normal vision and below

@@ -182,6 +182,9 @@ def set_multilayer_exr_output(image_settings):
         image_settings.file_format = "OPEN_EXR_MULTILAYER"
 
 
+EEVEE_ENGINE = "BLENDER_EEVEE" if IS_5 else "BLENDER_EEVEE_NEXT"
+"""EEVEE's render engine id (4.5 calls it by EEVEE Next's; neither Blender accepts the other's)."""
+
 INDEX_PASS_CHANNELS = {"MATERIAL": "Material Index.X", "OBJECT": "Object Index.X"} if IS_5 else {
     "MATERIAL": "IndexMA.X", "OBJECT": "IndexOB.X"}
 """The index passes' channel names in a multilayer EXR, after the view layer's name and a dot."""

@@ -13,8 +13,9 @@ from scratch import scratch_dir
 OUT = pathlib.Path(scratch_dir("shading-lab-renders-"))
 
 EEVEE_ENGINE = "BLENDER_EEVEE" if bpy.app.version >= (5, 0, 0) else "BLENDER_EEVEE_NEXT"
-"""The EEVEE render engine id (4.5 calls EEVEE Next by its own id); the extension itself never
-picks EEVEE, so this is here for the tests and benchmarks that render with it."""
+"""The EEVEE render engine id (4.5 calls EEVEE Next by its own id), for the tests and benchmarks
+that render with it; dev/ never imports the extension, whose compat.EEVEE_ENGINE tells the same
+(tests/test_legibility.py checks that they agree)."""
 
 
 def exact_cycles(scene, width=64, height=64):

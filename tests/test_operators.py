@@ -121,9 +121,9 @@ def edit_mode(name):
     return {}
 
 
-def camera_in_eevee():
+def camera_in_workbench():
     helpers.add_camera(bpy.context.scene)
-    bpy.context.scene.render.engine = helpers.EEVEE_ENGINE
+    bpy.context.scene.render.engine = "BLENDER_WORKBENCH"
     return {}
 
 
@@ -182,7 +182,7 @@ REFUSALS = [  # (operator, how to get there, the reason the user reads)
     ("chromaticity_diagram", lambda: {}, "Needs an Image editor showing an image"),
     ("chromaticity_diagram", lambda: editor("IMAGE_EDITOR", image=None), "Needs an Image editor showing an image"),
     ("legibility_check", lambda: {}, "The scene has no camera"),
-    ("legibility_check", camera_in_eevee, "The check renders with Cycles (EEVEE has no index passes)"),
+    ("legibility_check", camera_in_workbench, "The check renders with Cycles or EEVEE"),
     ("legibility_select", lambda: dict(view_layer=None), "No view layer"),
     ("lecture_scenes", lambda: edit_mode("Cube"),
      "Switch to Object Mode first: in other modes undo could not remove the scenes"),

@@ -1,18 +1,20 @@
-"""The legibility check of a scene (issue #14): one render with the user's engine and view
-transform, each material's (or object's) visible pixels from Cycles' index pass made for it,
-and the verdicts of addon/maths/legibility.py on the regions' colours.
+"""The legibility check of a scene (issue #14): one render with the user's engine (Cycles or
+EEVEE) and view transform, each material's (or object's) visible pixels from a render pass made
+for it (scene/region_passes.py: Cycles' index pass, EEVEE's Cryptomatte), and the verdicts of
+addon/maths/legibility.py on the regions' colours.
 
-The render's colours are display-linear: the Combined pass saved as a 16-bit PNG through the
-scene's view transform (on the sRGB display), decoded with the piecewise sRGB curve; the
+The render is saved once, as an uncompressed 32-bit multilayer EXR: its Combined pass in
+scene-linear light and the region pass. Each region's colour is the per-channel median of its
+scene-linear pixels (addon/maths/regions.py), then shown through the scene's view transform on
+the sRGB display (scene/display_colors.py: the few colours saved like the render, decoded to
+display-linear values); the figure, when asked for, is the whole render saved that way. The
 compositor is off for that render (the colour pass would show simulated colours, and another
-compositor would move pixels away from the index pass). The index pass comes from the same
-render, saved as an uncompressed multilayer EXR. Every setting changed for it (pass indices,
-the view layer's index pass, compositing, dithering, output format) is put back
-exactly, whatever happens.
+compositor would move pixels away from the region pass). Every setting changed for it (pass
+indices and passes, compositing, dithering, output format) is put back exactly, whatever
+happens.
 """
 
 import contextlib
-import functools
 import json
 import os
 import tempfile
@@ -21,11 +23,10 @@ import bpy
 import numpy as np
 
 from .. import compat
-from . import comparison
-from ..maths import checks, exr_io, legibility, legibility_figure, legibility_fixes, png_io, regions, srgb
+from . import comparison, display_colors, region_passes
+from ..maths import checks, exr_io, legibility, legibility_figure, legibility_fixes, png_io, regions
 
 BY = ("MATERIAL", "OBJECT")
-PNG_MAX_CODE = 65535
 IMAGE_SETTINGS = ("media_type", "file_format", "color_mode", "color_depth", "compression", "exr_codec")
 """The output settings the check changes, in the order they are put back (5.x's media_type
 first: setting it changes file_format)."""
@@ -56,9 +57,10 @@ def check(scene, deficiencies, severity, method, by, min_pixels, distinct_at, co
     checks.editable(scene, "scene")
     if scene.camera is None:
         raise ValueError(f"scene={scene.name!r}: the scene has no camera to render with")
-    if scene.render.engine != "CYCLES":
+    if scene.render.engine not in region_passes.PASSES:
         raise ValueError(f"scene.render.engine={scene.render.engine!r}: the legibility check finds regions "
-                         "from Cycles' index passes; render with 'CYCLES'")
+                         f"from Cycles' index passes or EEVEE's Cryptomatte; render with "
+                         f"{' or '.join(map(repr, region_passes.PASSES))}")
     if scene.display_settings.display_device != "sRGB":
         raise ValueError(f"scene.display_settings.display_device={scene.display_settings.display_device!r}: "
                          "the check decodes display-linear values of the 'sRGB' display only")
@@ -96,64 +98,40 @@ def _kept(items):
                 setattr(owner, name, value)
 
 
-def _save_render(scene, path, set_output):
-    image_settings = scene.render.image_settings
-    set_output(image_settings)
-    bpy.data.images["Render Result"].save_render(path, scene=scene)
+COMBINED = ("Combined.R", "Combined.G", "Combined.B")
 
 
-def _display_linear_png(scene, path):
-    def png16(image_settings):
-        compat.set_still_image_output(image_settings)
-        image_settings.file_format, image_settings.color_mode, image_settings.color_depth = "PNG", "RGB", "16"
-        image_settings.compression = 0  # a file read once: saving fast matters, its size not
-
-    _save_render(scene, path, png16)
-    image = bpy.data.images.load(path, check_existing=False)
-    try:
-        image.colorspace_settings.name = "Non-Color"  # the stored codes, decoded below
-        pixels = np.empty(image.size[0] * image.size[1] * image.channels, dtype=np.float32)
-        image.pixels.foreach_get(pixels)
-        channels = image.channels
-        width, height = image.size
-    finally:
-        bpy.data.images.remove(image)
-    codes = np.rint(pixels.reshape(height, width, channels)[::-1, :, :3] * PNG_MAX_CODE).astype(np.int64)
-    return _decoded_codes()[codes]
-
-
-@functools.cache
-def _decoded_codes():
-    """srgb_decode of every 16-bit code (one table lookup per pixel instead of a power)."""
-    return srgb.srgb_decode(np.arange(PNG_MAX_CODE + 1) / PNG_MAX_CODE)
-
-
-def _index_pass(scene, view_layer, by, path):
-    def exr(image_settings):
-        compat.set_multilayer_exr_output(image_settings)
-        image_settings.color_depth, image_settings.exr_codec = "32", "NONE"
-
-    _save_render(scene, path, exr)
-    channels = exr_io.read_exr(path)
-    return np.rint(channels[f"{view_layer.name}.{compat.INDEX_PASS_CHANNELS[by]}"]).astype(np.int64)
-
-
-def _render(scene, view_layer, by, ids):
-    use_pass = "use_pass_material_index" if by == "MATERIAL" else "use_pass_object_index"
+def _render(scene, view_layer, by, ids, figure):
+    """(the regions of regions.region_statistics with display-linear colours, the label map,
+    the display-linear render for a figure or None); maps and image row 0 at the top."""
     render = scene.render
-    kept = [(view_layer, use_pass), (render, "use_compositing"), (render, "dither_intensity")]
+    region_pass = region_passes.PASSES[render.engine](view_layer, by, ids)
+    kept = region_pass.settings() + [(render, "use_compositing"), (render, "dither_intensity")]
     kept += [(render.image_settings, name) for name in IMAGE_SETTINGS]
-    kept += [(datablock, "pass_index") for datablock in ids]
     with _kept(kept), tempfile.TemporaryDirectory(prefix="shading-lab-legibility-") as folder:
-        setattr(view_layer, use_pass, True)
+        region_pass.enable()
         render.use_compositing, render.dither_intensity = False, 0.0
-        for label, datablock in enumerate(ids, start=1):
-            datablock.pass_index = label
         bpy.ops.render.render(write_still=False, scene=scene.name, layer=view_layer.name)
-        image = _display_linear_png(scene, os.path.join(folder, "combined.png"))
-        labels = _index_pass(scene, view_layer, by, os.path.join(folder, "index.exr"))
+        result = bpy.data.images["Render Result"]
+        path = os.path.join(folder, "render.exr")
+        compat.set_multilayer_exr_output(render.image_settings)
+        render.image_settings.color_depth, render.image_settings.exr_codec = "32", "NONE"
+        result.save_render(path, scene=scene)
+        combined = [f"{view_layer.name}.{name}" for name in COMBINED]
+        channels = exr_io.read_exr(path, combined + region_pass.channels())
+        linear = np.stack([channels[name] for name in combined], axis=-1)
+        labels = region_pass.labels(channels, path)
+        found = regions.region_statistics(linear, labels, {label: datablock.name
+                                                           for label, datablock in enumerate(ids, start=1)})
+        seen = [region for region in found if region["color"] is not None]
+        colors = display_colors.display_linear_colors(scene, [region["color"] for region in seen],
+                                                      os.path.join(folder, "colors.png"))
+        for region, color in zip(seen, colors.tolist()):
+            region["color"] = color
+        image = None if figure is None else display_colors.saved_display_linear(
+            result, scene, os.path.join(folder, "render.png"))
     view_layer.update()  # the evaluated view layer, too, as the settings were put back
-    return image, labels
+    return found, labels, image
 
 
 def _view_layer(scene):
@@ -167,15 +145,13 @@ def report(scene, *, deficiencies, severity, method, by, min_pixels, distinct_at
           fixes)
     view_layer = _view_layer(scene)
     ids = _region_ids(scene, view_layer, by)
-    image, labels = _render(scene, view_layer, by, ids)
-    found = regions.region_statistics(image, labels, {label: datablock.name
-                                                      for label, datablock in enumerate(ids, start=1)})
+    found, labels, image = _render(scene, view_layer, by, ids, figure)
     result = legibility.legibility_report(found, deficiencies=deficiencies, severity=severity, method=method,
                                           min_pixels=min_pixels, distinct_at=distinct_at,
                                           confusable_below=confusable_below)
     result["settings"].update(by=by, engine=scene.render.engine, view_layer=view_layer.name,
                               view_transform=scene.view_settings.view_transform,
-                              look=scene.view_settings.look, resolution=[image.shape[1], image.shape[0]],
+                              look=scene.view_settings.look, resolution=[labels.shape[1], labels.shape[0]],
                               colors="display-linear sRGB, the view transform's output on the sRGB display")
     if fixes:  # a search per confusable pair (about 0.3 s each): asked for
         result["fixes"] = legibility_fixes.suggest_fixes(result)

@@ -8,6 +8,7 @@ from bpy.props import StringProperty
 
 from . import operators
 from .. import api
+from ..scene import region_passes
 
 RESULTS = {}
 """scene.name_full: the last api.legibility_report of that scene (this session only)."""
@@ -21,14 +22,14 @@ def _poll_check(cls, context):
     if scene.camera is None:
         cls.poll_message_set("The scene has no camera")
         return False
-    if scene.render.engine != "CYCLES":
-        cls.poll_message_set("The check renders with Cycles (EEVEE has no index passes)")
+    if scene.render.engine not in region_passes.PASSES:
+        cls.poll_message_set("The check renders with Cycles or EEVEE")
         return False
     return True
 
 
 class SHADING_LAB_OT_legibility_check(bpy.types.Operator):
-    """Render the scene once with Cycles and list the pairs of materials that a protan, deutan or tritan viewer may confuse; changes nothing in the scene"""  # noqa: E501
+    """Render the scene once (Cycles or EEVEE) and list the pairs of materials that a protan, deutan or tritan viewer may confuse; changes nothing in the scene"""  # noqa: E501
 
     bl_idname = "shading_lab.legibility_check"
     bl_label = "Check Legibility"
