@@ -13,6 +13,7 @@ row 0 at the TOP (increasing y); only the channels asked for are decoded. The st
 of the headers (e.g. Cryptomatte's manifest, "cryptomatte/<key>/manifest") are read apart.
 """
 
+import mmap
 import struct
 
 import numpy as np
@@ -20,12 +21,16 @@ import numpy as np
 MAGIC = 20000630
 MULTIPART = 0x1000
 TILED = 0x200
+HEADER_READ = 1 << 16
+"""Bytes read first for the headers alone (more while they go on)."""
 PIXEL_TYPES = {0: np.dtype("<u4"), 1: np.dtype("<f2"), 2: np.dtype("<f4")}
 """OpenEXR's pixel types UINT, HALF and FLOAT as little-endian numpy types."""
 
 
 def _null_terminated(data, at):
-    end = data.index(b"\0", at)
+    end = data.find(b"\0", at)  # bytes or mmap (which has no index)
+    if end < 0:
+        raise ValueError("a header ends before its null byte")
     return data[at:end].decode("latin-1"), end + 1
 
 
@@ -69,8 +74,12 @@ def read_exr(path, names=None) -> dict:
     """The channels of an uncompressed scanline OpenEXR file, {name: H x W array} (multilayer
     names as Blender writes them, e.g. "ViewLayer.IndexMA.X"): every channel, or those of
     ``names`` that the file has; ValueError for a compressed, tiled, deep or subsampled file."""
-    with open(path, "rb") as file:
-        data = file.read()
+    with open(path, "rb") as file, mmap.mmap(file.fileno(), 0, access=mmap.ACCESS_READ) as data:
+        return _read_channels(path, data, names)
+
+
+def _read_channels(path, data, names):
+    """read_exr on the file's bytes (mapped: only the rows of the channels asked for are read)."""
     multipart, headers, at = _layout(path, data)
     parts = []
     for header in headers:
@@ -110,9 +119,18 @@ def read_exr(path, names=None) -> dict:
 
 def read_exr_strings(path) -> dict:
     """The string attributes of an OpenEXR file's headers, {name: str} (every part's; in a
-    multilayer file from Blender, e.g. "cryptomatte/<key>/manifest", its JSON)."""
+    multilayer file from Blender, e.g. "cryptomatte/<key>/manifest", its JSON). Reads the
+    headers only, not the pixels."""
     with open(path, "rb") as file:
-        data = file.read()
-    _multipart, headers, _at = _layout(path, data)
+        data = file.read(HEADER_READ)
+        while True:
+            try:
+                _multipart, headers, _at = _layout(path, data)
+                break
+            except (ValueError, struct.error):  # the headers go on past what was read
+                more = file.read(len(data))
+                if not more:
+                    raise
+                data += more
     return {name: value.decode("utf-8") for header in headers for name, (kind, value) in header.items()
             if kind == "string"}

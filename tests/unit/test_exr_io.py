@@ -111,3 +111,15 @@ def test_string_attributes_of_every_part_are_read(tmp_path):
     assert exr_io.read_exr_strings(path) == {"cryptomatte/542cafa/name": "ViewLayer.CryptoObject",
                                              "cryptomatte/542cafa/manifest": manifest, "owner": "Ümlaut",
                                              "name": "p1"}
+
+
+def test_string_attributes_longer_than_the_first_read_are_read_whole(tmp_path):
+    manifest = "{" + ",".join(f'"Object {i}":"{i:08x}"' for i in range(8000)) + "}"  # > HEADER_READ bytes
+    assert len(manifest) > exr_io.HEADER_READ
+    data = struct.pack("<ii", exr_io.MAGIC, 2) + header([("R", 2)], attribute("cryptomatte/1/manifest", "string",
+                                                                               manifest.encode()))
+    (tmp_path / "long.exr").write_bytes(data + b"\0" * (8 * HEIGHT))
+    assert exr_io.read_exr_strings(tmp_path / "long.exr") == {"cryptomatte/1/manifest": manifest}
+    (tmp_path / "short.exr").write_bytes(data[:-40])
+    with pytest.raises(ValueError):
+        exr_io.read_exr_strings(tmp_path / "short.exr")
