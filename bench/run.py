@@ -27,6 +27,7 @@ BENCHMARKS = (
     ("node_costs", "bench_node_costs.py"),
     ("legibility_maths", "bench_legibility_maths.py"),
     ("light_add", "bench_light_add.py"),
+    ("legibility", "bench_legibility.py"),
 )
 OTHER_BLENDERS = (
     ("4.5", [str(BENCH.parent / ".venv-4.5" / "bin" / "python")], BENCH.parent / ".venv-4.5" / "bin" / "python"),
@@ -156,6 +157,26 @@ def _legibility_rows(legibility: dict) -> list:
     ]
 
 
+def _legibility_check_rows(check: dict) -> list:
+    label, goal = "10. legibility check", check["goals"]["overhead_s_max"]
+    settings = check["settings"]
+    lines = []
+    for engine, result in check["engines"].items():
+        render, whole, overhead = result["render_s"], result["check_s"], result["overhead_s"]
+        steps = ", ".join(f"{name} {cpu * 1000:.0f} ms" for name, (_wall, cpu) in
+                          result["one_check_by_step_s"]["steps"].items())
+        lines.append(f"| {label} | {engine}, {settings['image'][0]}x{settings['image'][1]}, {settings['regions']} "
+                     f"regions, {settings['samples'][engine]} samples: whole check - render alone | CPU time "
+                     f"{overhead['cpu']:+.2f} s ({whole['cpu']['median']:.2f} / {render['cpu']['median']:.2f} s, "
+                     f"ratio {result['check_over_render']['cpu']:.2f}); wall {overhead['wall']:+.2f} s "
+                     f"({whole['wall']['median']:.2f} / {render['wall']['median']:.2f} s) | <= +{goal:.0f} s | "
+                     f"{_status(check['meets_goals_cpu'][f'overhead_{engine}'])} (CPU), "
+                     f"{_status(check['meets_goals'][f'overhead_{engine}'])} (wall) |")
+        lines.append(f"| {label} | {engine}: CPU time of the check's steps besides its render and EXR save | "
+                     f"{steps} | | |")
+    return lines
+
+
 def _light_add_rows(light_add: dict) -> list:
     label, goal = "9. EEVEE light added", light_add["goals"]["after_add_cpu_ratio"]
     lines = []
@@ -273,6 +294,9 @@ def readme(results: dict) -> str:
     light_add = results.get("light_add")
     if light_add:
         lines += _light_add_rows(light_add)
+    check = results.get("legibility")
+    if check:
+        lines += _legibility_check_rows(check)
     lines += ["", "Benchmark wall times: " + ", ".join(
         f"{name} {r.get('benchmark_seconds', 0):.0f} s" for name, r in results.items()), ""]
     return "\n".join(lines)
