@@ -15,7 +15,7 @@ import sys
 import bpy
 
 TESTS = pathlib.Path(__file__).resolve().parents[1]
-for folder in (TESTS, TESTS.parent / "dev"):
+for folder in (TESTS, TESTS.parent / "dev", TESTS / "scripts"):  # a Blender binary adds none of them
     if str(folder) not in sys.path:
         sys.path.insert(0, str(folder))
 
