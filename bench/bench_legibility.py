@@ -7,8 +7,10 @@ seen by an orthographic camera; Cycles at 4 samples and EEVEE at 1 TAA sample (S
 each engine the plain F12 render (the user's settings, no region pass) and the whole check
 alternate in one process, after a warm-up of each (EEVEE compiles its shaders then). The
 overhead is median(check) - median(render), in wall seconds and in the process's CPU seconds
-(all threads): the machine is shared, and CPU time is far less noisy than wall time. A last
-check is split into its steps (wall / CPU).
+(all threads): the machine is shared, and CPU time is far less noisy than wall time. The
+render with the check's region pass switched on (and nothing else of the check) is timed in
+the same rotation: what the pass itself costs the engine. A last check is split into its steps
+(wall / CPU).
 """
 
 import importlib
@@ -92,12 +94,26 @@ def measure(api, engine, repeats):
     def check():
         return api.legibility_report(scene)
 
+    region_pass = importlib.import_module(f"{common.PACKAGE}.addon.scene.region_passes").PASSES[
+        scene.render.engine](scene.view_layers[0], "MATERIAL", list(bpy.data.materials))
+
+    def render_with_pass():
+        """The render the check makes (its region pass on), without the check's own work."""
+        region_pass.enable()
+        try:
+            return render()
+        finally:
+            setattr(region_pass.view_layer, region_pass.use_pass, False)
+
+    variants = {"render": render, "render_with_pass": render_with_pass, "check": check}
     report = check()  # warm-up: shader compilation, the first imports
+    render_with_pass()
     render()
-    times = {"render": {"wall": [], "cpu": []}, "check": {"wall": [], "cpu": []}}
+    times = {name: {"wall": [], "cpu": []} for name in variants}
+    names = list(variants)
     for repeat in range(repeats):
-        for name in (("render", "check") if repeat % 2 == 0 else ("check", "render")):
-            _result, wall, cpu = clocked(render if name == "render" else check)
+        for name in names[repeat % 3:] + names[:repeat % 3]:
+            _result, wall, cpu = clocked(variants[name])
             times[name]["wall"].append(wall)
             times[name]["cpu"].append(cpu)
     overhead = {clock: common.median(times["check"][clock]) - common.median(times["render"][clock])
@@ -108,6 +124,9 @@ def measure(api, engine, repeats):
         "regions": len(report["regions"]),
         "regions_ok": sum(region["status"] == "OK" for region in report["regions"]),
         "render_s": {clock: common.summary(values) for clock, values in times["render"].items()},
+        "render_with_pass_s": {clock: common.summary(values) for clock, values in times["render_with_pass"].items()},
+        "pass_cost_s": {clock: common.median(times["render_with_pass"][clock]) - common.median(times["render"][clock])
+                        for clock in ("wall", "cpu")},
         "check_s": {clock: common.summary(values) for clock, values in times["check"].items()},
         "overhead_s": {**overhead, "median_pair_wall": common.median(pairs)},
         "check_over_render": {clock: common.median(times["check"][clock]) / common.median(times["render"][clock])

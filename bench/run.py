@@ -172,6 +172,9 @@ def _legibility_check_rows(check: dict) -> list:
                      f"({whole['wall']['median']:.2f} / {render['wall']['median']:.2f} s) | <= +{goal:.0f} s | "
                      f"{_status(check['meets_goals_cpu'][f'overhead_{engine}'])} (CPU), "
                      f"{_status(check['meets_goals'][f'overhead_{engine}'])} (wall) |")
+        lines.append(f"| {label} | {engine}: the region pass's own cost to the render (render with the pass - "
+                     f"render alone) | CPU time {result['pass_cost_s']['cpu']:+.2f} s (wall "
+                     f"{result['pass_cost_s']['wall']:+.2f} s) | | |")
         lines.append(f"| {label} | {engine}: CPU time of the check's steps besides its render and EXR save | "
                      f"{steps} | | |")
     return lines
