@@ -22,7 +22,7 @@ from maths import cryptomatte_reference
 # and 5.0.1: 1.9e-5 (orange's 0.9), 5.2e-6 (green), 0 (black, white).
 COLOR_TOLERANCE = 3e-5
 # EEVEE: its film is half float (llvmpipe rounds toward zero: up to 2^-10 relative), then the
-# same 16-bit codes; measured at most 3.1e-4 on 4.5.17 and 5.0.1 (RED's 0.70 reads 0.69969).
+# same 16-bit codes; measured at most 3.1e-4 on 4.5.17, 5.0.1 and 5.2.2 (RED's 0.70 reads 0.69969).
 EEVEE_COLOR_TOLERANCE = 2.0**-10 + COLOR_TOLERANCE
 COLOR_TOLERANCES = {"CYCLES": COLOR_TOLERANCE, "EEVEE": EEVEE_COLOR_TOLERANCE}
 EIGHT_BIT_ROUNDING = 0.5 + 1e-3  # half an 8-bit code, plus the 16-bit colour's own rounding
