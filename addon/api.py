@@ -17,7 +17,7 @@ from .params import material as material_params
 
 __all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light", "convert_material",
            "restore_material", "color_pass", "remove_color_pass", "cvd_sheet", "light_color_from_spectrum",
-           "chromaticity_diagram", "lecture_scenes", "legibility_report", "batch", "reflectance_color",
+           "chromaticity_diagram", "lecture_scenes", "legibility_report", "apply_legibility_fix", "batch", "reflectance_color",
            "material_color_from_spectrum", "metamer", "metamerism_index"]
 
 _MATERIAL = material_params.DEFAULTS  # the defaults, as addon/params declares them
@@ -160,7 +160,9 @@ def legibility_report(scene, *, deficiencies=("PROTAN", "DEUTAN", "TRITAN"), sev
     when its CIEDE2000 is at least distinct_at (default 10) in normal vision and below
     threshold (default 5) under the deficiency. fixes=True adds "fixes": for each confusable
     pair, the smallest change to one of its colours (display-linear RGB, lightness first) that
-    makes it distinct for every deficiency. Returns the JSON-ready dict ("regions", "pairs",
+    makes it distinct for every deficiency, and where apply_legibility_fix would put it
+    ("apply": the material, node, input and its values from and to; None, with
+    "apply_refused" saying why, when it cannot). Returns the JSON-ready dict ("regions", "pairs",
     "confusable", "settings", "thresholds"; "figure", "fixes" when asked), also written to filepath (.json) if
     given; figure (.png): normal vision and each deficiency side by side, the regions of
     confusable pairs outlined in magenta and the worst pairs' numbers (their place in "pairs",
@@ -170,6 +172,20 @@ def legibility_report(scene, *, deficiencies=("PROTAN", "DEUTAN", "TRITAN"), sev
     return legibility_check.report(scene, deficiencies=deficiencies, severity=severity, method=method, by=by,
                              min_pixels=min_pixels, distinct_at=distinct_at, confusable_below=threshold,
                              filepath=filepath, figure=figure, fixes=fixes)
+
+
+def apply_legibility_fix(scene, report, pair=None) -> list:
+    """Apply the suggested fix of one confusable pair of report (a legibility_report of scene
+    made with fixes=True; pair: its two region names (a, b)), or every fix that can be applied
+    (pair=None): set the colour input its "apply" names (a Blinn-Phong Diffuse, a Principled
+    Base Color, an Emission or Diffuse Color) to its "to" value. Returns what was applied
+    (dicts: "a", "b", "material", "node", "input", "from", "to", "reached"), also added to
+    report["applied"]. ValueError, before anything changes, for a pair whose fix cannot be
+    applied, is applied already, or whose input changed since the check. Check the scene again
+    afterwards: the value is exact for flat or diffuse shading under the Standard view (README)."""
+    from .scene import legibility_fixes as fix_targets
+
+    return fix_targets.apply(scene, report, pair)
 
 
 def batch(argv) -> int:

@@ -232,6 +232,135 @@ def test_applying_the_suggested_fixes_makes_the_scene_pass(api, scene):
     assert fixed["confusable"] is False and fixed["fixes"] == []
 
 
+# -- Apply: api.apply_legibility_fix ------------------------------------------------------------
+SUN_STRAIGHT_DOWN = dict(location=(0.0, 0.0, 3.0))  # a sun's default direction is -Z: onto the planes
+# The Blinn-Phong planes' ka (Ia = 1): the part of their colour kd does not scale. None in blue:
+# the suggested orange's blue is 0.0034, below any such offset (kd would be clipped at 0).
+AMBIENT = (0.02, 0.02, 0.0)
+
+
+def lit_planes(api, scene, kind):
+    """Orange and green planes whose rendered colours are ORANGE and GREEN (or near them), each
+    material of the kind Apply handles, lit straight on by a sun where the kind needs light."""
+    planes = two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
+    if kind == "EMISSION":
+        return planes
+    sun = helpers.add_light(scene, "SUN", **SUN_STRAIGHT_DOWN, energy=math.pi)  # Lambert: E / pi = 1
+    for plane, rgb in zip(planes, (ORANGE, GREEN)):
+        if kind.startswith("PRINCIPLED"):
+            material = helpers.bpy.data.materials.new(plane.active_material.name + " Principled")
+            extension_module("addon.compat").material_node_tree(material)
+            principled = material.node_tree.nodes["Principled BSDF"]
+            principled.inputs["Base Color"].default_value = (*rgb, 1.0)
+            if kind == "PRINCIPLED":
+                principled.inputs["Specular IOR Level"].default_value = 0.0  # no highlight: linear in the colour
+        else:
+            diffuse = tuple(value - ambient for value, ambient in zip(rgb, AMBIENT))
+            material = api.blinn_phong_material(plane.active_material.name + " BP", scene=scene, ambient=AMBIENT,
+                                                diffuse=diffuse, specular=(0.0, 0.0, 0.0))
+        plane.material_slots[0].material = material
+    api.set_classic_light(sun, intensity=1.0)
+    return planes
+
+
+@pytest.mark.parametrize("kind, node, socket", [("EMISSION", "Emission", "Color"),
+                                                ("PRINCIPLED", "Principled BSDF", "Base Color"),
+                                                ("PRINCIPLED_GLOSSY", "Principled BSDF", "Base Color"),
+                                                ("BLINN_PHONG", "Blinn-Phong", "Diffuse")])
+def test_apply_all_fixes_then_the_check_passes(api, scene, kind, node, socket):
+    lit_planes(api, scene, kind)
+    report = api.legibility_report(scene, fixes=True)
+    assert report["confusable"] is True
+    (fix,) = report["fixes"]
+    target = fix["apply"]
+    assert fix["apply_refused"] is None and (target["node"], target["input"]) == (node, socket)
+    assert target["material"] == fix["change"] and target["reached"] is True, (fix, target)
+    material = helpers.bpy.data.materials[target["material"]]
+    values = material.node_tree.nodes[node].inputs[socket]
+    assert list(values.default_value[:3]) == target["from"]
+    before = scene_state(scene)
+    applied = api.apply_legibility_fix(scene, report)
+    assert applied == [{"a": fix["a"], "b": fix["b"], **target}] and report["applied"] == applied
+    assert list(values.default_value[:3]) == target["to"] and values.default_value[3] == 1.0
+    assert scene_state(scene) == before  # only the colour changed: no pass index, setting or node
+    fixed = api.legibility_report(scene, fixes=True)
+    assert fixed["confusable"] is False and fixed["fixes"] == []
+    # the region now shows the suggested colour: exactly where the colour is linear in the input
+    shown = next(region["color"] for region in fixed["regions"] if region["name"] == fix["change"])
+    np.testing.assert_allclose(shown, fix["color"], atol=APPLIED_COLOR_TOLERANCE[kind])
+
+
+APPLIED_COLOR_TOLERANCE = {"EMISSION": COLOR_TOLERANCE, "BLINN_PHONG": COLOR_TOLERANCE,
+                           "PRINCIPLED": COLOR_TOLERANCE, "PRINCIPLED_GLOSSY": 0.1}
+"""The applied region's colour against the suggestion: emission, Blinn-Phong without highlight
+and Principled with Specular IOR Level 0 are linear in the input, so as exact as the check
+reads colours; Principled's default specular lobe adds light that does not scale with Base
+Color (the README's "approximate"; measured 0.089 on 5.0.1), and the check passes all the same."""
+
+
+def test_apply_one_pair_refuses_twice_and_after_an_edit(api, scene):
+    two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
+    report = api.legibility_report(scene, fixes=True)
+    (fix,) = report["fixes"]
+    with pytest.raises(ValueError, match=bad_input.named("pair", ("Orange", "Blue"), r"\(a, b\)")):
+        api.apply_legibility_fix(scene, report, pair=("Orange", "Blue"))
+    with pytest.raises(ValueError, match=bad_input.named("report", {}, "fixes=True")):
+        api.apply_legibility_fix(scene, {})
+    color = helpers.bpy.data.materials[fix["change"]].node_tree.nodes["Emission"].inputs["Color"]
+    color.default_value = (0.5, 0.5, 0.5, 1.0)  # the user's edit after the check
+    with pytest.raises(ValueError, match="changed since the check"):
+        api.apply_legibility_fix(scene, report, pair=(fix["a"], fix["b"]))
+    assert list(color.default_value) == [0.5, 0.5, 0.5, 1.0]
+    color.default_value = (*fix["apply"]["from"], 1.0)
+    api.apply_legibility_fix(scene, report, pair=(fix["b"], fix["a"]))  # either order names the pair
+    with pytest.raises(ValueError, match="applied already"):
+        api.apply_legibility_fix(scene, report, pair=(fix["a"], fix["b"]))
+    assert api.apply_legibility_fix(scene, report) == []  # nothing left to apply
+    assert len(report["applied"]) == 1
+
+
+def test_fixes_say_why_they_cannot_be_applied(api, scene):
+    orange_plane, green_plane = two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
+    for plane in (orange_plane, green_plane):  # each colour from a link: an RGB node, as a texture would
+        tree = plane.active_material.node_tree
+        rgb = tree.nodes.new("ShaderNodeRGB")
+        rgb.outputs[0].default_value = tree.nodes["Emission"].inputs["Color"].default_value
+        tree.links.new(rgb.outputs[0], tree.nodes["Emission"].inputs["Color"])
+    report = api.legibility_report(scene, fixes=True)
+    (fix,) = report["fixes"]
+    assert fix["apply"] is None and "comes from a link" in fix["apply_refused"]
+    before = scene_state(scene)
+    with pytest.raises(ValueError, match=bad_input.named("pair", (fix["a"], fix["b"]), "comes from a link")):
+        api.apply_legibility_fix(scene, report, pair=(fix["a"], fix["b"]))
+    assert api.apply_legibility_fix(scene, report) == [] and scene_state(scene) == before
+    green_plane.data.materials.append(orange_plane.active_material)  # two materials: refused by="OBJECT"
+    orange_plane.data.materials.append(helpers.emission_material("Spare", WHITE))
+    report = api.legibility_report(scene, fixes=True, by="OBJECT")
+    (fix,) = report["fixes"]
+    assert fix["apply"] is None and "2 materials" in fix["apply_refused"]
+
+
+def test_the_check_reports_its_steps_in_order(api, scene):
+    legibility_check = extension_module("addon.scene.legibility")
+    two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
+    settings = dict(deficiencies=("PROTAN", "DEUTAN", "TRITAN"), severity=1.0, method="AUTO", by="MATERIAL",
+                    min_pixels=64, distinct_at=10.0, confusable_below=5.0, fixes=True)
+    steps = legibility_check.report_steps(scene, **settings)
+    seen = []
+    while True:
+        try:
+            seen.append(next(steps))
+        except StopIteration as done:
+            result = done.value
+            break
+    assert seen == [("RENDER", 0.0, "Rendering"), ("REGIONS", 0.6, "Measuring regions"),
+                    ("PAIRS", 0.65, "Comparing pairs"), ("FIXES", 0.7, "Suggesting fixes 1/1"),
+                    ("FILES", 0.95, "Writing files")]
+    assert len(result["fixes"]) == 1
+    with pytest.raises(ValueError, match=bad_input.named("by", "LIGHT", "MATERIAL")):
+        next(legibility_check.report_steps(scene, **{**settings, "by": "LIGHT"}))
+
+
 # -- the UI: Properties -> Render -> Legibility ----------------------------------------------------
 def test_check_legibility_button_lists_pairs_and_selects_their_objects(api, scene):
     import test_ui  # its CheckingLayout fails on any property or operator that does not exist

@@ -8,7 +8,10 @@ selected deficiency, inside the display gamut:
 
 -   :func:`is_distinct`: the condition a fix must meet.
 -   :func:`suggest_fix`: the smallest change to one colour.
--   :func:`suggest_fixes`: one suggestion per confusable pair of a report.
+-   :func:`suggest_fixes`: one suggestion per confusable pair of a report
+    (:func:`iter_fixes`: the same, one pair at a time).
+-   :func:`input_for_color`: the colour input that gives a region a
+    suggested colour, for a region whose colour is linear in that input.
 
 Definitions
 -----------
@@ -65,6 +68,8 @@ __all__ = [
     "is_distinct",
     "suggest_fix",
     "suggest_fixes",
+    "iter_fixes",
+    "input_for_color",
 ]
 
 STAGES = ("LIGHTNESS", "LIGHTNESS_CHROMA", "LIGHTNESS_CHROMA_HUE")
@@ -249,12 +254,20 @@ def suggest_fixes(report):
         ``"stage"``.
     """
 
+    return list(iter_fixes(report))
+
+
+def iter_fixes(report):
+    """
+    Yield the suggestions of :func:`suggest_fixes` one confusable pair at a
+    time (a search each), so that a caller can show its progress.
+    """
+
     if not hasattr(report, "get") or not {"regions", "pairs", "settings", "thresholds"} <= set(report):
         raise ValueError(f"report={describe(report)}: expected a dict from legibility_report")
     colors = {region["name"]: region["color"] for region in report["regions"]}
     settings = {key: report["settings"][key] for key in ("deficiencies", "severity", "method")}
     settings["distinct_at"] = report["thresholds"]["distinct_at"]
-    suggestions = []
     for pair in report["pairs"]:
         if not any(pair["confusable"].values()):
             continue
@@ -265,8 +278,45 @@ def suggest_fixes(report):
                 candidates.append((STAGES.index(fix["stage"]), fix["delta_e"], change, fix))
         if candidates:
             _, _, change, fix = min(candidates, key=lambda candidate: candidate[:2])
-            suggestions.append({"a": pair["a"], "b": pair["b"], "change": change, **fix})
+            yield {"a": pair["a"], "b": pair["b"], "change": change, **fix}
         else:
-            suggestions.append({"a": pair["a"], "b": pair["b"], "change": None, "color": None,
-                                "lab": None, "delta_e": None, "stage": None})
-    return suggestions
+            yield {"a": pair["a"], "b": pair["b"], "change": None, "color": None,
+                   "lab": None, "delta_e": None, "stage": None}
+
+
+def input_for_color(value, offset, color, new_color):
+    """
+    Return the colour input that turns a region's ``color`` into
+    ``new_color``, for a region whose colour is, channel by channel,
+    ``offset + value * shading``: ``value`` the input (a material's albedo
+    or emission colour), ``offset`` what the region shows whatever the
+    input (emission, ambient), ``shading`` unknown (the light and geometry
+    at the region's median pixel), solved from ``color``.
+
+    A channel whose shading cannot be solved (its input or its lit part,
+    ``color - offset``, is 0) takes the mean shading of the channels that
+    can (the light taken as white). An input below 0 is clipped to 0 (the
+    colour is then not reached).
+
+    Parameters
+    ----------
+    value, offset, color, new_color
+        Linear RGB triples.
+
+    Returns
+    -------
+    tuple or None
+        ``(input, reached)``: the new input (a list of 3 floats) and whether
+        no channel was clipped; None when no channel's shading can be solved
+        (a black input, or a region that shows only its offset).
+    """
+
+    value, offset, color, new_color = (np.asarray(v, dtype=float) for v in (value, offset, color, new_color))
+    lit = color - offset
+    solvable = (value > 0) & (lit > 0)
+    if not solvable.any():
+        return None
+    shading = np.where(solvable, lit / np.where(solvable, value, 1.0), 0.0)
+    shading = np.where(solvable, shading, shading[solvable].mean())
+    new_input = (new_color - offset) / shading
+    return np.maximum(new_input, 0.0).tolist(), bool(np.all(new_input >= 0))

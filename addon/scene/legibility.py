@@ -22,6 +22,7 @@ import numpy as np
 
 from .. import compat
 from . import comparison
+from . import legibility_fixes as fix_targets
 from ..maths import checks, exr_io, legibility, legibility_figure, legibility_fixes, png_io, regions, srgb
 
 BY = ("MATERIAL", "OBJECT")
@@ -161,15 +162,41 @@ def _view_layer(scene):
     return layer if bpy.context.scene == scene and layer is not None else scene.view_layers[0]
 
 
-def report(scene, *, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below,
-           filepath=None, figure=None, fixes=False) -> dict:
+STEPS = ("RENDER", "REGIONS", "PAIRS", "FIXES", "FILES")
+"""The check's steps, in order, as report_steps yields them."""
+STEP_LABELS = {"RENDER": "Rendering", "REGIONS": "Measuring regions", "PAIRS": "Comparing pairs",
+               "FIXES": "Suggesting fixes", "FILES": "Writing files"}
+STEP_START = {"RENDER": 0.0, "REGIONS": 0.6, "PAIRS": 0.65, "FIXES": 0.7, "FILES": 0.95}
+"""The fraction of the check done when each step starts (the render takes most of it)."""
+
+
+def report(scene, **settings) -> dict:
+    """The check, start to end: report_steps' result (its keywords)."""
+    steps = report_steps(scene, **settings)
+    while True:
+        try:
+            next(steps)
+        except StopIteration as done:
+            return done.value
+
+
+def report_steps(scene, *, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below,
+                 filepath=None, figure=None, fixes=False):
+    """The check as a generator, so that a caller can show its progress between steps: yields
+    (step, done, text) before each step of STEPS ("FIXES" once per confusable pair), done the
+    fraction of the check done (from 0, increasing), text the step in the UI's words
+    ("Suggesting fixes 1/2"); returns the report. The first next() checks every argument
+    (ValueError before anything changes)."""
     check(scene, deficiencies, severity, method, by, min_pixels, distinct_at, confusable_below, filepath, figure,
           fixes)
+    yield "RENDER", STEP_START["RENDER"], STEP_LABELS["RENDER"]
     view_layer = _view_layer(scene)
     ids = _region_ids(scene, view_layer, by)
     image, labels = _render(scene, view_layer, by, ids)
+    yield "REGIONS", STEP_START["REGIONS"], STEP_LABELS["REGIONS"]
     found = regions.region_statistics(image, labels, {label: datablock.name
                                                       for label, datablock in enumerate(ids, start=1)})
+    yield "PAIRS", STEP_START["PAIRS"], STEP_LABELS["PAIRS"]
     result = legibility.legibility_report(found, deficiencies=deficiencies, severity=severity, method=method,
                                           min_pixels=min_pixels, distinct_at=distinct_at,
                                           confusable_below=confusable_below)
@@ -178,7 +205,15 @@ def report(scene, *, deficiencies, severity, method, by, min_pixels, distinct_at
                               look=scene.view_settings.look, resolution=[image.shape[1], image.shape[0]],
                               colors="display-linear sRGB, the view transform's output on the sRGB display")
     if fixes:  # a search per confusable pair (about 0.3 s each): asked for
-        result["fixes"] = legibility_fixes.suggest_fixes(result)
+        count = sum(any(pair["confusable"].values()) for pair in result["pairs"])
+        span = STEP_START["FILES"] - STEP_START["FIXES"]
+        result["fixes"] = []
+        suggestions = legibility_fixes.iter_fixes(result)
+        for number in range(1, count + 1):
+            yield "FIXES", STEP_START["FIXES"] + span * (number - 1) / count, f"{STEP_LABELS['FIXES']} {number}/{count}"
+            result["fixes"].append(next(suggestions))
+        fix_targets.add_targets(scene, result)
+    yield "FILES", STEP_START["FILES"], STEP_LABELS["FILES"]
     if figure is not None:
         result["figure"] = write_figure(image, labels, result, _absolute(figure))
     if filepath is not None:

@@ -127,3 +127,23 @@ def test_bad_input_raises_value_error_naming_the_parameter(kwargs, param, allowe
     arguments = {"color": cases.RED, "other": cases.GREEN, **kwargs}
     with pytest.raises(ValueError, match=bad_input.named(param, arguments[param], allowed)):
         fixes.suggest_fix(arguments.pop("color"), arguments.pop("other"), **arguments)
+
+
+# -- input_for_color: the colour input Apply sets --------------------------------------------------
+def test_input_for_color_solves_the_shading_of_each_channel():
+    shading, offset = np.array([0.5, 2.0, 1.25]), np.array([0.02, 0.0, 0.1])
+    value = np.array([0.8, 0.3, 0.4])
+    new_input = np.array([0.6, 0.1, 0.7])
+    solved, reached = fixes.input_for_color(value, offset, offset + value * shading, offset + new_input * shading)
+    np.testing.assert_allclose(solved, new_input, rtol=1e-12)
+    assert reached is True
+
+
+def test_input_for_color_takes_white_light_where_a_channel_has_no_shading_and_clips_at_0():
+    # blue: a black input, so its shading is the mean of red's 0.5 and green's 1.5 (white light: 1.0)
+    solved, reached = fixes.input_for_color([0.4, 0.2, 0.0], [0.0, 0.0, 0.0], [0.2, 0.3, 0.0], [0.1, 0.3, 0.25])
+    np.testing.assert_allclose(solved, [0.2, 0.2, 0.25], rtol=1e-12)
+    assert reached is True
+    solved, reached = fixes.input_for_color([0.5, 0.5, 0.5], [0.1, 0.1, 0.1], [0.6, 0.6, 0.6], [0.05, 0.6, 0.6])
+    assert solved[0] == 0.0 and reached is False  # 0.05 is below the offset: not reachable by the input
+    assert fixes.input_for_color([0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.5, 0.5, 0.5]) is None
