@@ -1,6 +1,8 @@
 """Shading Lab's scripting API. Colours are scene-linear RGB triples; bad input raises
 ValueError naming the parameter, its value and what is allowed, and changes nothing."""
 
+import inspect
+
 import bpy
 
 from .scene import color_pass as color_pass_setup
@@ -17,7 +19,8 @@ from .params import material as material_params
 
 __all__ = ["blinn_phong_material", "update_blinn_phong_material", "set_classic_light", "convert_material",
            "restore_material", "color_pass", "remove_color_pass", "cvd_sheet", "light_color_from_spectrum",
-           "chromaticity_diagram", "lecture_scenes", "legibility_report", "apply_legibility_fix", "batch", "reflectance_color",
+           "chromaticity_diagram", "lecture_scenes", "legibility_report", "legibility_report_steps",
+           "apply_legibility_fix", "batch", "reflectance_color",
            "material_color_from_spectrum", "metamer", "metamerism_index"]
 
 _MATERIAL = material_params.DEFAULTS  # the defaults, as addon/params declares them
@@ -169,9 +172,24 @@ def legibility_report(scene, *, deficiencies=("PROTAN", "DEUTAN", "TRITAN"), sev
     from 1) on them. The scene's settings are put back exactly."""
     from .scene import legibility as legibility_check
 
-    return legibility_check.report(scene, deficiencies=deficiencies, severity=severity, method=method, by=by,
-                             min_pixels=min_pixels, distinct_at=distinct_at, confusable_below=threshold,
-                             filepath=filepath, figure=figure, fixes=fixes)
+    return legibility_check.run(legibility_report_steps(
+        scene, deficiencies=deficiencies, severity=severity, method=method, by=by, min_pixels=min_pixels,
+        threshold=threshold, distinct_at=distinct_at, filepath=filepath, figure=figure, fixes=fixes))
+
+
+def legibility_report_steps(scene, **keywords):
+    """legibility_report as a generator, for a progress display: yields (step, done, text)
+    before each step ("RENDER", "REGIONS", "PAIRS", "FIXES" once per confusable pair, "FILES"),
+    done the fraction of the check done (0 to 1, increasing) and text the step in the UI's
+    words ("Suggesting fixes 1/2"); its return value (StopIteration.value) is the report.
+    keywords: legibility_report's; the first next() checks them (ValueError, nothing changed)."""
+    from .scene import legibility as legibility_check
+
+    settings = inspect.signature(legibility_report).bind(scene, **keywords)  # TypeError as legibility_report's
+    settings.apply_defaults()
+    settings = dict(settings.arguments)
+    settings["confusable_below"] = settings.pop("threshold")
+    return legibility_check.report_steps(**settings)
 
 
 def apply_legibility_fix(scene, report, pair=None) -> list:

@@ -341,11 +341,8 @@ def test_fixes_say_why_they_cannot_be_applied(api, scene):
 
 
 def test_the_check_reports_its_steps_in_order(api, scene):
-    legibility_check = extension_module("addon.scene.legibility")
     two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
-    settings = dict(deficiencies=("PROTAN", "DEUTAN", "TRITAN"), severity=1.0, method="AUTO", by="MATERIAL",
-                    min_pixels=64, distinct_at=10.0, confusable_below=5.0, fixes=True)
-    steps = legibility_check.report_steps(scene, **settings)
+    steps = api.legibility_report_steps(scene, fixes=True)
     seen = []
     while True:
         try:
@@ -356,9 +353,13 @@ def test_the_check_reports_its_steps_in_order(api, scene):
     assert seen == [("RENDER", 0.0, "Rendering"), ("REGIONS", 0.6, "Measuring regions"),
                     ("PAIRS", 0.65, "Comparing pairs"), ("FIXES", 0.7, "Suggesting fixes 1/1"),
                     ("FILES", 0.95, "Writing files")]
-    assert len(result["fixes"]) == 1
+    assert result["confusable"] is True and len(result["fixes"]) == 1
+    before = scene_state(scene)
     with pytest.raises(ValueError, match=bad_input.named("by", "LIGHT", "MATERIAL")):
-        next(legibility_check.report_steps(scene, **{**settings, "by": "LIGHT"}))
+        next(api.legibility_report_steps(scene, by="LIGHT"))
+    assert scene_state(scene) == before
+    with pytest.raises(TypeError):
+        api.legibility_report_steps(scene, colour="RED")
 
 
 # -- the UI: Properties -> Render -> Legibility ----------------------------------------------------
@@ -377,8 +378,50 @@ def test_check_legibility_button_lists_pairs_and_selects_their_objects(api, scen
     assert ("label", "Confusable: Protan, Deutan") in log
     (fix,) = legibility_ui.RESULTS[scene.name_full]["fixes"]
     assert ("label", f"Fix: {fix['change']} to {legibility_ui._color_text(fix['color'])}") in log
+    assert ("operator", "shading_lab.legibility_apply", f"Apply: Color of {fix['change']}") in log
+    assert ("operator", "shading_lab.legibility_apply", "Apply All Fixes") in log
     assert helpers.bpy.ops.shading_lab.legibility_select(a="Orange", b="Green") == {"FINISHED"}
     assert set(helpers.bpy.context.view_layer.objects.selected) == {orange_plane, green_plane}
+
+
+def test_apply_buttons_apply_a_pair_or_all_and_the_check_then_passes(api, scene):
+    import test_ui
+
+    legibility_ui = extension_module("addon.ui.legibility_ui")
+    two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
+    legibility_ui.RESULTS.pop(scene.name_full, None)  # an earlier test's scene of the same name
+    assert not helpers.bpy.ops.shading_lab.legibility_apply.poll()  # before a check
+    assert helpers.bpy.ops.shading_lab.legibility_check() == {"FINISHED"}
+    (fix,) = legibility_ui.RESULTS[scene.name_full]["fixes"]
+    color = helpers.bpy.data.materials[fix["change"]].node_tree.nodes["Emission"].inputs["Color"]
+    assert helpers.bpy.ops.shading_lab.legibility_apply(a=fix["a"], b=fix["b"]) == {"FINISHED"}
+    assert list(color.default_value[:3]) == fix["apply"]["to"]
+    log = test_ui.draw(legibility_ui.SHADING_LAB_PT_legibility, test_ui.context_for(scene))
+    assert ("label", f"Applied to Color of {fix['change']}: check again") in log
+    assert not [entry for entry in log if entry[1] == "shading_lab.legibility_apply"]
+    assert not helpers.bpy.ops.shading_lab.legibility_apply.poll()  # nothing left to apply
+    color.default_value = (*fix["apply"]["from"], 1.0)  # back as the check saw it: Apply All applies it
+    assert helpers.bpy.ops.shading_lab.legibility_apply() == {"FINISHED"}
+    assert list(color.default_value[:3]) == fix["apply"]["to"]
+    assert helpers.bpy.ops.shading_lab.legibility_check() == {"FINISHED"}
+    log = test_ui.draw(legibility_ui.SHADING_LAB_PT_legibility, test_ui.context_for(scene))
+    assert ("label", "Legible: no pair is confusable") in log
+
+
+def test_the_panel_shows_the_running_check_as_a_bar(api, scene):
+    import test_ui
+
+    legibility_ui = extension_module("addon.ui.legibility_ui")
+    two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
+    legibility_ui.PROGRESS[scene.name_full] = (0.7, "Suggesting fixes 1/1")  # as the running check sets it
+    try:
+        log = test_ui.draw(legibility_ui.SHADING_LAB_PT_legibility, test_ui.context_for(scene))
+        assert ("progress", 0.7, "Suggesting fixes 1/1 (70%)") in log
+        assert not helpers.bpy.ops.shading_lab.legibility_check.poll()  # one check at a time
+    finally:
+        del legibility_ui.PROGRESS[scene.name_full]
+    assert helpers.bpy.ops.shading_lab.legibility_check() == {"FINISHED"}
+    assert legibility_ui.PROGRESS == {}  # the bar is gone when the check ends
 
 
 def test_check_legibility_button_says_a_clean_result_and_why_it_cannot_run(api, scene):

@@ -70,6 +70,10 @@ class CheckingLayout:
     def separator(self, **_keywords):
         pass
 
+    def progress(self, *, factor=0.0, type="BAR", text=""):  # noqa: A002 (UILayout.progress's keyword)
+        assert 0.0 <= factor <= 1.0 and type in {"BAR", "RING"}, (factor, type)
+        self.log.append(("progress", round(factor, 6), text))
+
 
 class _Properties:
     def __init__(self, rna):

@@ -230,3 +230,39 @@ def test_undo_and_redo_after_switch_back_and_remove(stage):
     button("color_pass_add")
     for name in ("material_restore", "color_pass_remove"):
         assert_undo_and_redo(lambda: button(name))
+
+
+def without_render_result():
+    """snapshot() but for Blender's own image of the last render ("Render Result"), which every
+    render makes (F12 too) and undo drops: it holds no data of the file."""
+    state = snapshot()
+    state["images"] = [image for image in state["images"] if image != ("Render Result", "")]
+    return state
+
+
+@pytest.mark.parametrize("pair", [True, False], ids=["one pair", "all"])
+def test_undo_of_apply_legibility_fix(api, scene, pair):
+    """Apply (a pair's, and Apply All Fixes) on the Check Legibility result: undo puts the
+    Blinn-Phong material's Diffuse back exactly, redo applies it again; the check before it
+    changed nothing."""
+    import test_legibility
+
+    legibility_ui = extension_module("addon.ui.legibility_ui")
+    test_legibility.lit_planes(api, scene, "BLINN_PHONG")
+    bpy.ops.ed.undo_push(message="stage")
+    before = without_render_result()
+    button("legibility_check")
+    assert without_render_result() == before
+    (fix,) = legibility_ui.RESULTS[bpy.context.scene.name_full]["fixes"]
+
+    def diffuse():  # undo replaces the datablocks: found again each time
+        node = bpy.data.materials[fix["apply"]["material"]].node_tree.nodes["Blinn-Phong"]
+        return list(node.inputs["Diffuse"].default_value[:3])
+
+    button("legibility_apply", **({"a": fix["a"], "b": fix["b"]} if pair else {}))
+    after = without_render_result()
+    assert diffuse() == fix["apply"]["to"] and after != before
+    bpy.ops.ed.undo()
+    assert without_render_result() == before and diffuse() == fix["apply"]["from"]
+    bpy.ops.ed.redo()
+    assert without_render_result() == after and diffuse() == fix["apply"]["to"]

@@ -172,7 +172,11 @@ STEP_START = {"RENDER": 0.0, "REGIONS": 0.6, "PAIRS": 0.65, "FIXES": 0.7, "FILES
 
 def report(scene, **settings) -> dict:
     """The check, start to end: report_steps' result (its keywords)."""
-    steps = report_steps(scene, **settings)
+    return run(report_steps(scene, **settings))
+
+
+def run(steps) -> dict:
+    """Run the steps of report_steps to the end; return the report."""
     while True:
         try:
             next(steps)
