@@ -231,6 +231,35 @@ if IS_BINARY:
         assert np.any(screenshot_codes("16-viewport-header-note") != screenshot_codes("13-viewport-header"))
 
 
+    def test_gui_legibility_panel_runs_the_check_with_progress_and_apply_undoes_exactly(gui_report):
+        """Check Legibility from its button (the modal check): the panel's bar was seen while it
+        ran, its fraction increasing, the shot of it differs from the panel before and after;
+        the result lists the pair with its Apply buttons (the panel differs from the one before
+        the check, and is not blank); Apply sets the Blinn-Phong Diffuse to the fix's value,
+        Ctrl+Z puts both materials back exactly, Ctrl+Shift+Z applies it again, and the check
+        run again finds nothing confusable."""
+        for samples in gui_report["legibility_progress"]:
+            assert samples, gui_report["legibility_progress"]  # the bar was seen in each check
+            fractions = [done for done, _text in samples]
+            assert fractions == sorted(fractions) and all(0.0 <= done < 1.0 for done in fractions), samples
+        done, _text = gui_report["legibility_running_progress"]  # what the bar said in the shot
+        assert 0.0 <= done < 1.0
+        before, shot, panel = (screenshot_codes(name) for name in ("30-legibility-before", "30-legibility-running",
+                                                                   "30-legibility-panel"))
+        for codes in (shot, panel):
+            assert changed_pixels(codes, before) > PANEL_CHANGED_PIXELS
+            assert len(np.unique(codes.reshape(-1, 3), axis=0)) > PANEL_MIN_COLOURS  # text, icons: not blank
+        assert changed_pixels(shot, panel) > PANEL_CHANGED_PIXELS
+        assert gui_report["legibility_changed_pixels"] > PANEL_CHANGED_PIXELS
+        fix = gui_report["legibility_fix"]
+        undo = gui_report["legibility_undo"]
+        material = fix["apply"]["material"]
+        assert undo["applied"][material][:3] == fix["apply"]["to"] != undo["before"][material][:3]
+        assert undo["undone"] == undo["before"] and undo["redone"] == undo["applied"]
+        assert gui_report["undo"]["Apply Fix (legibility)"] is True
+        assert gui_report["legibility_recheck"] == {"confusable": False, "fixes": []}
+
+
 # -- reading the screenshots ---------------------------------------------------------------------------
 # Blender's default theme (5.2): a slider's fill and a selected button ("item", #4772B3) and a
 # slider's or unselected button's inside ("inner", #545454).
@@ -266,6 +295,14 @@ BACKGROUND_GAP = 10  # this far above them (EEVEE's filter blurs the strip's edg
 BLACK_CODES = 20  # the viewport's background (theme grey, 63) is well above: black it is not
 LABEL_MIN_INK_PIXELS = 50  # a label's white ink: 3x5 glyphs at 2 to 4 pixels a font pixel, hundreds of pixels
 STRIP_MIN_PIXELS = 10000  # each strip covers about 180 000 pixels on either side of the split
+
+
+PANEL_CHANGED_PIXELS = 1000  # a line of the panel's text is thousands of pixels
+PANEL_MIN_COLOURS = 20  # anti-aliased text on the theme's greys: hundreds of colours; a blank editor a few
+
+
+def changed_pixels(a, b):
+    return int(np.any(a != b, axis=-1).sum()) if a.shape == b.shape else a.shape[0] * a.shape[1]
 
 
 def screenshot_codes(name):

@@ -593,6 +593,154 @@ STEPS = [
     (step_shader_add, 0.5), (step_switch_back, 0.5), (step_put_back_screenshot, 0.5), (step_new_material, 0.5),
     (step_new_material_screenshot, 0.5), *CVD_STEPS,
 ]
+# -- the legibility check: progress, Apply, Ctrl+Z ----------------------------------------------------
+LEGIBILITY_COLOURS = {"Orange": (0.9, 0.5, 0.05), "Green": (0.36, 0.67, 0.05)}
+"""Rendered colours a protan and a deutan viewer confuse (tests/test_legibility.py's pair)."""
+LEGIBILITY_AMBIENT = (0.02, 0.02, 0.0)  # ka of the Blinn-Phong planes (Ia = 1); their kd adds the rest
+LEGIBILITY = {"progress": [], "checks": 0}
+
+
+def legibility_ui():
+    return sys.modules[f"{extension_loader.PACKAGE}.addon.ui.legibility_ui"]
+
+
+def legibility_diffuse():
+    """{material: its Blinn-Phong Diffuse} of the legibility scene's two planes, exactly."""
+    return {f"{name} BP": list(bpy.data.materials[f"{name} BP"].node_tree.nodes["Blinn-Phong"]
+                               .inputs["Diffuse"].default_value) for name in LEGIBILITY_COLOURS}
+
+
+def legibility_trees():
+    return {name: helpers.dump_tree(bpy.data.materials[name].node_tree) for name in legibility_diffuse()}
+
+
+def step_legibility_scene():
+    """A new scene: an orange and a green Blinn-Phong plane side by side under a sun, seen from
+    above by an orthographic camera (Cycles, Standard view), and the Render tab shown."""
+    import importlib
+    import math
+
+    api = importlib.import_module(f"{extension_loader.PACKAGE}.api")
+    scene = bpy.data.scenes.new("Legibility")
+    window().scene = scene
+    helpers.exact_cycles(scene, 96, 48)
+    helpers.add_camera(scene, (0.0, 0.0, 5.0), ortho_scale=4.0)
+    sun = helpers.add_light(scene, "SUN", name="Legibility Sun", location=(0.0, 0.0, 3.0), energy=math.pi)
+    api.set_classic_light(sun, intensity=1.0)
+    for x, (name, rgb) in zip((-1.0, 1.0), LEGIBILITY_COLOURS.items()):
+        diffuse = tuple(value - ambient for value, ambient in zip(rgb, LEGIBILITY_AMBIENT))
+        material = api.blinn_phong_material(f"{name} BP", scene=scene, ambient=LEGIBILITY_AMBIENT,
+                                            diffuse=diffuse, specular=(0.0, 0.0, 0.0))
+        helpers.add_plane(scene, material, location=(x, 0.0, 0.0), size=2.0, name=f"{name} plane")
+    undo_push("Legibility scene")
+    properties_tab("RENDER")
+    REPORT["legibility_before"] = str(screenshot("30-legibility-before", "PROPERTIES"))
+
+
+def step_legibility_check():
+    """Check Legibility as its button runs it (INVOKE_DEFAULT: the modal check, a step a tick)."""
+    LEGIBILITY["checks"] += 1
+    LEGIBILITY["progress"].append([])
+    with override("PROPERTIES"):
+        result = bpy.ops.shading_lab.legibility_check("INVOKE_DEFAULT")
+    check(f"Check Legibility {LEGIBILITY['checks']}: runs as a modal operator", result == {"RUNNING_MODAL"}, result)
+
+
+def step_legibility_watch():
+    """While the check runs: what the panel's bar says now (one sample a tick); the first
+    sample of the first check also taken as a screenshot."""
+    scene = bpy.context.scene
+    progress = legibility_ui().PROGRESS.get(scene.name_full)
+    if progress is None:
+        return
+    samples = LEGIBILITY["progress"][-1]
+    if not samples or samples[-1] != list(progress):
+        samples.append(list(progress))
+    if LEGIBILITY["checks"] == 1 and "30-legibility-running" not in REPORT["screenshots"]:
+        screenshot("30-legibility-running", "PROPERTIES")
+        REPORT["legibility_running_progress"] = list(progress)
+
+
+def step_legibility_result():
+    scene = bpy.context.scene
+    result = legibility_ui().RESULTS.get(scene.name_full)
+    check("Check Legibility 1: finished, the bar gone", result is not None
+          and scene.name_full not in legibility_ui().PROGRESS, legibility_ui().PROGRESS)
+    (fix,) = result["fixes"]
+    REPORT["legibility_fix"] = fix
+    check("Check Legibility 1: the pair is confusable and its fix goes to a Blinn-Phong Diffuse",
+          result["confusable"] and fix["apply"] is not None and fix["apply"]["input"] == "Diffuse", fix)
+    path = screenshot("30-legibility-panel", "PROPERTIES")
+    REPORT["legibility_changed_pixels"] = image_differs(path, REPORT["legibility_before"])
+
+
+def step_legibility_apply():
+    fix = REPORT["legibility_fix"]
+    LEGIBILITY["before"] = (legibility_diffuse(), legibility_trees())
+    with override("PROPERTIES"):
+        poll = bpy.ops.shading_lab.legibility_apply.poll()
+        # as the button runs it: with an undo step
+        result = bpy.ops.shading_lab.legibility_apply("EXEC_DEFAULT", True, a=fix["a"], b=fix["b"]) \
+            if poll else {"POLL_FAILED"}
+    check("Apply Fix: ran", result == {"FINISHED"}, result)
+    LEGIBILITY["after"] = (legibility_diffuse(), legibility_trees())
+    material = fix["apply"]["material"]
+    check("Apply Fix: the Diffuse is the fix's value", LEGIBILITY["after"][0][material][:3] == fix["apply"]["to"],
+          (LEGIBILITY["after"][0][material], fix["apply"]["to"]))
+
+
+def step_legibility_applied_screenshot():
+    screenshot("30-legibility-applied", "PROPERTIES")
+    press_keys("Z", ctrl=True)  # Ctrl+Z, as a person undoes
+
+
+def press_keys(key, **modifiers):
+    a = area("PROPERTIES")
+    win = window()
+    x, y = a.x + a.width // 2, a.y + a.height // 2
+    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=x, y=y)
+    win.event_simulate(type=key, value="PRESS", **modifiers)
+    win.event_simulate(type=key, value="RELEASE", **modifiers)
+
+
+def step_legibility_undone():
+    undone = (legibility_diffuse(), legibility_trees())
+    exact = undone == LEGIBILITY["before"]
+    REPORT["undo"]["Apply Fix (legibility)"] = exact
+    REPORT["legibility_undo"] = {"before": LEGIBILITY["before"][0], "applied": LEGIBILITY["after"][0],
+                                 "undone": undone[0]}
+    check("Apply Fix: Ctrl+Z puts the materials back exactly", exact,
+          _first_difference(LEGIBILITY["before"], undone))
+    press_keys("Z", ctrl=True, shift=True)  # Ctrl+Shift+Z: redo
+
+
+def step_legibility_redone():
+    redone = (legibility_diffuse(), legibility_trees())
+    REPORT["legibility_undo"]["redone"] = redone[0]
+    check("Apply Fix: Ctrl+Shift+Z applies it again", redone == LEGIBILITY["after"],
+          _first_difference(LEGIBILITY["after"], redone))
+
+
+def step_legibility_recheck_result():
+    result = legibility_ui().RESULTS.get(bpy.context.scene.name_full)
+    REPORT["legibility_recheck"] = {"confusable": result["confusable"], "fixes": result["fixes"]}
+    check("Check Legibility after Apply: no pair is confusable", result["confusable"] is False, result["pairs"])
+    REPORT["legibility_progress"] = LEGIBILITY["progress"]
+    screenshot("30-legibility-passes", "PROPERTIES")
+
+
+LEGIBILITY_WATCH = [(step_legibility_watch, 0.02)] * 400
+"""Samples of the running check's bar, for about as long as a check takes here (an unused
+sample returns at once)."""
+LEGIBILITY_STEPS = [
+    (step_legibility_scene, 1.0), (step_legibility_check, 0.0), *LEGIBILITY_WATCH, (step_legibility_result, 0.5),
+    (step_legibility_apply, 0.5), (step_legibility_applied_screenshot, 1.0), (step_legibility_undone, 1.0),
+    (step_legibility_redone, 0.5), (step_legibility_check, 0.0), *LEGIBILITY_WATCH,
+    (step_legibility_recheck_result, 0.5),
+]
+STEPS += LEGIBILITY_STEPS
+
+
 _next = [0]
 
 
