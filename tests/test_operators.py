@@ -127,6 +127,32 @@ def camera_in_eevee():
     return {}
 
 
+legibility_ui = extension_module("addon.ui.legibility_ui")
+
+
+@pytest.fixture(autouse=True)
+def no_legibility_session_state():
+    """The Legibility panel's results and running checks are kept per scene name for the session:
+    none leaks from one case to the next."""
+    yield
+    legibility_ui.RESULTS.clear()
+    legibility_ui.PROGRESS.clear()
+
+
+def check_running():
+    """A scene the check can run on while a check of it runs (as the modal check leaves it between steps)."""
+    camera_in_eevee()
+    bpy.context.scene.render.engine = "CYCLES"
+    legibility_ui.PROGRESS[bpy.context.scene.name_full] = (0.0, "Rendering")
+    legibility_ui.RESULTS[bpy.context.scene.name_full] = {"fixes": []}
+    return {}
+
+
+def checked_nothing_to_apply():
+    legibility_ui.RESULTS[bpy.context.scene.name_full] = {"fixes": [{"a": "A", "b": "B", "apply": None}]}
+    return {}
+
+
 def with_pass():
     helpers.standard_view(bpy.context.scene)
     bpy.ops.shading_lab.color_pass_add()
@@ -183,6 +209,10 @@ REFUSALS = [  # (operator, how to get there, the reason the user reads)
     ("chromaticity_diagram", lambda: editor("IMAGE_EDITOR", image=None), "Needs an Image editor showing an image"),
     ("legibility_check", lambda: {}, "The scene has no camera"),
     ("legibility_check", camera_in_eevee, "The check renders with Cycles (EEVEE has no index passes)"),
+    ("legibility_check", check_running, "The check is running"),
+    ("legibility_apply", lambda: {}, "Check Legibility first"),
+    ("legibility_apply", check_running, "The check is running"),
+    ("legibility_apply", checked_nothing_to_apply, "No suggested fix can be applied now (each pair says why)"),
     ("legibility_select", lambda: dict(view_layer=None), "No view layer"),
     ("lecture_scenes", lambda: edit_mode("Cube"),
      "Switch to Object Mode first: in other modes undo could not remove the scenes"),
