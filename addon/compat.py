@@ -14,6 +14,11 @@ def material_node_tree(material):
     return material.node_tree
 
 
+def material_uses_nodes(material) -> bool:
+    """Whether renders shade the material with its node tree (4.5: use_nodes; 5.x always does)."""
+    return material.node_tree is not None and (IS_5 or material.use_nodes)
+
+
 # -- compositor -------------------------------------------------------------------------------
 def compositor_tree(scene):
     """The scene's compositor node tree in use, or None."""

@@ -43,6 +43,10 @@ OPERATORS_UNDONE = ("Convert to Blinn-Phong", "Preset Plastic", "Select Light", 
                     "Remove Color Pass (viewport)")
 
 
+GUI_RUN_SECONDS = 900
+"""The windowed run's limit: about 300 s on an idle machine of two cores, more while others share it."""
+
+
 def _free_display():
     for number in range(91, 120):
         if not os.path.exists(f"/tmp/.X11-unix/X{number}") and not os.path.exists(f"/tmp/.X{number}-lock"):
@@ -67,7 +71,7 @@ def gui_report():
                    BLENDER_USER_RESOURCES=scratch_dir("shading-lab-gui-user-"))
         command = [bpy.app.binary_path, "--factory-startup", "--enable-event-simulate", "--python-use-system-env",
                    "--python", str(ROOT / "tests" / "gui" / "drive_ui.py"), "--", str(OUT)]
-        result = subprocess.run(command, capture_output=True, text=True, timeout=400, env=env)
+        result = subprocess.run(command, capture_output=True, text=True, timeout=GUI_RUN_SECONDS, env=env)
         (OUT / "blender.log").write_text(result.stdout + result.stderr)
     finally:
         xvfb.terminate()

@@ -26,6 +26,7 @@ import bpy
 import numpy as np
 
 from . import materials
+from .. import compat
 from ..maths import checks, legibility_fixes
 from ..params import material as material_params
 
@@ -72,8 +73,10 @@ def _material_of(scene, name, by):
 
 def _surface(material):
     """(node, input name, offset): the input Apply sets and the colour that does not scale with it."""
+    if not compat.material_uses_nodes(material):
+        raise NotApplicable(f"{material.name!r} does not use nodes: set its color by hand")
     node = materials.group_node(material)
-    output = material.node_tree.get_output_node("CYCLES") if material.node_tree is not None else None
+    output = material.node_tree.get_output_node("CYCLES")
     surface = output.inputs["Surface"] if output is not None else None
     if surface is None or not surface.is_linked:
         raise NotApplicable(f"{material.name!r} has no surface shader")
@@ -160,9 +163,9 @@ def _chosen(report, pair):
     fix = names[frozenset(pair)]
     found = state(fix)
     if found != "READY":
+        target = fix.get("apply") or {}
         reasons = {"NOT_APPLICABLE": fix.get("apply_refused"), "APPLIED": "it is applied already",
-                   "CHANGED": f"the {fix['apply']['input'] if fix.get('apply') else ''} of "
-                              f"{fix['apply']['material'] if fix.get('apply') else ''} changed since the check: "
+                   "CHANGED": f"the {target.get('input')} of {target.get('material')!r} changed since the check: "
                               "check again"}
         raise ValueError(f"pair={checks.describe(pair)}: cannot be applied: {reasons[found]}")
     return [fix]

@@ -104,7 +104,7 @@ class SHADING_LAB_OT_legibility_check(bpy.types.Operator):
             self._stop(context)
             self.report({"WARNING"}, "Check Legibility stopped")
             return {"CANCELLED"}
-        if event.type != "TIMER" or event.is_repeat:
+        if event.type != "TIMER":
             return {"PASS_THROUGH"}
         try:
             state = self._advance(context)
