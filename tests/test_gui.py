@@ -44,7 +44,8 @@ OPERATORS_UNDONE = ("Convert to Blinn-Phong", "Preset Plastic", "Select Light", 
 
 
 GUI_RUN_SECONDS = 900
-"""The windowed run's limit: about 300 s on an idle machine of two cores, more while others share it."""
+"""The windowed run's limit. Measured on two cores shared with other runs (load average 20):
+about 690 s, 155 s of it the legibility steps; 400 s ran out before them."""
 
 
 def _free_display():
