@@ -83,7 +83,7 @@ def _surface(material):
     shader = surface.links[0].from_node
     if node is not None and shader == node:
         if node.inputs[_BLINN_PHONG["shading_space"].socket].default_value:
-            raise NotApplicable(f"{material.name!r} shades in Gamma Space: its colours are not linear")
+            raise NotApplicable(f"{material.name!r} shades in Gamma Space: its colors are not linear")
         if not node.inputs[_TERM_SOCKETS["DIFFUSE"]].default_value:
             raise NotApplicable(f"{material.name!r} does not show its Diffuse term")
         offset = _rgb(_unlinked(node, _BLINN_PHONG["emission"].socket, material))
@@ -111,7 +111,7 @@ def _target(scene, fix, colors, by):
     current = _rgb(_unlinked(node, name, material))
     solved = legibility_fixes.input_for_color(current, offset, colors[fix["change"]], fix["color"])
     if solved is None:
-        raise NotApplicable(f"the {name} of {material.name!r} gives the region no colour to scale")
+        raise NotApplicable(f"the {name} of {material.name!r} is black: the region's shading cannot be told")
     value, reached = solved
     value = [float(np.float32(channel)) for channel in value]  # as the socket stores it: "to" compares exactly
     return {"material": material.name, "node": node.name, "input": name, "from": current, "to": value,

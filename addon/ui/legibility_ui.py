@@ -48,7 +48,7 @@ class SHADING_LAB_OT_legibility_check(bpy.types.Operator):
         return _poll_check(cls, context)
 
     def _start(self, context):
-        """The check's steps, its first step taken (the arguments checked); None after an error."""
+        """Make the check's steps and take the first (which checks the arguments): _advance's state."""
         self._scene_key = context.scene.name_full
         self._steps = api.legibility_report_steps(context.scene, fixes=True)
         return self._advance(context)
@@ -117,6 +117,10 @@ class SHADING_LAB_OT_legibility_check(bpy.types.Operator):
         self._show(context)
         return {"RUNNING_MODAL"}
 
+    def cancel(self, context):  # Blender ends the modal check (the window closes, a file is opened)
+        self._steps.close()
+        self._stop(context)
+
     def _show(self, context):
         """The step in the status bar and the panel's bar (redrawn)."""
         done, text = PROGRESS[self._scene_key]
@@ -137,7 +141,7 @@ def _redraw_properties(context):
 
 
 class SHADING_LAB_OT_legibility_apply(bpy.types.Operator):
-    """Set the colour the suggested fix gives this pair (empty: every pair's) on its material: a Blinn-Phong Diffuse, a Principled Base Color, an Emission or Diffuse Color; check again afterwards"""  # noqa: E501
+    """Set the color the suggested fix gives this pair (empty: every pair's) on its material: a Blinn-Phong Diffuse, a Principled Base Color, an Emission or Diffuse Color; check again afterwards"""  # noqa: E501
 
     bl_idname = "shading_lab.legibility_apply"
     bl_label = "Apply Fix"
