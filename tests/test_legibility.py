@@ -340,6 +340,43 @@ def test_fixes_say_why_they_cannot_be_applied(api, scene):
     assert fix["apply"] is None and "2 materials" in fix["apply_refused"]
 
 
+def gamma_space(api, material_name):
+    return api.blinn_phong_material(material_name, shading_space="GAMMA")
+
+
+def glossy(_api, material_name):
+    material, tree = helpers.new_material(material_name)
+    tree.links.new(tree.nodes.new("ShaderNodeBsdfGlossy").outputs[0],
+                   tree.nodes.new("ShaderNodeOutputMaterial").inputs["Surface"])
+    return material
+
+
+def no_surface(_api, material_name):
+    return helpers.new_material(material_name)[0]
+
+
+def black_emission(_api, material_name):
+    return helpers.emission_material(material_name, BLACK)
+
+
+@pytest.mark.parametrize("make, reason", [
+    (gamma_space, "shades in Gamma Space: its colors are not linear"),
+    (glossy, "surface is a Glossy BSDF node: Apply sets a Blinn-Phong Diffuse, a Principled Base Color"),
+    (no_surface, "has no surface shader"),
+    (black_emission, "the Color of 'Orange' is black"),
+], ids=["gamma space", "glossy", "no surface", "black"])
+def test_where_a_fix_cannot_go_the_report_says_why(api, scene, make, reason):
+    """add_targets on a report's fix (no render needed: the region colours are given)."""
+    fix_targets = extension_module("addon.scene.legibility_fixes")
+    make(api, "Orange")
+    result = {"regions": [{"name": "Orange", "color": list(ORANGE)}], "settings": {"by": "MATERIAL"},
+              "fixes": [{"a": "Orange", "b": "Green", "change": "Orange", "color": [0.5, 0.3, 0.0]}]}
+    fix_targets.add_targets(scene, result)
+    (fix,) = result["fixes"]
+    assert fix["apply"] is None and reason in fix["apply_refused"], fix["apply_refused"]
+    assert fix_targets.state(fix) == "NOT_APPLICABLE"
+
+
 def test_the_check_reports_its_steps_in_order(api, scene):
     two_plane_scene(scene, ("Orange", ORANGE), ("Green", GREEN))
     steps = api.legibility_report_steps(scene, fixes=True)
