@@ -241,8 +241,8 @@ if IS_BINARY:
         ran, its fraction increasing, the shot of it differs from the panel before and after;
         the result lists the pair with its Apply buttons (the panel differs from the one before
         the check, and is not blank); Apply sets the Blinn-Phong Diffuse to the fix's value,
-        Ctrl+Z puts both materials back exactly, Ctrl+Shift+Z applies it again, and the check
-        run again finds nothing confusable."""
+        Ctrl+Z puts both materials back exactly, Ctrl+Shift+Z applies it again, the check run
+        again finds nothing confusable, and Esc stops a third one (the last result kept)."""
         for samples in gui_report["legibility_progress"]:
             assert samples, gui_report["legibility_progress"]  # the bar was seen in each check
             fractions = [done for done, _text in samples]
@@ -263,6 +263,7 @@ if IS_BINARY:
         assert undo["undone"] == undo["before"] and undo["redone"] == undo["applied"]
         assert gui_report["undo"]["Apply Fix (legibility)"] is True
         assert gui_report["legibility_recheck"] == {"confusable": False, "fixes": []}
+        assert gui_report["legibility_escaped"] == {"stopped": True, "result kept": True, "render settings": True}
 
 
 # -- reading the screenshots ---------------------------------------------------------------------------

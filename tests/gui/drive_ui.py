@@ -729,6 +729,27 @@ def step_legibility_recheck_result():
     screenshot("30-legibility-passes", "PROPERTIES")
 
 
+def step_legibility_check_then_escape():
+    """Check Legibility again, and Esc at once (before its render): the check stops."""
+    scene = bpy.context.scene
+    LEGIBILITY["kept_result"] = legibility_ui().RESULTS.get(scene.name_full)
+    LEGIBILITY["render_settings"] = helpers.dump_rna(scene.render)
+    with override("PROPERTIES"):
+        result = bpy.ops.shading_lab.legibility_check("INVOKE_DEFAULT")
+    check("Check Legibility 3: runs as a modal operator", result == {"RUNNING_MODAL"}, result)
+    press_keys("ESC")
+
+
+def step_legibility_escaped():
+    scene = bpy.context.scene
+    stopped = scene.name_full not in legibility_ui().PROGRESS
+    kept = legibility_ui().RESULTS.get(scene.name_full) is LEGIBILITY["kept_result"]
+    settings = helpers.dump_rna(scene.render) == LEGIBILITY["render_settings"]
+    REPORT["legibility_escaped"] = {"stopped": stopped, "result kept": kept, "render settings": settings}
+    check("Esc stops Check Legibility: the bar gone, the last result kept, the render settings as they were",
+          stopped and kept and settings, REPORT["legibility_escaped"])
+
+
 LEGIBILITY_WATCH = [(step_legibility_watch, 0.02)] * 400
 """Samples of the running check's bar, for about as long as a check takes here (an unused
 sample returns at once)."""
@@ -736,7 +757,7 @@ LEGIBILITY_STEPS = [
     (step_legibility_scene, 1.0), (step_legibility_check, 0.0), *LEGIBILITY_WATCH, (step_legibility_result, 0.5),
     (step_legibility_apply, 0.5), (step_legibility_applied_screenshot, 1.0), (step_legibility_undone, 1.0),
     (step_legibility_redone, 0.5), (step_legibility_check, 0.0), *LEGIBILITY_WATCH,
-    (step_legibility_recheck_result, 0.5),
+    (step_legibility_recheck_result, 0.5), (step_legibility_check_then_escape, 2.0), (step_legibility_escaped, 0.5),
 ]
 STEPS += LEGIBILITY_STEPS
 
