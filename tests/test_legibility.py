@@ -5,6 +5,7 @@ each material's or object's pixels, the verdicts for each deficiency; scenes wit
 WCAG 2 contrast by hand, the scene put back."""
 
 import json
+import math
 
 import colour
 import numpy as np
