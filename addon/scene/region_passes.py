@@ -44,6 +44,13 @@ class IndexPass:
         return np.rint(channels[self.channel]).astype(np.int64)
 
 
+CHECK_DEPTH = 2
+"""The Cryptomatte levels (ranks) the check renders: the fewest Blender offers, one RGBA image
+of two ranks. A pixel's label is its id of most coverage, which the ranks, sorted by coverage,
+hold first; the default 6 would make EEVEE's file of a 1080p render twice as large to save and
+read for ranks the check does not use."""
+
+
 class CryptomattePass:
     """EEVEE: the view layer's Cryptomatte pass; ids to labels through its manifest."""
 
@@ -53,10 +60,11 @@ class CryptomattePass:
         self.layer = f"{view_layer.name}.{CRYPTOMATTE_LAYERS[by]}"
 
     def settings(self):
-        return [(self.view_layer, self.use_pass)]
+        return [(self.view_layer, self.use_pass), (self.view_layer, "pass_cryptomatte_depth")]
 
     def enable(self):
         setattr(self.view_layer, self.use_pass, True)
+        self.view_layer.pass_cryptomatte_depth = CHECK_DEPTH
 
     def channels(self):
         levels = (self.view_layer.pass_cryptomatte_depth + 1) // 2  # two ranks per RGBA image
