@@ -359,8 +359,36 @@ CLASSIC_KEYS = {
 CLASSIC_DEFAULTS = {"intensity": 1.0, "constant": 1.0, "linear": 0.0, "quadratic": 0.0}
 
 LIGHT_NODE_KEYS = ("shading_lab_light", "shading_lab_light_data", "shading_lab_light_type")
-"""On each light node of a lights group: the light object it follows, its datablock and type
-(what the drivers were made for; a change to any of them means the group must be rebuilt)."""
+"""On each light node of a lights group that holds a light: the light object it follows, its
+datablock and type (what the node's drivers were made for)."""
+SLOT_KEY = "shading_lab_light_slot"
+"""On every light node of a lights group: its position in the chain of slots (0, 1, ...)."""
+FREE_SLOT_LABEL = "Free light slot"
+
+LIGHT_SLOT_BLOCK = 4
+"""A lights group has slots for lights in blocks of this many, always at least one free: a
+light added to a scene with a free slot only points that slot's drivers at it, which leaves
+the material's node graph (and so EEVEE's compiled shader) as it is. The light that takes
+the last free slot makes the group grow by a block (a recompile); each free slot costs EEVEE
+one light's shading (its values are uniforms), and nothing in Cycles (they fold away)."""
+
+LIGHT_DEFAULTS = {socket.name: (0.0, 0.0, 0.0) if socket.default is None else socket.default
+                  for socket in LIGHT_INPUTS}
+"""The input values of a light node that its drivers leave alone (a point light's spot cone)."""
+FREE_SLOT_VALUES = {
+    **LIGHT_DEFAULTS,
+    "Type": LIGHT_TYPE_CODES["SUN"],  # a sun's direction never depends on the shaded point: no 0 / 0
+    "Color": (0.0, 0.0, 0.0, 1.0),
+    "Intensity": 0.0,
+    "Power": 0.0,
+    "Visible": 0.0,
+}
+"""The inputs of a slot that holds no light: it adds exactly zero."""
+
+
+def slot_values(light_object) -> dict:
+    """The undriven input values of a slot holding light_object (None: a free slot)."""
+    return FREE_SLOT_VALUES if light_object is None else LIGHT_DEFAULTS
 
 
 def light_signature(light_object):
@@ -371,7 +399,7 @@ def _single(name, id_type, target, path, expression=None):
     return Driver(expression or name, (Var(name, id_type, target, path),))
 
 
-def _light_drivers(light_object):
+def light_drivers(light_object):
     """(socket, component index, driver) for every input of a LIGHT node that follows the light."""
     data = light_object.data
     drivers = [("Type", -1, _single("t", "LIGHT", data, "type"))]
@@ -416,8 +444,9 @@ compile)."""
 
 
 def _lights_graph(g, light_objects):
-    """One LIGHT node per light object, every input driven by it, each adding to the sums the
-    one before it passes on (the Total channels start from the material's ambient + emission)."""
+    """One LIGHT node per slot (light_objects: a light object, or None for a free slot), every
+    input of a slot that holds a light driven by it, each adding to the sums the one before it
+    passes on (the Total channels start from the material's ambient + emission)."""
     shared = {socket.name: g.input(socket.name) for socket in SURFACE_INPUTS + COEFFICIENT_INPUTS}
     sums = {name: g.input(f"{name} In") for name in TOTAL_OUTPUTS}
     previous = None
@@ -428,18 +457,26 @@ def _lights_graph(g, light_objects):
             zero = g.math("MULTIPLY", g.math("SUBTRACT", cosine, cosine), shared["Gamma Space"],
                           label="Sequence after the light before (Gamma Space)")
             inputs["Position"] = g.vmath("ADD", shared["Position"], zero)
-        previous = g.group(LIGHT_NAME, inputs, label=light_object.name)
-        previous.custom.update(zip(LIGHT_NODE_KEYS, light_signature(light_object)))
-        for socket, component, driver in _light_drivers(light_object):
-            previous.drive(socket, driver, component)
+        if light_object is None:
+            inputs.update(FREE_SLOT_VALUES)
+        previous = g.group(LIGHT_NAME, inputs, label=slot_label(light_object))
+        previous.custom[SLOT_KEY] = index
+        if light_object is not None:
+            previous.custom.update(zip(LIGHT_NODE_KEYS, light_signature(light_object)))
+            for socket, component, driver in light_drivers(light_object):
+                previous.drive(socket, driver, component)
         sums = {socket.name: previous[socket.name] for socket in LIGHTS_OUTPUTS}
     g.output(**sums)
+
+
+def slot_label(light_object) -> str:
+    return FREE_SLOT_LABEL if light_object is None else light_object.name
 
 
 LIGHTS = GroupSpec(
     id="scene_lights",
     name=LIGHTS_NAME,
-    version=5,
+    version=6,
     tree_type="ShaderNodeTree",
     inputs=SURFACE_INPUTS + COEFFICIENT_INPUTS + TOTAL_INPUTS,
     outputs=LIGHTS_OUTPUTS,

@@ -321,24 +321,41 @@ def _install_drivers(tree, graph: Graph, made: dict):
             tree.animation_data.drivers.remove(fcurve)
     for node in graph.nodes:
         for socket, index, spec in node.drivers:
-            fcurve = _socket(made[id(node)].inputs, socket).driver_add("default_value", index)
-            driver = fcurve.driver
-            driver.type = "SCRIPTED"
-            for var_spec in spec.variables:
-                var = driver.variables.new()
-                var.name = var_spec.name
-                target = var.targets[0]
-                if var_spec.id_type == "SCENE_CONTEXT":
-                    var.type = "CONTEXT_PROP"
-                    target.context_property = "ACTIVE_SCENE"
-                else:
-                    var.type = "SINGLE_PROP"
-                    target.id_type = var_spec.id_type
-                    target.id = var_spec.id
-                target.data_path = var_spec.path
-            driver.expression = spec.expression
-            if not driver.is_simple_expression:
-                raise AssertionError(f"driver expression needs Python: {spec.expression!r}")
+            _add_driver(_socket(made[id(node)].inputs, socket), index, spec)
+
+
+def redrive(tree, bl_node, drivers, values: dict):
+    """Replace the drivers of one node of tree: its inputs get values (socket name -> value),
+    then drivers ((socket, component index, Driver) as :meth:`Node.drive` takes them). The
+    node graph itself is left as it is."""
+    prefix = f'nodes["{bl_node.name}"].'
+    if tree.animation_data:
+        for fcurve in [f for f in tree.animation_data.drivers if f.data_path.startswith(prefix)]:
+            tree.animation_data.drivers.remove(fcurve)
+    for name, value in values.items():
+        bl_node.inputs[name].default_value = value
+    for socket, index, spec in drivers:
+        _add_driver(_socket(bl_node.inputs, socket), index, spec)
+
+
+def _add_driver(socket, index: int, spec: Driver):
+    driver = socket.driver_add("default_value", index).driver
+    driver.type = "SCRIPTED"
+    for var_spec in spec.variables:
+        var = driver.variables.new()
+        var.name = var_spec.name
+        target = var.targets[0]
+        if var_spec.id_type == "SCENE_CONTEXT":
+            var.type = "CONTEXT_PROP"
+            target.context_property = "ACTIVE_SCENE"
+        else:
+            var.type = "SINGLE_PROP"
+            target.id_type = var_spec.id_type
+            target.id = var_spec.id
+        target.data_path = var_spec.path
+    driver.expression = spec.expression
+    if not driver.is_simple_expression:
+        raise AssertionError(f"driver expression needs Python: {spec.expression!r}")
 
 
 def _layout(graph: Graph, made: dict, output):

@@ -148,7 +148,7 @@ def test_light_type_codes_are_what_blender_reports_for_every_type(api, scene):
     scene.frame_set(scene.frame_current)  # evaluates the drivers
     lights_tree = bpy.data.node_groups[bp_spec.LIGHTS_NAME]
     driven = {node.label: node.inputs["Type"].default_value for node in lights_tree.nodes
-              if node.bl_idname == "ShaderNodeGroup"}
+              if bp_spec.LIGHT_NODE_KEYS[0] in node}  # the slots that hold a light
     assert driven == {f"{kind} light": bp_spec.LIGHT_TYPE_CODES[kind] for kind in helpers.LIGHT_TYPES}
     assert {kind: float(enum_values[kind]) for kind in helpers.LIGHT_TYPES} == bp_spec.LIGHT_TYPE_CODES
 

@@ -12,6 +12,7 @@ from ..maths import checks
 from ...node_groups import builder
 from ...node_groups import blinn_phong as bp_spec
 from ...node_groups import srgb as srgb_spec
+from . import light_slots
 from .groups import build_for_scene, is_current, kept_name, scene_tree
 
 STATIC_SPECS = (srgb_spec.ENCODE, srgb_spec.DECODE, bp_spec.LIGHT)
@@ -65,8 +66,11 @@ def ensure_scene_groups(scene):
 
 
 def sync_scene(scene, *, create: bool = False):
-    """Rebuild the scene's lights group if its set of lights changed; return the group.
+    """Bring the scene's lights group in step with its set of lights; return the group.
 
+    A light added, deleted or changed in type moves in or out of a slot of the group (its
+    drivers are pointed at it; the node graph stays as it is, so EEVEE compiles nothing);
+    the group is rebuilt only when the lights need another number of slots.
     Without create, a scene that has no Blinn-Phong materials is left alone (returns None).
     """
     tree = scene_tree(bp_spec.LIGHTS, scene)
@@ -76,23 +80,10 @@ def sync_scene(scene, *, create: bool = False):
     for obj in found:
         ensure_classic_properties(obj.data)
     wanted = [bp_spec.light_signature(obj) for obj in found]
-    if tree is None or not is_current(tree, bp_spec.LIGHTS) or _signature(tree) != _ordered(wanted):
+    if tree is None or not is_current(tree, bp_spec.LIGHTS) or not light_slots.refill(tree, wanted):
         ensure_static_groups()
-        tree = build_for_scene(bp_spec.LIGHTS, scene, light_objects=[entry[0] for entry in wanted])
+        tree = build_for_scene(bp_spec.LIGHTS, scene, light_objects=light_slots.initial_slots(wanted))
     return tree
-
-
-def _signature(tree) -> list:
-    """The (object, datablock, type) each light node of tree was made for."""
-    found = [tuple(node.get(key) for key in bp_spec.LIGHT_NODE_KEYS)
-             for node in tree.nodes if bp_spec.LIGHT_NODE_KEYS[0] in node]
-    if any(obj is None for obj, _data, _type in found):
-        return None  # a light was deleted from the file
-    return _ordered(found)
-
-
-def _ordered(signature: list) -> list:
-    return sorted(signature, key=lambda entry: entry[0].as_pointer())
 
 
 def light_data(light_object):
