@@ -400,7 +400,29 @@ def _single(name, id_type, target, path, expression=None):
 
 
 def light_drivers(light_object):
-    """(socket, component index, driver) for every input of a LIGHT node that follows the light."""
+    """(socket, component index, driver) for every input of a light slot holding light_object
+    (None: a free slot). Every slot drives the same inputs: EEVEE (5.0) folds nodes that an
+    undriven input decides (a Mix whose factor is then known) into the shader it generates,
+    so a slot whose set of driven inputs changed would change the shader, and recompile it
+    (dev/light_add_cost_probe.py). What the light does not set (a point light's cone; all of
+    a free slot) is driven by a constant, slot_values(light_object)."""
+    followed = {} if light_object is None else {(socket, index): driver for socket, index, driver
+                                                 in _followed_inputs(light_object)}
+    values = slot_values(light_object)
+    return [(socket.name, index, followed.get((socket.name, index)) or _constant(values[socket.name], index))
+            for socket in LIGHT_INPUTS for index in _COMPONENTS[socket.kind]]
+
+
+_COMPONENTS = {"FLOAT": (-1,), "VECTOR": (0, 1, 2), "COLOR": (0, 1, 2)}
+"""The components of an input a driver sets (a colour's alpha is not used)."""
+
+
+def _constant(value, index: int) -> Driver:
+    return Driver(repr(float(value if index < 0 else value[index])), ())
+
+
+def _followed_inputs(light_object):
+    """(socket, component index, driver) for the inputs of a light slot that follow the light."""
     data = light_object.data
     drivers = [("Type", -1, _single("t", "LIGHT", data, "type"))]
     for index in range(3):
@@ -463,8 +485,8 @@ def _lights_graph(g, light_objects):
         previous.custom[SLOT_KEY] = index
         if light_object is not None:
             previous.custom.update(zip(LIGHT_NODE_KEYS, light_signature(light_object)))
-            for socket, component, driver in light_drivers(light_object):
-                previous.drive(socket, driver, component)
+        for socket, component, driver in light_drivers(light_object):
+            previous.drive(socket, driver, component)
         sums = {socket.name: previous[socket.name] for socket in LIGHTS_OUTPUTS}
     g.output(**sums)
 

@@ -65,8 +65,7 @@ def _key(entry):
 
 def _retarget(tree, node, light_object):
     """Make one slot follow light_object (None: free it)."""
-    drivers = [] if light_object is None else bp_spec.light_drivers(light_object)
-    builder.redrive(tree, node, drivers, bp_spec.slot_values(light_object))
+    builder.redrive(tree, node, bp_spec.light_drivers(light_object), bp_spec.slot_values(light_object))
     node.label = bp_spec.slot_label(light_object)
     if light_object is None:
         for key in bp_spec.LIGHT_NODE_KEYS:
