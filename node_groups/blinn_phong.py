@@ -368,16 +368,19 @@ FREE_SLOT_LABEL = "Free light slot"
 LIGHT_SLOT_BLOCK = 4
 """A lights group has slots for lights in blocks of this many, always at least one free: a
 light added to a scene with a free slot only points that slot's drivers at it, which leaves
-the material's node graph (and so EEVEE's compiled shader) as it is. The light that takes
-the last free slot makes the group grow by a block (a recompile); each free slot costs EEVEE
-one light's shading (its values are uniforms), and nothing in Cycles (they fold away)."""
+the material's node graph as it is. EEVEE (5.0) generates the same shader for it, and so
+compiles nothing, when the slot's light type is the same as before: a free slot is a point
+light of zero intensity (Blender's first light type), and EEVEE drops the Mix branches the
+slot's type value rules out (dev/light_add_cost_probe.py, the shaders it dumps). The light
+that takes the last free slot makes the group grow by a block (a recompile); each free slot
+costs EEVEE one point light's shading (its values are uniforms), Cycles nothing (they fold)."""
 
 LIGHT_DEFAULTS = {socket.name: (0.0, 0.0, 0.0) if socket.default is None else socket.default
                   for socket in LIGHT_INPUTS}
 """The input values of a light node that its drivers leave alone (a point light's spot cone)."""
 FREE_SLOT_VALUES = {
     **LIGHT_DEFAULTS,
-    "Type": LIGHT_TYPE_CODES["SUN"],  # a sun's direction never depends on the shaded point: no 0 / 0
+    "Location": (0.0, 0.0, 1e9),  # never at a shaded point: no 0 / 0
     "Color": (0.0, 0.0, 0.0, 1.0),
     "Intensity": 0.0,
     "Power": 0.0,
@@ -401,10 +404,8 @@ def _single(name, id_type, target, path, expression=None):
 
 def light_drivers(light_object):
     """(socket, component index, driver) for every input of a light slot holding light_object
-    (None: a free slot). Every slot drives the same inputs: EEVEE (5.0) folds nodes that an
-    undriven input decides (a Mix whose factor is then known) into the shader it generates,
-    so a slot whose set of driven inputs changed would change the shader, and recompile it
-    (dev/light_add_cost_probe.py). What the light does not set (a point light's cone; all of
+    (None: a free slot). Every slot drives the same inputs, so that retargeting a slot only
+    changes what its drivers read; what the light does not set (a point light's cone; all of
     a free slot) is driven by a constant, slot_values(light_object)."""
     followed = {} if light_object is None else {(socket, index): driver for socket, index, driver
                                                  in _followed_inputs(light_object)}

@@ -6,7 +6,10 @@ import math
 import bpy
 
 import helpers
+from conftest import extension_module
 from helpers import assert_matches_reference, make, stage
+
+bp_spec = extension_module("node_groups.blinn_phong")
 
 
 def lights_in(scene):
@@ -55,6 +58,53 @@ def test_move_rename_recolour_add_hide_delete_exclude(api, scene):
     assert_matches_reference(scene, {}, "live-in-collection", lights=[fill, spot])
     bpy.context.view_layer.layer_collection.children["Side lights"].exclude = True
     assert_matches_reference(scene, {}, "live-excluded", lights=[fill])
+
+
+def lights_graph(scene):
+    """The lights group's nodes and links, by pointer: what EEVEE compiles (its drivers aside)."""
+    tree = bpy.data.node_groups[bp_spec.LIGHTS_NAME]
+    return ([node.as_pointer() for node in tree.nodes],
+            [(link.from_socket.as_pointer(), link.to_socket.as_pointer()) for link in tree.links])
+
+
+def slots_held(scene):
+    tree = bpy.data.node_groups[bp_spec.LIGHTS_NAME]
+    slots = sorted((node for node in tree.nodes if bp_spec.SLOT_KEY in node), key=lambda node: node[bp_spec.SLOT_KEY])
+    return [node.get(bp_spec.LIGHT_NODE_KEYS[0]) for node in slots]
+
+
+def test_added_and_deleted_lights_take_and_free_slots_without_changing_the_graph(api, scene):
+    """A light added, deleted or retyped while the lights group has a free slot only points a
+    slot's drivers at it: the group's nodes and links stay (EEVEE has nothing to recompile;
+    bench 9 times it) and every render follows the lights. The light that takes the last
+    free slot adds a block of slots."""
+    block = bp_spec.LIGHT_SLOT_BLOCK
+    stage(scene)
+    make(api, scene)
+    key = helpers.add_light(scene, "POINT", name="Key", location=(2.0, 1.0, 2.5))
+    assert_matches_reference(scene, {}, "slots-one")
+    graph = lights_graph(scene)
+    assert slots_held(scene) == [key] + [None] * (block - 1)
+
+    spot = helpers.add_light(scene, "SPOT", name="Spot", location=(0.0, 0.0, 4.0), spot_size=math.radians(40),
+                             spot_blend=0.6)
+    assert_matches_reference(scene, {}, "slots-added")
+    assert lights_graph(scene) == graph and slots_held(scene)[:2] == [key, spot]
+
+    bpy.data.objects.remove(key)
+    assert_matches_reference(scene, {}, "slots-deleted")
+    assert lights_graph(scene) == graph and slots_held(scene)[:2] == [None, spot]
+
+    spot.data.type = "SUN"
+    assert_matches_reference(scene, {}, "slots-retyped")
+    assert lights_graph(scene) == graph
+
+    added = [helpers.add_light(scene, "POINT", name=f"Fill {index}", location=(-2.0, index - 1.0, 3.0))
+             for index in range(block - 1)]
+    assert_matches_reference(scene, {}, "slots-grown")
+    assert lights_graph(scene) != graph
+    assert sorted(light.name for light in slots_held(scene) if light) == sorted(["Spot"] + [o.name for o in added])
+    assert len(slots_held(scene)) == 2 * block
 
 
 TYPE_SEQUENCE = ("POINT", "SPOT", "AREA", "SUN", "POINT", "AREA", "POINT")
