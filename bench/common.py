@@ -159,6 +159,25 @@ def emission_material(name="Emission", color=(0.8, 0.8, 0.8)):
     return material
 
 
+def eevee_lights_scene(which: str, count: int, size: int):
+    """Bench 2's scene with count lights, in EEVEE: size x size, one TAA sample, shadows and
+    ray tracing off (the materials are emissions: only the shading is timed), with the
+    material which ("blinn_phong" or "principled") on every object."""
+    api = load_extension()
+    scene = empty_scene()
+    render_settings(scene, size, size, 1)
+    scene.render.engine = scenes.EEVEE_ENGINE
+    scene.eevee.taa_render_samples = 1
+    scene.eevee.use_shadows = False
+    scene.eevee.use_raytracing = False
+    objects = add_scene_geometry(scene)
+    add_many_lights(scene, count)
+    material = (api.blinn_phong_material("Blinn-Phong", scene=scene) if which == "blinn_phong"
+                else principled_material())
+    assign(objects, material)
+    return scene
+
+
 def assign(objects, material):
     for obj in objects:
         obj.data.materials.clear()

@@ -14,7 +14,6 @@ import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import common  # noqa: E402
-import scenes  # noqa: E402  (dev/, on the path through common)
 
 SIZE = 48
 
@@ -29,18 +28,7 @@ def light_nodes(scene):
 
 def main():
     which, count = sys.argv[sys.argv.index("--") + 1], int(sys.argv[sys.argv.index("--") + 2])
-    api = common.load_extension()
-    scene = common.empty_scene()
-    common.render_settings(scene, SIZE, SIZE, 1)
-    scene.render.engine = scenes.EEVEE_ENGINE
-    scene.eevee.taa_render_samples = 1
-    scene.eevee.use_shadows = False  # the materials are emissions: only the shading is timed
-    scene.eevee.use_raytracing = False
-    objects = common.add_scene_geometry(scene)
-    common.add_many_lights(scene, count)
-    material = (api.blinn_phong_material("Blinn-Phong", scene=scene) if which == "blinn_phong"
-                else common.principled_material())
-    common.assign(objects, material)
+    scene = common.eevee_lights_scene(which, count, SIZE)
     times, cpu = {}, {}
 
     def render(key):

@@ -22,7 +22,6 @@ import time
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench"))
 import common  # noqa: E402
-import scenes  # noqa: E402
 
 bpy = common.bpy
 
@@ -153,18 +152,7 @@ def main():
     which, count, what = args[0], int(args[1]), args[2]
     size = int(args[3]) if len(args) > 3 else 32
     dump = pathlib.Path(os.environ.get("MESA_SHADER_DUMP_PATH") or tempfile.mkdtemp())
-    api = common.load_extension()
-    scene = common.empty_scene()
-    common.render_settings(scene, size, size, 1)
-    scene.render.engine = scenes.EEVEE_ENGINE
-    scene.eevee.taa_render_samples = 1
-    scene.eevee.use_shadows = False
-    scene.eevee.use_raytracing = False
-    objects = common.add_scene_geometry(scene)
-    common.add_many_lights(scene, count)
-    material = (api.blinn_phong_material("Blinn-Phong", scene=scene) if which == "blinn_phong"
-                else common.principled_material())
-    common.assign(objects, material)
+    scene = common.eevee_lights_scene(which, count, size)
     steps = []
 
     def render(key):
