@@ -46,7 +46,7 @@ def build(counts):
                          for g in m.node_tree.nodes if g.bl_idname == "ShaderNodeGroup"
                          for n in g.node_tree.nodes if n.bl_idname == "ShaderNodeGroup"
                          and n.node_tree.get(TAG) == "scene_lights"]
-        light_nodes = [n for n in lights_groups[0].nodes if n.bl_idname == "ShaderNodeGroup"]
+        light_nodes = [n for n in lights_groups[0].nodes if "shading_lab_light" in n]  # the slots holding a light
         assert len(lights_groups) == 1 and len(light_nodes) == count, (count, lights_groups, len(light_nodes))
     return scenes
 
