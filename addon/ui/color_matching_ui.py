@@ -10,7 +10,7 @@ from .. import api
 from ..maths.chromaticity import CIE_RGB_PRIMARY_WAVELENGTHS
 from ..scene import color_matching
 from . import fitting
-from .operators import is_linked
+from .operators import is_linked, poll_editable_scene
 from .lecture_ui import poll_adding_scenes
 from .viewport_ui import _SidebarPanel
 
@@ -94,10 +94,9 @@ class SHADING_LAB_OT_color_match(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        scene = context.scene
-        if is_linked(scene):
-            cls.poll_message_set(f"Scene {scene.name!r} is linked from a library")
+        if not poll_editable_scene(cls, context):
             return False
+        scene = context.scene
         if not color_matching.is_experiment(scene):
             cls.poll_message_set("This scene is not a color matching experiment: add one with Color Matching "
                                  "Experiment")

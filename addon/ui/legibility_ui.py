@@ -7,7 +7,7 @@ the session only: the check changes nothing in the file, Apply only the colour i
 import bpy
 from bpy.props import StringProperty
 
-from . import operators
+from . import operators, words
 from .. import api
 from ..scene import region_passes
 from ..scene import legibility_fixes as fix_targets
@@ -62,7 +62,7 @@ class SHADING_LAB_OT_legibility_check(bpy.types.Operator):
             self._finish(context, finished.value)
             return "FINISHED"
         except ValueError as error:
-            self.report({"ERROR"}, str(error))
+            self.report({"ERROR"}, words.users_words(error))
             return "CANCELLED"
         PROGRESS[self._scene_key] = (done, text)
         context.window_manager.progress_update(done)
@@ -171,8 +171,7 @@ class SHADING_LAB_OT_legibility_apply(bpy.types.Operator):
         try:
             applied = api.apply_legibility_fix(context.scene, RESULTS[context.scene.name_full], pair)
         except ValueError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
+            return words.report_error(self, error)
         self.report({"INFO"}, "Applied: " + "; ".join(f"{fix['input']} of {fix['material']}" for fix in applied)
                     + ". Check Legibility again")
         return {"FINISHED"}

@@ -349,7 +349,8 @@ def select_only(view_layer, objects):
 
 
 # -- the colour pass ----------------------------------------------------------------------------
-def _poll_scene(cls, context):
+def poll_editable_scene(cls, context):
+    """The context's scene exists and is not linked from a library (else why not)."""
     if context.scene is None:
         cls.poll_message_set("No scene")
         return False
@@ -361,7 +362,7 @@ def _poll_scene(cls, context):
 
 def poll_active_pass(cls, context):
     """The context's scene can be edited and has an active colour pass (else why not)."""
-    if not _poll_scene(cls, context):
+    if not poll_editable_scene(cls, context):
         return False
     if color_pass.state(context.scene) is None:
         cls.poll_message_set("The scene has no color pass")
@@ -378,7 +379,7 @@ class SHADING_LAB_OT_color_pass_add(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        if not _poll_scene(cls, context):
+        if not poll_editable_scene(cls, context):
             return False
         if color_pass.state(context.scene) is not None:
             cls.poll_message_set("The scene already has a color pass")
