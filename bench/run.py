@@ -28,6 +28,7 @@ BENCHMARKS = (
     ("legibility_maths", "bench_legibility_maths.py"),
     ("light_add", "bench_light_add.py"),
     ("legibility", "bench_legibility.py"),
+    ("light_counts", "bench_light_counts.py"),
 )
 OTHER_BLENDERS = (
     ("4.5", [str(BENCH.parent / ".venv-4.5" / "bin" / "python")], BENCH.parent / ".venv-4.5" / "bin" / "python"),
@@ -195,6 +196,34 @@ def _light_add_rows(light_add: dict) -> list:
     return lines
 
 
+def _light_count_rows(counts: dict) -> list:
+    label = "11. EEVEE by light count"
+    names = {name: f"Shading Lab at {found['commit']}" for name, found in counts["settings"]["checkouts"].items()}
+    names["principled"] = "Principled"
+
+    def first(found):
+        nodes = "" if found["light_nodes"] is None else f", {found['light_nodes']} light nodes"
+        return f"{found['first_cpu_seconds']['median']:.1f} s ({found['first_glsl_sources'][0]} GLSL sources{nodes})"
+
+    lines = []
+    for name, by_count in counts["results"].items():
+        lines.append(f"| {label} | {names[name]}: first render (shader compiles included), CPU time | "
+                     + ", ".join(f"{count}: {first(found)}" for count, found in by_count.items()) + " | | |")
+        lines.append(f"| {label} | {names[name]}: steady render, CPU time | "
+                     + ", ".join(f"{count}: {found['steady_cpu_seconds']['median']:.2f} s"
+                                 for count, found in by_count.items()) + " | | |")
+    def paired(ratio):
+        return f"{ratio['median']:.2f} ({ratio['min']:.2f}-{ratio['max']:.2f})"
+
+    for name, by_count in counts["ratios"].items():
+        over, under = name.split("/")
+        lines.append(f"| {label} | {names[over]} / {names[under]}, CPU time (median and range of the repeats' "
+                     "ratios) | " + ", ".join(f"{count}: first {paired(ratio['first'])}, steady "
+                                              f"{paired(ratio['steady'])}" for count, ratio in by_count.items())
+                     + " | | |")
+    return lines
+
+
 def readme(results: dict) -> str:
     first = next(iter(results.values()), {})
     lines = [
@@ -300,6 +329,9 @@ def readme(results: dict) -> str:
     check = results.get("legibility")
     if check:
         lines += _legibility_check_rows(check)
+    counts = results.get("light_counts")
+    if counts:
+        lines += _light_count_rows(counts)
     lines += ["", "Benchmark wall times: " + ", ".join(
         f"{name} {r.get('benchmark_seconds', 0):.0f} s" for name, r in results.items()), ""]
     return "\n".join(lines)

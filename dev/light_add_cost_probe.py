@@ -36,8 +36,8 @@ def lights_tree(scene):
     return scene.get("shading_lab_group_scene_lights")
 
 
-def add_light(scene, name="Added Light"):
-    data = bpy.data.lights.new(name, "POINT")
+def add_light(scene, name="Added Light", light_type="POINT"):
+    data = bpy.data.lights.new(name, light_type)
     data.energy = 100.0
     obj = bpy.data.objects.new(name, data)
     obj.location = (1.5, -2.0, 3.0)
@@ -75,6 +75,27 @@ def nothing(scene):
 def add(scene):
     """Add a point light; the add-on's handlers sync as usual."""
     add_light(scene)
+
+
+@action
+def add_sun(scene):
+    """Add a sun light (its slot's type changes: one recompile expected)."""
+    add_light(scene, light_type="SUN")
+
+
+@action
+def move_light(scene):
+    """Move a light and change its power and colour, as a user does in the viewport."""
+    light = next(obj for obj in scene.objects if obj.type == "LIGHT")
+    light.location.x += 0.5
+    light.data.energy *= 2.0
+    light.data.color = (1.0, 0.5, 0.25)
+
+
+@action
+def delete_light(scene):
+    """Delete a light (its slot becomes free)."""
+    bpy.data.objects.remove(next(obj for obj in scene.objects if obj.type == "LIGHT"))
 
 
 @action

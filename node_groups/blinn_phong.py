@@ -125,7 +125,8 @@ def _light_graph(g):
     (bench/bench_node_costs.py measures them). The direction l and the half vector h are never
     formed: every cosine is a dot product with the unnormalised to-light vector t times 1/|t|,
     and |l + o| comes from l.o; max(0, x) of a cosine is the Math node's clamp (a cosine is at
-    most 1). L is emitted: each light adds two Emission shaders, under a Mix Shader whose
+    most 1). L is emitted (in Cycles; EEVEE takes L as a value, by the Blinn-Phong group's
+    engine switch): each light adds two Emission shaders, under a Mix Shader whose
     factor is the cone, and Cycles skips the nodes behind a zero factor, so a spot costs
     nothing outside its cone. (Only the cone: each Mix Shader with a linked factor holds one
     value of Cycles' shader stack to the end of the shader.) And Cycles folds what a light's
@@ -262,6 +263,11 @@ def _interface():
 MATERIAL_INPUTS = _interface()
 
 
+EEVEE_ENGINE_VALUE = 0
+"""The value of EEVEE in RenderSettings.engine as a driver reads it: Blender registers its own
+render engines first, EEVEE first of all (tests check it on every supported Blender)."""
+
+
 def _blinn_phong_graph(g, lights_tree_name: str):
     """The material group's graph, with the given scene lights group inside it."""
     i = g.input
@@ -321,18 +327,25 @@ def _blinn_phong_graph(g, lights_tree_name: str):
     shown_as_encoded = g.group(DECODE_NAME, {"Color": clipped}).out
     shown = g.mix("RGBA", i("Gamma Space"), total, shown_as_encoded)
 
-    g.frame("Emitted: L (the lights' own emissions when linear), not seen by diffuse rays")
+    g.frame("Emitted: L (Cycles, linear: the lights' own emissions; EEVEE: L as a value), not seen by diffuse rays")
     linear = g.add("ShaderNodeAddShader", {0: lights["Shader"], 1: g.add("ShaderNodeEmission", {"Color": unlit}).out})
-    as_encoded = g.add("ShaderNodeMixShader", {0: i("Gamma Space"), 1: linear.out,
-                                               2: g.add("ShaderNodeEmission", {"Color": shown}).out})
-    seen = g.add("ShaderNodeMixShader", {0: g.add("ShaderNodeLightPath")["Is Diffuse Ray"], 1: as_encoded.out})
+    emitted_value = g.add("ShaderNodeEmission", {"Color": shown}).out
+    as_encoded = g.add("ShaderNodeMixShader", {0: i("Gamma Space"), 1: linear.out, 2: emitted_value})
+    # EEVEE, preparing the material for each render, adds Math nodes for every Add and Mix Shader
+    # (three per light) and names each by scanning all nodes: a cost cubic in the lights
+    # (dev/light_add_cost.md). An unlinked factor of 0 makes it drop the branch of the lights'
+    # emissions; Cycles folds the factor of 1 the other way.
+    by_engine = g.add("ShaderNodeMixShader", {0: 1.0, 1: emitted_value, 2: as_encoded.out},
+                      label="EEVEE: L as a value (factor 0, driven by the render engine)")
+    by_engine.drive("Fac", Driver(f"engine != {EEVEE_ENGINE_VALUE}", (Var("engine", "SCENE_CONTEXT", None, "render.engine"),)))
+    seen = g.add("ShaderNodeMixShader", {0: g.add("ShaderNodeLightPath")["Is Diffuse Ray"], 1: by_engine.out})
     g.output(Shader=seen.out, Color=shown, Ambient=ambient, Diffuse=diffuse, Specular=specular)
 
 
 BLINN_PHONG = GroupSpec(
     id="blinn_phong",
     name=BLINN_PHONG_NAME,
-    version=5,
+    version=6,
     tree_type="ShaderNodeTree",
     inputs=MATERIAL_INPUTS,
     outputs=(

@@ -236,11 +236,12 @@ def blender_command(script, *args):
     return [sys.executable, str(SCRIPTS / script), "--", *map(str, args)]
 
 
-def run_blender(script, *args, timeout=300):
-    """Run a script in a fresh Blender process; fail with its output if it fails."""
+def run_blender(script, *args, timeout=300, env=None):
+    """Run a script in a fresh Blender process (env: more environment variables for it); fail
+    with its output if it fails."""
     with tempfile.TemporaryDirectory(prefix="shading-lab-fresh-user-") as user:
         result = subprocess.run(blender_command(script, *args), capture_output=True, text=True, timeout=timeout,
-                                env=dict(os.environ, BLENDER_USER_RESOURCES=user))
+                                env=dict(os.environ, BLENDER_USER_RESOURCES=user, **(env or {})))
     assert result.returncode == 0, f"{script} failed ({result.returncode}):\n{result.stdout[-3000:]}\n{result.stderr[-3000:]}"
     return result
 

@@ -1,6 +1,7 @@
 """The lights are followed live in batch renders: every render matches the reference for the
 lights present, with no call to the add-on between renders."""
 
+import json
 import math
 
 import bpy
@@ -163,3 +164,25 @@ def test_each_scene_has_its_own_lights(api, scene):
     assert_matches_reference(scene, {}, "first-scene")
     groups = sorted(group.name for group in bpy.data.node_groups if "Lights" in group.name)
     assert groups == [".Shading Lab Lights", ".Shading Lab Lights (Other)"]
+
+
+COMPILES_TIMEOUT = 900
+
+
+def test_eevee_compiles_nothing_for_a_point_light_added_moved_or_deleted(tmp_path):
+    """What the free light slots are for, counted in a fresh EEVEE process
+    (tests/scripts/eevee_compiles.py): a point light added, moved, recoloured or deleted makes
+    Mesa compile no shader; the light that takes the last free slot grows the group, and that
+    compile is counted (the count sees compiles)."""
+    dump = tmp_path / "shaders"
+    dump.mkdir()
+    helpers.run_blender("eevee_compiles.py", tmp_path, timeout=COMPILES_TIMEOUT,
+                        env={"MESA_SHADER_DUMP_PATH": str(dump), "MESA_SHADER_CACHE_DISABLE": "true"})
+    report = json.loads((tmp_path / "report.json").read_text())
+    assert report["first render"] > 0, report
+    assert report["steady render"] == 0, report
+    assert report["point light added"] == 0, report
+    assert report["light moved, power and color changed"] == 0, report
+    assert report["point light deleted"] == 0, report
+    assert report["last free slot taken"] > 0, report
+    assert report["slots"] == 3 * bp_spec.LIGHT_SLOT_BLOCK, report

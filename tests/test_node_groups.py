@@ -153,6 +153,23 @@ def test_light_type_codes_are_what_blender_reports_for_every_type(api, scene):
     assert {kind: float(enum_values[kind]) for kind in helpers.LIGHT_TYPES} == bp_spec.LIGHT_TYPE_CODES
 
 
+def test_the_engine_switch_reads_eevee_as_zero_and_cycles_as_one(api, scene):
+    """The Blinn-Phong group's engine switch (EEVEE: L as one emission of its value, so EEVEE
+    need not prepare every light's closures): its driver reads RenderSettings.engine as the
+    enum's value, which for EEVEE is EEVEE_ENGINE_VALUE on every supported Blender. Both
+    branches emit L: the pixels of both engines are checked by test_eevee and test_blinn_phong."""
+    material = api.blinn_phong_material(scene=scene)
+    helpers.add_sphere(scene, material)
+    switch = next(node for node in bpy.data.node_groups[bp_spec.BLINN_PHONG_NAME].nodes
+                  if node.bl_idname == "ShaderNodeMixShader" and node.label.startswith("EEVEE"))
+    read = {}
+    for engine in (helpers.EEVEE_ENGINE, "CYCLES", "BLENDER_WORKBENCH"):
+        scene.render.engine = engine
+        scene.frame_set(scene.frame_current)  # evaluates the drivers
+        read[engine] = switch.inputs["Fac"].default_value
+    assert read == {helpers.EEVEE_ENGINE: 0.0, "CYCLES": 1.0, "BLENDER_WORKBENCH": 1.0}
+
+
 SRGB_PROBE_VALUES = np.array([-0.5, -0.01, 0.0, 0.002, 0.0031308, 0.04045, 0.2, 1.0])
 """Negatives (the groups clip them to 0), both pieces and both thresholds of IEC 61966-2-1."""
 

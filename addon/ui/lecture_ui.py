@@ -11,6 +11,7 @@ import bpy
 from ..scene import lecture
 from . import fitting
 from .viewport_ui import _SidebarPanel
+from .words import report_error
 
 NOTE_INDENT = 24
 """Pixels (at UI scale 1) of a note line's icon, the room wrapping leaves before the text."""
@@ -44,8 +45,7 @@ class SHADING_LAB_OT_lecture_scenes(bpy.types.Operator):
         try:
             scenes = lecture.make_scenes(keys, current=context.scene)
         except ValueError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
+            return report_error(self, error)
         kept = [scene.name for scene in scenes if scene == context.scene]
         renamed = [scene.name for scene in scenes if scene.name != lecture.scene_name(lecture.BY_KEY[scene[lecture.MARK]])]
         message = f"Added {len(scenes) - len(kept)} lecture scenes ({lecture.PREFIX} 01 ... {len(scenes):02d})"
